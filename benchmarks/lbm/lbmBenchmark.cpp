@@ -13,7 +13,11 @@
 //      so bandwidth/240 B is the most MLUPS memory allows; and the fraction
 //      of it reached;
 //   4. Palabos (D3Q15Descriptor, BGKdynamics, periodic box) on 1 process and
-//      on 2 (this program spawns a copy of itself through MPI), and the ratio.
+//      on 2 (this program spawns a copy of itself through MPI), and the ratio;
+//   5. the coupled dislodgement scene of tutorials/dislodgement (walls across
+//      y, body force, six fixed bed particles and one free one, the immersed
+//      boundary and the DEM): MLUPS of the coupled step at 8 and 16 cells per
+//      diameter, beside the bare fluid sweep of the same lattice.
 // The machine's cores and memory may be shared: every figure is the best of
 // several rounds, and each round measures every case once, so that a burst of
 // other work does not fall on one case only.
@@ -22,7 +26,12 @@
 //        mpirun -np N lbmBenchmark --palabos-only [--quick]
 //                                  (Palabos alone on the N processes of mpirun,
 //                                  where MPI cannot spawn processes itself)
+#include "lbm/coupledSystem.h"
 #include "lbm/fluidLattice.h"
+#include "lbm/immersedBoundary.h"
+#include "lbm/units.h"
+
+#include "dem/demSystem.h"
 
 #ifdef FINES_HAVE_PALABOS
 #include "palabosBox.h"
@@ -206,6 +215,90 @@ struct Case
     }
 };
 
+// The dislodgement scene (tutorials/dislodgement/makeScenes.py): 30 x 10 x
+// 7 um, walls across y, six fixed 2 um particles 5 um apart on the lower wall
+// and one free on top, tau = 0.6, dP = 1 Pa. MLUPS of the coupled step and of
+// the bare fluid sweep on the same lattice (walls, body force).
+struct CoupledSceneResult
+{
+    Domain domain;
+    std::int64_t markedCells = 0;
+    double coupled = 0.0;
+    double fluidOnly = 0.0;
+};
+
+CoupledSceneResult coupledScene(int cellsPerDiameter, int steps, int rounds)
+{
+    const double r = 2e-6, dx = 2.0*r/cellsPerDiameter;
+    const LatticeUnits units = LatticeUnits::fromRelaxationTime(dx, 1e-6, 0.6, 1000.0);
+    Domain d;
+    d.nx = int(std::lround(30e-6/dx));
+    d.ny = int(std::lround(10e-6/dx));
+    d.nz = int(std::lround(7e-6/dx));
+    d.boundary[1] = Boundary::wall;
+    const double g = 1.0/(1000.0*30e-6);
+
+    fines::dem::Box box;
+    box.lo = Eigen::Vector3d::Zero();
+    box.hi = Eigen::Vector3d(30e-6, 10e-6, 7e-6);
+    box.boundary[1] = fines::dem::Boundary::wall;
+    fines::dem::ForceLaws laws;
+    fines::dem::ContactLaw contact;
+    contact.normalStiffness = 0.5;
+    contact.tangentialStiffness = 0.5*2.0/7.0;
+    laws.contact = contact;
+    fines::dem::DemSystem dem(box, laws, false, 0.5e-6);
+    for (int i = 0; i < 6; ++i)
+    {
+        fines::dem::ParticleSpec p;
+        p.id = i + 1;
+        p.radius = r;
+        p.density = 2650.0;
+        p.fixed = true;
+        p.position = Eigen::Vector3d((i + 0.5)*5e-6, r, 3.5e-6);
+        dem.addParticle(p);
+    }
+    fines::dem::ParticleSpec top;
+    top.radius = r;
+    top.density = 2650.0;
+    top.position = Eigen::Vector3d(15e-6, r + std::sqrt(std::pow(2.02*r, 2) - 6.25e-12), 3.5e-6);
+    dem.addParticle(top);
+    dem.prepare();
+
+    CoupledSceneResult out;
+    out.domain = d;
+    {
+        FluidLattice fluid(d, units.tau);
+        fluid.setAcceleration({units.accelerationToLattice(g), 0.0, 0.0});
+        fluid.initialiseUniform(1.0, {0.0, 0.0, 0.0});
+        ImmersedBoundary ib(fluid, units, SolidCollision::bounceBackNonEquilibrium, box.lo);
+        CouplingOptions options;
+        options.drivingForceDensity = Eigen::Vector3d(1000.0*g, 0.0, 0.0);
+        CoupledSystem coupled(fluid, ib, dem, units, options);
+        coupled.run(2);
+        out.markedCells = std::int64_t(ib.cellCount());
+        for (int k = 0; k < rounds; ++k)
+        {
+            const auto t0 = std::chrono::steady_clock::now();
+            coupled.run(steps);
+            out.coupled = std::max(out.coupled, double(d.cells())*steps/seconds(t0)/1e6);
+        }
+    }
+    {
+        FluidLattice fluid(d, units.tau);
+        fluid.setAcceleration({units.accelerationToLattice(g), 0.0, 0.0});
+        fluid.initialiseUniform(1.0, {0.0, 0.0, 0.0});
+        fluid.run(2);
+        for (int k = 0; k < rounds; ++k)
+        {
+            const auto t0 = std::chrono::steady_clock::now();
+            fluid.run(steps);
+            out.fluidOnly = std::max(out.fluidOnly, double(d.cells())*steps/seconds(t0)/1e6);
+        }
+    }
+    return out;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -338,6 +431,24 @@ int main(int argc, char* argv[])
     std::printf("\nPalabos: not built in (libplb-dev, libtinyxml-dev or MPI missing at "
                 "configure time, or -DFINES_LBM_BENCHMARK_PALABOS=OFF); no comparison.\n");
 #endif
+
+    omp_set_num_threads(2);
+    std::printf("\nCoupled dislodgement scene (tutorials/dislodgement: walls, body force, 6 fixed "
+                "+ 1 free particle, tau = 0.6), 2 threads:\n");
+    std::printf("  %-22s %10s %14s %16s %10s\n", "lattice", "cells", "marked cells",
+                "coupled MLUPS", "fluid only");
+    for (const int cpd : {8, 16})
+    {
+        const CoupledSceneResult c =
+            coupledScene(cpd, quick ? 20 : (cpd == 8 ? 2000 : 200), quick ? 1 : 3);
+        char lattice[40];
+        std::snprintf(lattice, sizeof lattice, "%dx%dx%d (%d/diameter)", c.domain.nx,
+                      c.domain.ny, c.domain.nz, cpd);
+        std::printf("  %-22s %10lld %14lld %16.1f %10.1f\n", lattice,
+                    static_cast<long long>(c.domain.cells()),
+                    static_cast<long long>(c.markedCells), c.coupled, c.fluidOnly);
+    }
+    std::printf("  (lattices below 32768 cells run on one thread: too small to share)\n");
 
     const double others = share.others();
     std::printf("\nOther processes used %.2f cores on average during the run%s\n", others,

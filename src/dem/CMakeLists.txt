@@ -8,6 +8,7 @@ add_library(finesDem SHARED
     particleTimeSeries.cpp
     scene.cpp
     sceneFile.cpp
+    sceneWriter.cpp
 )
 target_include_directories(finesDem PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)

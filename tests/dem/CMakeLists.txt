@@ -4,6 +4,7 @@ add_executable(demTests
     testForceLaws.cpp
     testNeighbourList.cpp
     testScene.cpp
+    testSceneWriter.cpp
     testSliding.cpp
     testSystem.cpp
     testTangential.cpp

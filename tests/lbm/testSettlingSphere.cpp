@@ -290,3 +290,49 @@ TEST(CoupledSystem, SettlingSpherePaperTau)
     EXPECT_LT(r.steps, 40000) << "no steady state";
     EXPECT_GT(r.Urel, 0.0);
 }
+
+// The driving pressure gradient on the particles' volume (CouplingOptions::
+// drivingForceDensity): a fixed sphere in a periodic box, the fluid driven by
+// a body force g. In a real pressure gradient -grad p = rho g the force per
+// sphere of the periodic array is rho g L^3 (Zick and Homsy's force balance);
+// the IB force alone is the share of the fluid, rho g (L^3 - sum B_n), so the
+// coupled force must be IB + rho g V_p and reach rho g L^3 at steady state
+// (within the 1% by which sum B_n differs from V_p at 8 cells per diameter).
+TEST(CoupledSystem, DrivingPressureGradientActsOnParticleVolume)
+{
+    const LatticeUnits units = testUnits(1.0);
+    const int L = 16;
+    FluidLattice lattice(periodicBox(L), units.tau);
+    const double g = 50.0; // m/s^2
+    lattice.setAcceleration({units.accelerationToLattice(g), 0.0, 0.0});
+    lattice.initialiseUniform(1.0, {0.0, 0.0, 0.0});
+    ImmersedBoundary ib(lattice, units);
+
+    dem::DemSystem system(demBox(L, units), dem::ForceLaws{}, false, 0.2 * units.dx);
+    dem::ParticleSpec sphere;
+    sphere.radius = 4.0 * units.dx;
+    sphere.density = 2650.0;
+    sphere.fixed = true;
+    sphere.position = Eigen::Vector3d::Constant(0.5 * L * units.dx);
+    system.addParticle(sphere);
+
+    CouplingOptions options;
+    options.drivingForceDensity = Eigen::Vector3d(units.rho * g, 0.0, 0.0);
+    CoupledSystem coupled(lattice, ib, system, units, options);
+    const double volume = 4.0 / 3.0 * pi * std::pow(sphere.radius, 3);
+    double previous = 0.0;
+    for (int chunk = 0; chunk < 200; ++chunk)
+    {
+        coupled.run(100);
+        const double F = system.particles().externalForce[0].x();
+        if (std::abs(F - previous) < 1e-6 * std::abs(F)) break;
+        previous = F;
+    }
+    const Eigen::Vector3d& F = system.particles().externalForce[0];
+    EXPECT_NEAR(F.x(), ib.forces()[0].x() + units.rho * g * volume, 1e-12 * F.x());
+    const double boxForce = units.rho * g * std::pow(L * units.dx, 3);
+    EXPECT_NEAR(F.x() / boxForce, 1.0, 0.01)
+        << "IB share " << ib.forces()[0].x() / boxForce << ", volume share "
+        << units.rho * g * volume / boxForce;
+    EXPECT_LT(std::abs(F.y()), 1e-6 * F.x());
+}

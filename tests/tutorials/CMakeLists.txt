@@ -22,12 +22,15 @@ endif()
 
 set(FINES_RUN_TUTORIAL ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh)
 
-# fines_add_tutorial_test(NAME [CHECK file] FILES file...)
+# fines_add_tutorial_test(NAME [CHECK file] [ARGS "allrun arguments"] FILES file...)
 function(fines_add_tutorial_test name)
-    cmake_parse_arguments(arg "" "CHECK" "FILES" ${ARGN})
+    cmake_parse_arguments(arg "" "CHECK;ARGS" "FILES" ${ARGN})
     set(check_args)
     if(arg_CHECK)
         set(check_args -check ${CMAKE_CURRENT_SOURCE_DIR}/${arg_CHECK})
+    endif()
+    if(arg_ARGS)
+        list(APPEND check_args -args "${arg_ARGS}")
     endif()
     add_test(NAME tutorials.${name}
         COMMAND bash ${FINES_RUN_TUTORIAL}
@@ -82,3 +85,18 @@ endforeach()
 fines_add_tutorial_test(dlvoVerification
     CHECK checkDlvoVerification.py
     FILES ${dlvoVerification_files})
+
+# Paper section 4.1, Figs 9-12: the dislodgement number with lbmDem; the quick
+# set (two pressure differences, short runs), checked for its physics
+set(dislodgement_files
+    results/forces.csv
+    results/dislodgement.csv
+    results/summary.json
+    results/fig9_freeParticle.png
+    results/fig10_fixedParticle.png
+    results/fig11_dislodgementNumber.png
+    results/fig12_chi250.png)
+fines_add_tutorial_test(dislodgement
+    ARGS -quick
+    CHECK checkDislodgement.py
+    FILES ${dislodgement_files})

@@ -13,24 +13,27 @@
 #   -dest DIR    where the copy goes (default: ROOT/build/tutorials)
 #   -python PY   interpreter of a .py CHECK (default /usr/bin/python3)
 #   -check FILE  run FILE in the copied folder after the file checks
+#   -args "A..." arguments of Allrun (e.g. -quick)
 # FILE paths are relative to the copied tutorial folder. Allrun takes the
 # executables from ROOT's etc/bashrc, i.e. the project's platform folder.
 #------------------------------------------------------------------------------
 set -eo pipefail
 
-usage() { sed -n '3,17p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
+usage() { sed -n '3,18p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
 fail() { echo "runTutorial.sh: $*" 1>&2; exit 1; }
 
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 dest=""
 python=/usr/bin/python3
 check=""
+allrunArgs=""
 while [ "$#" -gt 0 ]
 do
     case "$1" in
         -root)   root="$(cd "$2" && pwd)"; shift 2 ;;
         -dest)   dest="$2"; shift 2 ;;
         -python) python="$2"; shift 2 ;;
+        -args)   allrunArgs="$2"; shift 2 ;;
         -check)  check="$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"; shift 2 ;;
         -h | -help | --help) usage 0 ;;
         -*) fail "unknown option '$1' (try -help)" ;;
@@ -54,8 +57,9 @@ then
     "$run/Allclean"
 fi
 
-echo "Running $run/Allrun"
-FINES_DIR="$root" "$run/Allrun" > "$run/log.Allrun" 2>&1 \
+echo "Running $run/Allrun $allrunArgs"
+# shellcheck disable=SC2086 # the arguments are words
+FINES_DIR="$root" "$run/Allrun" $allrunArgs > "$run/log.Allrun" 2>&1 \
     || { cat "$run/log.Allrun"; fail "$tutorial: Allrun failed"; }
 cat "$run/log.Allrun"
 

@@ -56,6 +56,8 @@ struct FluidSettings
     double vtkInterval = 0.0;
     //- 0: from eq (14)
     int demSubSteps = 0;
+    //- The driving pressure gradient acts on the particles' volume too
+    bool driveOnParticles = true;
 };
 
 std::string format(double x)
@@ -77,7 +79,8 @@ FluidSettings readFluid(const dem::Scene& scene)
     }
     const SceneSection f = root.section("fluid");
     f.allowOnly({"density", "viscosity", "spacing", "tau", "bodyForce", "pressureGradient",
-                 "solidCollision", "maxMach", "vtkInterval", "demSubSteps"});
+                 "solidCollision", "maxMach", "vtkInterval", "demSubSteps",
+                 "driveOnParticles"});
     FluidSettings s;
     const double rho = f.positive("density", "fluid density [kg/m^3]");
     const double nu = f.positive("viscosity", "kinematic viscosity nu [m^2/s]");
@@ -132,6 +135,7 @@ FluidSettings readFluid(const dem::Scene& scene)
         s.collision = lbm::SolidCollision::superposition;
     }
     s.maxMach = f.positive("maxMach", "largest lattice Mach number u/c_s [-]", 0.1);
+    s.driveOnParticles = f.boolean("driveOnParticles", true);
     if (f.has("vtkInterval")) s.vtkInterval = f.positive("vtkInterval", "VTK interval [s]");
     if (f.has("demSubSteps"))
     {
@@ -297,6 +301,13 @@ int main(int argc, char* argv[])
     lbm::CouplingOptions options;
     options.subSteps = subSteps;
     options.lambda = run.lambda;
+    if (settings->driveOnParticles)
+    {
+        // -grad p standing behind the drive, N/m^3
+        options.drivingForceDensity = settings->drive == FluidSettings::Drive::bodyForce
+            ? Eigen::Vector3d(units.rho*d)
+            : Eigen::Vector3d(-d);
+    }
     lbm::CoupledSystem coupled(lattice, ib, *system, units, options);
 
     const double dt = units.dt;
@@ -389,6 +400,8 @@ int main(int argc, char* argv[])
     summary["wallTime_s"] = wall;
     summary["MLUPS"] = wall > 0.0 ? double(cells)*double(coupled.stepCount())/wall/1e6 : 0.0;
     summary["maxMachNumber"] = machSeen;
+    // Fastest cell of the last state: the flow's maximum velocity
+    summary["finalMaxSpeed_m_s"] = units.velocityToSI(lattice.maxSpeed());
     summary["vtkFiles"] = vtkFiles;
     summary["completed"] = failure.empty();
     if (!failure.empty()) summary["failure"] = failure;

@@ -7,13 +7,23 @@
 //     2. one fluid step with the immersed-boundary policy (ib.step());
 //     3. the IB force and torque of that step (SI, eqs (21)-(22)) into every
 //        particle's externalForce / externalTorque (fixed particles too, so
-//        that their load can be written out; the DEM does not move them);
+//        that their load can be written out; the DEM does not move them),
+//        plus the driving pressure gradient's force on the particle's volume
+//        (below);
 //     4. the DEM advanced by dt_fluid in n equal sub-steps, the external force
 //        held constant over them.
 // dt_fluid is the lattice time step in SI, LatticeUnits::dt. n is the user's
 // (subSteps >= 1), or, with subSteps = 0, the smallest n with
 // dt_fluid / n <= dem.timeStepBound(lambda) (eq (14)), chosen anew each step
 // (1 when the bound is infinite: no contact law or no free particle).
+//
+// The driving force: a body force g on the fluid stands for a mean pressure
+// gradient, -grad p = rho g. The lattice has no such pressure field, so the
+// IB force of eq (21) holds only the disturbance's share; a sphere in a real
+// pressure gradient also feels -grad p V_p (the "buoyancy" of the driving
+// pressure: in the Zick and Homsy array it is the difference between the
+// force G L^3 per sphere and the IB drag G (L^3 - V_p)). drivingForceDensity
+// [N/m^3] is that -grad p; V_p = 4/3 pi r^3.
 //
 // The class references the three parts; they must outlive it, and the IB
 // must be built on the same lattice and units. Nothing else (body force on the
@@ -23,6 +33,8 @@
 #include "lbm/fluidLattice.h"
 #include "lbm/immersedBoundary.h"
 #include "lbm/units.h"
+
+#include <Eigen/Core>
 
 #include <cstdint>
 
@@ -40,6 +52,9 @@ struct CouplingOptions
     int subSteps = 0;
     //- The safety factor of eq (14), lambda sqrt(m / k_n)
     double lambda = 0.1;
+    //- The mean pressure gradient -grad p standing behind the fluid's body
+    //  force [N/m^3], applied to every particle's volume; zero: none
+    Eigen::Vector3d drivingForceDensity = Eigen::Vector3d::Zero();
 };
 
 class CoupledSystem

@@ -93,12 +93,22 @@ void ImmersedBoundary::update(const std::vector<ImmersedSphere>& spheres)
                 << "); the radius must be positive and the centre finite";
             throw std::invalid_argument(msg.str());
         }
-        geometry::forEachCellTouched(s.centre, s.radius, grid,
-                                     [&](int i, int j, int k, double fraction) {
-                                         touches.push_back(
-                                             {d.index(i, j, k), int(p), fraction});
-                                     });
+        if (covered_.size() <= p) covered_.resize(p + 1);
+        CoveredCells& c = covered_[p];
+        if (!(c.centre == s.centre && c.radius == s.radius))
+        {
+            c.centre = s.centre;
+            c.radius = s.radius;
+            c.cells.clear();
+            geometry::forEachCellTouched(s.centre, s.radius, grid,
+                                         [&](int i, int j, int k, double fraction) {
+                                             c.cells.emplace_back(d.index(i, j, k), fraction);
+                                         });
+        }
+        for (const auto& [cell, fraction] : c.cells)
+            touches.push_back({cell, int(p), fraction});
     }
+    covered_.resize(spheres.size());
     std::sort(touches.begin(), touches.end(), [](const Touch& a, const Touch& b) {
         return a.cell < b.cell || (a.cell == b.cell && a.particle < b.particle);
     });

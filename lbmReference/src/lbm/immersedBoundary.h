@@ -81,7 +81,9 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #ifdef _OPENMP
@@ -193,6 +195,8 @@ public:
 
     SolidCollision collision() const { return collision_; }
     std::size_t particleCount() const { return nParticles_; }
+    //- Cells the spheres touch (marked cells, eps > 0)
+    std::size_t cellCount() const { return cells_.size(); }
 
 private:
     //- Zeroes the per-thread accumulators (sized for omp_get_max_threads())
@@ -211,6 +215,18 @@ private:
     std::vector<double> eps_;
     std::vector<detail::SolidCell> cells_;
     std::vector<detail::SolidShare> shares_;
+
+    //- Per particle: the cells its sphere covered at the last update, with
+    //  their fractions. A sphere that has not moved (a fixed bed particle)
+    //  reuses them: the overlaps are most of an update's cost, and reuse is
+    //  exact (the same centre and radius give the same numbers).
+    struct CoveredCells
+    {
+        Eigen::Vector3d centre = Eigen::Vector3d::Constant(std::nan(""));
+        double radius = 0.0;
+        std::vector<std::pair<std::int64_t, double>> cells;
+    };
+    std::vector<CoveredCells> covered_;
 
     //- Per thread: 6 doubles per particle (force, torque), padded
     int threads_ = 1;
