@@ -19,4 +19,16 @@ if(FINES_OPENFOAM_TESTS)
     set_tests_properties(openfoam.colloidFoamLink PROPERTIES
         PASS_REGULAR_EXPRESSION "passed"
         ENVIRONMENT "WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
+
+    # The utilities placeParticles and caseToScene on small cases (blockMesh,
+    # the utility, lbmDem); the scripts source etc/bashrc themselves
+    add_test(NAME openfoam.placeParticles
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/placeParticles/testPlaceParticles.sh
+                ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/openfoam/placeParticles)
+    add_test(NAME openfoam.caseToScene
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/caseToScene/testCaseToScene.sh
+                ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/openfoam/caseToScene)
+    set_tests_properties(openfoam.placeParticles openfoam.caseToScene PROPERTIES
+        TIMEOUT 300
+        ENVIRONMENT "WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
 endif()
