@@ -337,9 +337,11 @@ int main(int argc, char* argv[])
 #endif
     const CpuShare share;
 
+    const char* waitPolicy = std::getenv("OMP_WAIT_POLICY");
     std::printf("lbmBenchmark: D3Q15 BGK fluid sweep (AA pattern, double, SoA), tau = %.2f\n"
-                "  %d hardware threads, OpenMP; best of %d interleaved rounds\n\n",
-                tau, omp_get_num_procs(), rounds);
+                "  %d hardware threads, OpenMP (OMP_WAIT_POLICY=%s); best of %d interleaved "
+                "rounds\n\n",
+                tau, omp_get_num_procs(), waitPolicy ? waitPolicy : "default", rounds);
     std::fflush(stdout);
 
     std::vector<Case> cases;

@@ -14,13 +14,6 @@ namespace fines::lbm
 namespace
 {
 
-struct Touch
-{
-    std::int64_t cell;
-    int particle;
-    double fraction;
-};
-
 int maxThreads()
 {
 #ifdef _OPENMP
@@ -66,23 +59,9 @@ void ImmersedBoundary::update(const std::vector<ImmersedSphere>& spheres)
 {
     const Domain& d = lattice_.domain();
     const double dx = units_.dx;
+    const std::size_t nSpheres = spheres.size();
 
-    // Forget the old cells
-    for (const std::int64_t n : cellIndex_) slot_[std::size_t(n)] = -1;
-    cellIndex_.clear();
-    eps_.clear();
-    cells_.clear();
-    shares_.clear();
-    lattice_.clearMarks();
-
-    geometry::UniformGrid grid;
-    grid.origin = origin_;
-    grid.spacing = Eigen::Vector3d::Constant(dx);
-    grid.cells = Eigen::Vector3i(d.nx, d.ny, d.nz);
-    for (int a = 0; a < 3; ++a) grid.periodic[a] = d.boundary[a] == Boundary::periodic;
-
-    std::vector<Touch> touches;
-    for (std::size_t p = 0; p < spheres.size(); ++p)
+    for (std::size_t p = 0; p < nSpheres; ++p)
     {
         const ImmersedSphere& s = spheres[p];
         if (!(s.radius > 0.0) || !std::isfinite(s.radius) || !s.centre.allFinite())
@@ -93,56 +72,124 @@ void ImmersedBoundary::update(const std::vector<ImmersedSphere>& spheres)
                 << "); the radius must be positive and the centre finite";
             throw std::invalid_argument(msg.str());
         }
-        if (covered_.size() <= p) covered_.resize(p + 1);
-        CoveredCells& c = covered_[p];
-        if (!(c.centre == s.centre && c.radius == s.radius))
-        {
-            c.centre = s.centre;
-            c.radius = s.radius;
-            c.cells.clear();
-            geometry::forEachCellTouched(s.centre, s.radius, grid,
-                                         [&](int i, int j, int k, double fraction) {
-                                             c.cells.emplace_back(d.index(i, j, k), fraction);
-                                         });
-        }
-        for (const auto& [cell, fraction] : c.cells)
-            touches.push_back({cell, int(p), fraction});
     }
-    covered_.resize(spheres.size());
-    std::sort(touches.begin(), touches.end(), [](const Touch& a, const Touch& b) {
-        return a.cell < b.cell || (a.cell == b.cell && a.particle < b.particle);
-    });
 
+    // Forget the old cells
+    for (const std::int64_t n : cellIndex_) slot_[std::size_t(n)] = -1;
+    cellIndex_.clear();
+    lattice_.clearMarks();
+
+    geometry::UniformGrid grid;
+    grid.origin = origin_;
+    grid.spacing = Eigen::Vector3d::Constant(dx);
+    grid.cells = Eigen::Vector3i(d.nx, d.ny, d.nz);
+    for (int a = 0; a < 3; ++a) grid.periodic[a] = d.boundary[a] == Boundary::periodic;
+
+    // 1. The cells each sphere covers, anew for the spheres that moved: the
+    //    exact overlaps are the costly part of an update, one sphere a task.
+    //    Threads only for many moving spheres: a parallel region per step
+    //    costs more than a few spheres' overlaps, much more on a loaded
+    //    machine
+    covered_.resize(nSpheres);
+    std::vector<std::size_t>& moved = movedSpheres_;
+    moved.clear();
+    for (std::size_t p = 0; p < nSpheres; ++p)
+        if (!(covered_[p].centre == spheres[p].centre && covered_[p].radius == spheres[p].radius))
+            moved.push_back(p);
+    const std::int64_t nMoved = std::int64_t(moved.size());
+#pragma omp parallel for schedule(dynamic) if (nMoved >= 16)
+    for (std::int64_t m = 0; m < nMoved; ++m)
+    {
+        const std::size_t p = moved[std::size_t(m)];
+        const ImmersedSphere& s = spheres[p];
+        CoveredCells& c = covered_[p];
+        c.centre = s.centre;
+        c.radius = s.radius;
+        c.cells.clear();
+        geometry::forEachCellTouched(s.centre, s.radius, grid,
+                                     [&](int i, int j, int k, double fraction) {
+                                         c.cells.emplace_back(d.index(i, j, k), fraction);
+                                     });
+    }
+
+    // 2. A slot per touched cell, in the order first touched; its touches
+    //    counted and its solid fraction summed (spheres and images in order)
+    std::vector<int>& count = slotCount_;
+    std::vector<double>& epsSum = slotEpsSum_;
+    count.clear();
+    epsSum.clear();
+    for (std::size_t p = 0; p < nSpheres; ++p)
+    {
+        for (const auto& [cell, fraction] : covered_[p].cells)
+        {
+            std::int32_t& slot = slot_[std::size_t(cell)];
+            if (slot < 0)
+            {
+                slot = std::int32_t(cellIndex_.size());
+                cellIndex_.push_back(cell);
+                count.push_back(0);
+                epsSum.push_back(0.0);
+            }
+            ++count[std::size_t(slot)];
+            epsSum[std::size_t(slot)] += fraction;
+        }
+    }
+    const std::size_t nSlots = cellIndex_.size();
+
+    // 3. The touches bucketed by slot, sphere-major within a slot (a
+    //    sphere's periodic images come together); a slot's shares take its
+    //    bucket's place in shares_, at most one share per touch
+    std::vector<int>& first = slotFirst_;
+    first.assign(nSlots + 1, 0);
+    for (std::size_t k = 0; k < nSlots; ++k) first[k + 1] = first[k] + count[k];
+    std::vector<Touch>& bucket = touches_;
+    bucket.resize(std::size_t(first[nSlots]));
+    {
+        std::vector<int>& fill = slotFill_;
+        fill.assign(first.begin(), first.end() - 1);
+        for (std::size_t p = 0; p < nSpheres; ++p)
+            for (const auto& [cell, fraction] : covered_[p].cells)
+            {
+                const std::size_t slot = std::size_t(slot_[std::size_t(cell)]);
+                bucket[std::size_t(fill[slot]++)] = {cell, int(p), fraction};
+            }
+    }
+
+    // 4. Per slot: eps, B_n and one share per sphere with its rigid-body
+    //    velocity at the cell centre; slots are independent
+    eps_.resize(nSlots);
+    cells_.resize(nSlots);
+    shares_.resize(bucket.size());
     const double tau = lattice_.tau();
     const double dt = units_.dt;
     const int n[3] = {d.nx, d.ny, d.nz};
-    std::size_t t = 0;
-    while (t < touches.size())
+    const std::int64_t nSlots64 = std::int64_t(nSlots);
+#pragma omp parallel for schedule(static) if (nSlots64 >= 4096)
+    for (std::int64_t k = 0; k < nSlots64; ++k)
     {
-        const std::int64_t cell = touches[t].cell;
-        std::size_t end = t;
-        double epsSum = 0.0;
-        while (end < touches.size() && touches[end].cell == cell)
-            epsSum += touches[end++].fraction;
-        const double eps = std::min(1.0, epsSum);
+        const std::int64_t cell = cellIndex_[std::size_t(k)];
+        const double eps = std::min(1.0, epsSum[std::size_t(k)]);
         detail::SolidCell sc;
         sc.B = noblePartialWeight(eps, tau);
-        sc.first = int(shares_.size());
-
+        sc.first = first[std::size_t(k)];
         const int iz = int(cell/(std::int64_t(d.nx)*d.ny));
         const int iy = int((cell/d.nx) % d.ny);
         const int ix = int(cell % d.nx);
         const double xn[3] = {ix + 0.5, iy + 0.5, iz + 0.5};
+        int t = first[std::size_t(k)];
+        const int end = first[std::size_t(k) + 1];
+        int out = sc.first;
         while (t < end)
         {
-            // One particle, its images added up
-            const int p = touches[t].particle;
+            // One sphere, its images added up
+            const int p = bucket[std::size_t(t)].particle;
             double share = 0.0;
-            while (t < end && touches[t].particle == p) share += touches[t++].fraction;
+            while (t < end && bucket[std::size_t(t)].particle == p)
+                share += bucket[std::size_t(t++)].fraction;
             const ImmersedSphere& s = spheres[std::size_t(p)];
-            detail::SolidShare sh;
+            detail::SolidShare& sh = shares_[std::size_t(out++)];
             sh.particle = p;
-            sh.weight = sc.B*share/epsSum;
+            sh.weight = sc.B*share/epsSum[std::size_t(k)];
             double v[3], w[3];
             for (int a = 0; a < 3; ++a)
             {
@@ -155,17 +202,19 @@ void ImmersedBoundary::update(const std::vector<ImmersedSphere>& spheres)
             sh.us[0] = v[0] + (w[1]*sh.lever[2] - w[2]*sh.lever[1]);
             sh.us[1] = v[1] + (w[2]*sh.lever[0] - w[0]*sh.lever[2]);
             sh.us[2] = v[2] + (w[0]*sh.lever[1] - w[1]*sh.lever[0]);
-            shares_.push_back(sh);
         }
-        sc.count = int(shares_.size()) - sc.first;
-        slot_[std::size_t(cell)] = std::int32_t(cells_.size());
-        cellIndex_.push_back(cell);
-        eps_.push_back(eps);
-        cells_.push_back(sc);
-        lattice_.mark(ix, iy, iz);
+        sc.count = out - sc.first;
+        eps_[std::size_t(k)] = eps;
+        cells_[std::size_t(k)] = sc;
+    }
+    for (const std::int64_t cell : cellIndex_)
+    {
+        const int iz = int(cell/(std::int64_t(d.nx)*d.ny));
+        const int iy = int((cell/d.nx) % d.ny);
+        lattice_.mark(int(cell % d.nx), iy, iz);
     }
 
-    nParticles_ = spheres.size();
+    nParticles_ = nSpheres;
     latticeForces_.assign(nParticles_, Eigen::Vector3d::Zero());
     latticeTorques_.assign(nParticles_, Eigen::Vector3d::Zero());
     forces_.assign(nParticles_, Eigen::Vector3d::Zero());

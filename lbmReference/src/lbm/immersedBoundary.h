@@ -228,6 +228,20 @@ private:
     };
     std::vector<CoveredCells> covered_;
 
+    //- Scratch of update(), kept to spare the allocations: per slot the
+    //  touches, summed fraction, first place in the bucket and fill cursor;
+    //  the bucket of touches (cell, sphere, fraction)
+    struct Touch
+    {
+        std::int64_t cell;
+        int particle;
+        double fraction;
+    };
+    std::vector<std::size_t> movedSpheres_;
+    std::vector<int> slotCount_, slotFirst_, slotFill_;
+    std::vector<double> slotEpsSum_;
+    std::vector<Touch> touches_;
+
     //- Per thread: 6 doubles per particle (force, torque), padded
     int threads_ = 1;
     std::size_t threadStride_ = 0;
