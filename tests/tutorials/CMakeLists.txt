@@ -100,3 +100,17 @@ fines_add_tutorial_test(dislodgement
     ARGS -quick
     CHECK checkDislodgement.py
     FILES ${dislodgement_files})
+
+# Paper section 4.2, Figs 14-15: the detachment tests through the OpenFOAM case
+# (blockMesh, placeParticles, caseToScene) with lbmDem; the quick length
+set(detachment_files
+    results/summary.json
+    results/fig14_lubrication.png
+    results/fig15_dlvo.png)
+foreach(run attractive noLubrication repulsive)
+    list(APPEND detachment_files results/${run}/displacement_lbm.csv)
+endforeach()
+fines_add_tutorial_test(detachment
+    ARGS -quick
+    CHECK checkDetachment.py
+    FILES ${detachment_files})
