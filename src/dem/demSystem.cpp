@@ -123,6 +123,11 @@ void DemSystem::addParticle(const ParticleSpec& spec)
 
 double DemSystem::timeStepBound(double lambda) const
 {
+    return std::min(contactStepBound(lambda), lubricationStepBound());
+}
+
+double DemSystem::contactStepBound(double lambda) const
+{
     double minMass = std::numeric_limits<double>::infinity();
     for (std::size_t p = 0; p < particles_.size(); ++p)
     {
@@ -133,6 +138,49 @@ double DemSystem::timeStepBound(double lambda) const
         return std::numeric_limits<double>::infinity();
     }
     return lambda*std::sqrt(minMass/laws_.contact->normalStiffness);
+}
+
+double DemSystem::lubricationStepBound() const
+{
+    double bound = std::numeric_limits<double>::infinity();
+    if (!laws_.lubrication) return bound;
+    const colloid::LubricationParameters& lp = laws_.lubrication->parameters;
+    const double hMin = std::max(lp.innerCutoff, 1e-300);
+    if (!(hMin < lp.outerRange)) return bound;
+    // c / a*^2 at the inner cut-off
+    const double perArea = 6.0*colloid::constants::pi*lp.viscosity*(1.0/hMin - 1.0/lp.outerRange);
+    double rMax = 0.0;
+    for (const double r : particles_.radius) rMax = std::max(rMax, r);
+    int wallAxes = 0;
+    for (int a = 0; a < 3; ++a) wallAxes += box_.periodic(a) ? 0 : 1;
+    constexpr double kissingNumber = 12.0;
+    for (std::size_t p = 0; p < particles_.size(); ++p)
+    {
+        if (particles_.fixed[p]) continue;
+        const double r = particles_.radius[p];
+        const double aPair = r*rMax/(r + rMax);
+        const double sumC = perArea*(kissingNumber*aPair*aPair + wallAxes*r*r);
+        bound = std::min(bound, particles_.mass[p]/sumC);
+    }
+    return bound;
+}
+
+std::string DemSystem::stepBoundText(double lambda) const
+{
+    const double contact = contactStepBound(lambda), lub = lubricationStepBound();
+    std::ostringstream s;
+    if (contact <= lub)
+    {
+        s << "the bound of eq (14), lambda sqrt(min m / k_n) = " << contact << " s (lambda "
+          << lambda << ")";
+    }
+    else
+    {
+        s << "the lubrication bound, min m / sum c(h_min) = " << lub
+          << " s (eq (23) as a dashpot at the inner cut-off; eq (14) gives " << contact
+          << " s)";
+    }
+    return s.str();
 }
 
 Vector3 DemSystem::wrappedPosition(std::size_t p) const

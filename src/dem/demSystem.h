@@ -47,9 +47,23 @@ public:
 
     void addParticle(const ParticleSpec& spec);
 
+    //- The largest stable DEM step [s]: the smaller of contactStepBound and
+    //  lubricationStepBound; infinite without either law or free particles
+    double timeStepBound(double lambda) const;
     //- The bound of eq (14), lambda sqrt(min m / k_n) over the free
     //  particles [s]; infinite without a contact law or free particles
-    double timeStepBound(double lambda) const;
+    double contactStepBound(double lambda) const;
+    //- Lubrication, eq (23), is a dashpot of coefficient
+    //  c = 6 pi mu a*^2 (1/h_min - 1/h_N) at the inner cut-off, stiff when
+    //  h_min is small; the explicit step with dashpots of total coefficient
+    //  sum c on a particle of mass m is stable for dt < 2 m / sum c. The bound
+    //  is half that, min over the free particles of m / sum c, sum c for 12
+    //  neighbours (the kissing number) of the largest radius, plus a wall per
+    //  wall axis [s]; infinite without a lubrication law
+    double lubricationStepBound() const;
+    //- What timeStepBound is, for messages: "the bound of eq (14), ... = x s"
+    //  or "the lubrication bound, ... = y s (eq (14): x s)"
+    std::string stepBoundText(double lambda) const;
 
     //- Build the neighbour list and evaluate the forces of the current state
     //  (done by the first step otherwise; call it to see the forces at t = 0)

@@ -291,9 +291,8 @@ DemSystem buildSystem(const Scene& scene)
     {
         std::ostringstream msg;
         msg << scene.file << ": time.step: the DEM time step " << scene.run.timeStep
-            << " s exceeds the bound of eq (14), lambda sqrt(min m / k_n) = " << bound
-            << " s (lambda " << scene.run.lambda
-            << "); lower the step or set time.allowStepAboveBound to true";
+            << " s exceeds " << system.stepBoundText(scene.run.lambda)
+            << "; lower the step or set time.allowStepAboveBound to true";
         throw SceneError(msg.str());
     }
     return system;

@@ -34,7 +34,7 @@ json validScene()
             {"id": 1, "radius": 2e-6, "position": [3e-6, 5e-6, 5e-6], "fixed": true},
             {"id": 2, "radius": 2e-6, "position": [7.1e-6, 5e-6, 5e-6], "velocity": [0, 1e-3, 0]}
         ],
-        "time": {"step": 1e-8, "end": 1e-6},
+        "time": {"step": 5e-9, "end": 1e-6},
         "output": {"interval": 1e-7}
     })");
 }
@@ -162,8 +162,18 @@ INSTANTIATE_TEST_SUITE_P(
                      s["particles"][1]["position"][0] = 7.0e-6;
                  },
                  "overlap by"},
-        BadScene{"stepAboveBound", [](json& s) { s["time"]["step"] = 1e-6; },
+        BadScene{"stepAboveBound",
+                 [](json& s) {
+                     s["forces"].erase("lubrication");
+                     s["time"]["step"] = 1e-6;
+                 },
                  "time.step: the DEM time step 1e-06 s exceeds the bound of eq (14)"},
+        // Lubrication at h_min = 2e-8 m is a dashpot of 1.85e-6 kg/s on these
+        // 8.9e-14 kg spheres: 12 of them and the wall bound the step to
+        // m / sum c = 6.1e-9 s, below eq (14)'s 4.2e-8 s
+        BadScene{"stepAboveLubricationBound", [](json& s) { s["time"]["step"] = 1e-8; },
+                 "time.step: the DEM time step 1e-08 s exceeds the lubrication bound, "
+                 "min m / sum c(h_min) = 6.13426e-09 s"},
         BadScene{"restitutionAboveOne", [](json& s) { s["material"]["restitution"] = 1.5; },
                  "material.restitution: expected a number in (0, 1]"},
         BadScene{"noParticles", [](json& s) { s["particles"] = json::array(); },

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -132,6 +133,53 @@ TEST(System, TimeStepBoundOfEquation14)
     system.addParticle({1, 0.02, 2500, {0.6, 0.5, 0.5}});
     const double m = system.particles().mass[0];
     EXPECT_NEAR(system.timeStepBound(0.1), 0.1*std::sqrt(m/1e3), 1e-15);
+}
+
+// Lubrication at its inner cut-off is a dashpot c = 6 pi mu a*^2 (1/h_min -
+// 1/h_N); the bound is m / sum c for 12 neighbours of the largest radius and
+// a wall per wall axis, worked by hand here. And a dashpot above the explicit
+// limit 2 m / c does blow up: a pair started approaching at h < h_min, with
+// a step of 3 m_eff / c, reverses and grows its relative speed every step;
+// at the bound it decays.
+TEST(System, LubricationStepBound)
+{
+    Box box;
+    box.hi = Vector3(2e-5, 2e-5, 2e-5);
+    box.boundary[2] = Boundary::wall;
+    ForceLaws laws;
+    LubricationLaw lub;
+    lub.parameters = {1e-3, 2e-8, 5e-7};
+    laws.lubrication = lub;
+    DemSystem system(box, laws, false, 5e-7);
+    system.addParticle({0, 2e-6, 2650, {5e-6, 1e-5, 1e-5}});
+    system.addParticle({1, 1e-6, 2650, {9.01e-6, 1e-5, 1e-5}});
+    const double pi = 3.14159265358979323846;
+    const double perArea = 6.0*pi*1e-3*(1.0/2e-8 - 1.0/5e-7);
+    auto bound = [&](double r) {
+        const double m = 2650.0*4.0/3.0*pi*r*r*r;
+        const double a = r*2e-6/(r + 2e-6);
+        return m/(perArea*(12.0*a*a + r*r));
+    };
+    EXPECT_NEAR(system.lubricationStepBound(), std::min(bound(2e-6), bound(1e-6)),
+                1e-12*bound(1e-6));
+    EXPECT_EQ(system.contactStepBound(0.1), std::numeric_limits<double>::infinity());
+    EXPECT_EQ(system.timeStepBound(0.1), system.lubricationStepBound());
+    EXPECT_NE(system.stepBoundText(0.1).find("lubrication bound"), std::string::npos);
+
+    // Two equal spheres 10 nm apart (below h_min) approaching head-on
+    auto relativeSpeedAfter = [&](double stepOverMeffC) {
+        Box wide;
+        wide.hi = Vector3(1e-4, 1e-4, 1e-4);
+        DemSystem pair(wide, laws, false, 5e-7);
+        pair.addParticle({0, 2e-6, 2650, {5e-5, 5e-5, 5e-5}, {1e-6, 0, 0}});
+        pair.addParticle({1, 2e-6, 2650, {5.401e-5, 5e-5, 5e-5}, {-1e-6, 0, 0}});
+        const double meff = 0.5*pair.particles().mass[0];
+        const double c = 6.0*pi*1e-3*1e-12*(1.0/2e-8 - 1.0/5e-7);
+        for (int s = 0; s < 20; ++s) pair.step(stepOverMeffC*meff/c);
+        return std::abs(pair.particles().velocity[0].x() - pair.particles().velocity[1].x());
+    };
+    EXPECT_GT(relativeSpeedAfter(3.0), 2e-6*100.0) << "above 2 m/c the dashpot must blow up";
+    EXPECT_LT(relativeSpeedAfter(1.0), 2e-6) << "below it the approach must decay";
 }
 
 TEST(System, DetectsParticleLeavingThroughAWall)

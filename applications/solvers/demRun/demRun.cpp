@@ -71,9 +71,9 @@ int main(int argc, char* argv[])
     const long outputEvery = std::max(1L, std::lround(run.outputInterval/run.timeStep));
     const double bound = system->timeStepBound(run.lambda);
     std::ostringstream boundText;
-    if (std::isfinite(bound)) boundText << bound << " s";
-    else boundText << "none: no contact law";
-    std::printf("demRun: %zu particles, %ld steps of %.4g s (eq (14) bound %s), "
+    if (std::isfinite(bound)) boundText << system->stepBoundText(run.lambda);
+    else boundText << "none: no contact or lubrication law, or no free particle";
+    std::printf("demRun: %zu particles, %ld steps of %.4g s (step bound: %s), "
                 "output every %ld steps to %s\n",
                 system->particles().size(), steps, run.timeStep, boundText.str().c_str(),
                 outputEvery, output.string().c_str());

@@ -258,11 +258,10 @@ int main(int argc, char* argv[])
                 SceneSection(scene->file, "", scene->document)
                     .section("fluid")
                     .fail("demSubSteps",
-                          "the DEM sub-step dt/n = " + format(dt/subSteps)
-                              + " s exceeds the bound of eq (14), lambda sqrt(min m / k_n) = "
-                              + format(bound) + " s (lambda " + format(scene->run.lambda)
-                              + "); raise demSubSteps, leave it out (then from eq (14)) or set "
-                                "time.allowStepAboveBound to true");
+                          "the DEM sub-step dt/n = " + format(dt/subSteps) + " s exceeds "
+                              + system->stepBoundText(scene->run.lambda)
+                              + "; raise demSubSteps, leave it out (then from that bound) or "
+                                "set time.allowStepAboveBound to true");
             }
         }
     }
@@ -325,7 +324,10 @@ int main(int argc, char* argv[])
     std::printf("lbmDem: %zu particles, %ld steps of %.4g s, %d DEM sub-steps per step "
                 "(%s), output every %ld steps to %s\n",
                 system->particles().size(), steps, dt, coupled.subStepsFor(),
-                subSteps > 0 ? "fluid.demSubSteps" : "eq (14)", outputEvery,
+                subSteps > 0 ? "fluid.demSubSteps"
+                : system->lubricationStepBound() < system->contactStepBound(run.lambda)
+                    ? "the lubrication bound" : "eq (14)",
+                outputEvery,
                 output.string().c_str());
     std::fflush(stdout);
 
