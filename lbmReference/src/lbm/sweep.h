@@ -38,6 +38,10 @@
 #include <cstdint>
 #include <type_traits>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace fines::lbm::detail
 {
 
@@ -65,6 +69,15 @@ struct SweepTables
 //- Smallest lattice swept by several threads: below it, a step takes a few
 //  microseconds and a thread team would cost as much
 inline constexpr std::int64_t parallelCells = 32768;
+
+inline int maxThreads()
+{
+#ifdef _OPENMP
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+}
 
 //- Software prefetch: how far ahead (cells) and how many cells per block
 inline constexpr std::ptrdiff_t prefetchDistance = 64;
@@ -230,19 +243,12 @@ inline void updateMarkedSegment(const SweepData& s, const CellOffsets& o,
     }
 }
 
-//- The sweep over all cells, OpenMP-parallel over rows (contiguous blocks of
-//  rows per thread, i.e. z slabs) when the lattice has parallelCells or more
+//- One row of the sweep
 template<bool inPlace, class Force, class Cells>
-void sweep(const SweepData& s, const Force& force, Cells* cells)
+void sweepRow(const SweepData& s, const Force& force, Cells* cells, std::int64_t row, int nx,
+              int ny, int nz)
 {
     constexpr bool withMarks = !std::is_same_v<Cells, NoMarkedCells>;
-    const int nx = s.domain->nx, ny = s.domain->ny, nz = s.domain->nz;
-    const std::int64_t rows = std::int64_t(ny)*nz;
-    // Threads only where there is enough work to pay for them
-    const bool parallel = s.domain->cells() >= parallelCells;
-
-#pragma omp parallel for schedule(static) if (parallel)
-    for (std::int64_t row = 0; row < rows; ++row)
     {
         const int iy = int(row % ny), iz = int(row/ny);
         const RowOffsets& r = s.tables->rows[positionClass(iz, nz)][positionClass(iy, ny)];
@@ -258,12 +264,44 @@ void sweep(const SweepData& s, const Force& force, Cells* cells)
                 if (nx > 1)
                     updateMarkedSegment<inPlace>(s, r.x[2], base, nx - 1, nx, iy, iz, false,
                                                  force, *cells);
-                continue;
+                return;
             }
         }
         updateCell(s.src, s.dst, r.x[0], base, s.omega, force);
         updateInner<inPlace>(s, r.x[1], base + 1, base + nx - 1, force);
         if (nx > 1) updateCell(s.src, s.dst, r.x[2], base + nx - 1, s.omega, force);
+    }
+}
+
+//- The sweep over all cells, OpenMP-parallel over rows when the lattice has
+//  parallelCells or more: contiguous blocks of rows per thread (z slabs)
+//  without marked cells, small chunks dealt out as threads free up with them
+template<bool inPlace, class Force, class Cells>
+void sweep(const SweepData& s, const Force& force, Cells* cells)
+{
+    constexpr bool withMarks = !std::is_same_v<Cells, NoMarkedCells>;
+    const int nx = s.domain->nx, ny = s.domain->ny, nz = s.domain->nz;
+    const std::int64_t rows = std::int64_t(ny)*nz;
+    // Threads only where there is enough work to pay for them
+    const bool parallel = s.domain->cells() >= parallelCells;
+
+    // With marked cells the work per row is uneven (a bed of particles fills
+    // the lower slab): rows are dealt out in small chunks instead of one slab
+    // per thread. Any order is safe: each population slot is read and written
+    // by one cell update per step, in the AA pattern as in the two-array one.
+    if constexpr (withMarks)
+    {
+        const std::int64_t chunk =
+            std::max<std::int64_t>(1, rows/(16*std::int64_t(maxThreads())));
+#pragma omp parallel for schedule(dynamic, chunk) if (parallel)
+        for (std::int64_t row = 0; row < rows; ++row)
+            sweepRow<inPlace>(s, force, cells, row, nx, ny, nz);
+    }
+    else
+    {
+#pragma omp parallel for schedule(static) if (parallel)
+        for (std::int64_t row = 0; row < rows; ++row)
+            sweepRow<inPlace>(s, force, cells, row, nx, ny, nz);
     }
 }
 
