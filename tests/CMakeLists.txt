@@ -31,4 +31,29 @@ if(FINES_OPENFOAM_TESTS)
     set_tests_properties(openfoam.placeParticles openfoam.caseToScene PROPERTIES
         TIMEOUT 300
         ENVIRONMENT "WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
+
+    # resolvedDemFoam validations (tests/openfoam/resolvedDemFoam/runTest.sh):
+    # case folders copied to the build tree and run with blockMesh and the
+    # solver, Python checks; parallel runs decomposePar and mpirun -np 2
+    foreach(name poiseuille zickHomsy settlingSphere spinningSphere parallel badInput)
+        add_test(NAME openfoam.resolvedDemFoam.${name}
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/resolvedDemFoam/runTest.sh
+                    ${name} ${CMAKE_CURRENT_BINARY_DIR}/openfoam/resolvedDemFoam)
+        set_tests_properties(openfoam.resolvedDemFoam.${name} PROPERTIES
+            TIMEOUT 300
+            FAIL_REGULAR_EXPRESSION "FAILED"
+            ENVIRONMENT "WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
+    endforeach()
+
+    # The dislodgement scene (tutorials/dislodgement/openfoam) run by both
+    # methods at 8 cells per diameter (compareMethods.py): the lattice side
+    # through caseToScene against the lbmDem tutorial's own scene, and
+    # resolvedDemFoam against the lattice (about 30 s)
+    add_test(NAME openfoam.dislodgementCompare
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/dislodgementCompare/testDislodgementCompare.sh
+                ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/openfoam/dislodgementCompare)
+    set_tests_properties(openfoam.dislodgementCompare PROPERTIES
+        TIMEOUT 300
+        FAIL_REGULAR_EXPRESSION "FAILED"
+        ENVIRONMENT "WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
 endif()

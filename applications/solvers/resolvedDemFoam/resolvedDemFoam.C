@@ -1,0 +1,136 @@
+/*---------------------------------------------------------------------------*\
+Application
+    resolvedDemFoam
+
+Description
+    Transient solver for incompressible laminar flow of a Newtonian fluid
+    (PIMPLE) with resolved DEM particles (particles larger than the cells):
+    the project's DEM engine with contact, DLVO and lubrication submodels
+    (libdemCloud, constant/demCloudProperties), coupled by a fictitious-
+    domain method on a uniform box mesh with cyclic patches and no-slip
+    walls (resolvedCoupling: solid fraction epsilonSolid from the exact
+    sphere-cell overlap, the rigid-body velocity imposed in covered cells
+    by an implicit penalty inside the PIMPLE solve, force and torque from
+    the momentum exchange).
+
+    The flow is driven by fvOptions (the paper's applied body force / mean
+    pressure gradient, e.g. vectorSemiImplicitSource). The time step is
+    adjustable on maxCo (and maxDeltaT). Each time step: PIMPLE, then the
+    hydrodynamic force and torque on each particle, then the DEM sub-steps of
+    eq (14) under that force, then the solid fraction at the new positions.
+
+    At each write time: the fields (U, p, epsilonSolid), the lagrangian cloud
+    lagrangian/demCloud, a row per particle of particles.csv, and a progress
+    line (simulated time, percentage, time left).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+
+#include "demCloud.H"
+#include "resolvedCoupling.H"
+
+#include "dem/progress.h"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Transient solver for incompressible laminar flow with resolved DEM"
+        " particles (contact, DLVO, lubrication) on a uniform box mesh."
+    );
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createTimeControls.H"
+    #include "createFields.H"
+    #include "initContinuityErrs.H"
+
+    demCloud cloud(mesh);
+    resolvedCoupling coupling(mesh, cloud, rho.value(), nu.value());
+
+    Info<< "Solid volume " << coupling.solidVolume() << " m^3, "
+        << coupling.solidVolume()/gSum(mesh.V()) << " of the box" << nl << endl;
+
+    #include "CourantNo.H"
+    #include "setInitialDeltaT.H"
+
+    if (runTime.timeIndex() == 0)
+    {
+        cloud.write();
+    }
+
+    const auto start = fines::dem::ProgressClock::now();
+    const scalar startTime = runTime.value();
+    const scalar nCells = returnReduce(mesh.nCells(), sumOp<label>());
+    label steps = 0;
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+        #include "CourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        // --- Pressure-velocity PIMPLE corrector loop
+        while (pimple.loop())
+        {
+            #include "UEqn.H"
+
+            // --- Pressure corrector loop
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+
+        // --- The particles: forces from the flow, DEM sub-steps, new cover
+        coupling.setForces(U);
+        cloud.evolve(runTime.deltaTValue());
+        coupling.update();
+        ++steps;
+
+        Info<< "demCloud: " << cloud.lastSubSteps() << " DEM sub-steps" << endl;
+
+        runTime.write();
+
+        if (runTime.writeTime())
+        {
+            cloud.write();
+            if (Pstream::master())
+            {
+                const scalar wall = fines::dem::secondsSince(start);
+                const scalar endTime = runTime.endTime().value();
+                fines::dem::printProgress
+                (
+                    runTime.value() - startTime,
+                    endTime - startTime,
+                    wall,
+                    wall > 0 ? nCells*steps/wall : 0,
+                    "cell-steps/s"
+                );
+            }
+        }
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

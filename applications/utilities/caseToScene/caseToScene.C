@@ -1,0 +1,324 @@
+/*---------------------------------------------------------------------------*\
+Application
+    caseToScene
+
+Description
+    Turns an OpenFOAM case of the resolved CFD-DEM solver into the JSON scene
+    of the lattice Boltzmann reference (src/dem/sceneFormat.md), so that both
+    methods run the very same scene from one case directory:
+
+        caseToScene [-case dir] [-output file]     (default <case>/scene.json)
+        lbmDem <case>/scene.json
+
+    The DEM part (box and boundaries from the mesh, force laws, particles)
+    comes from the one translator Foam::demCloudScene, the one the solver
+    uses. The "fluid" section comes from the case:
+
+        density, viscosity  rho and nu of constant/transportProperties
+                            (viscosity is kinematic, m^2/s, as lbmDem reads it)
+        spacing             the cell size: every cell must be the same cube
+        bodyForce           U's explicit part Su of the fvOptions
+                            vectorSemiImplicitSource (selectionMode all,
+                            volumeMode specific: an acceleration, m/s^2)
+        tau                 system/lbmDict tau, default 1 (the paper's)
+
+    and time.end = controlDict endTime, output.interval = writeInterval
+    (writeControl runTime or adjustableRunTime). The optional system/lbmDict
+    may also give the lbmDem keys vtkInterval, maxMach, solidCollision,
+    demSubSteps, driveOnParticles, and outputDirectory (output.directory,
+    relative to the scene file; default lbmDem).
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "fvMesh.H"
+#include "volFields.H"
+#include "columnFvMesh.H"
+#include "IOdictionary.H"
+#include "Tuple2.H"
+#include "Switch.H"
+
+#include "demCloudScene.H"
+#include "dem/sceneWriter.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+nlohmann::json toJson(const vector& v)
+{
+    return nlohmann::json::array({v.x(), v.y(), v.z()});
+}
+
+//- A case dictionary, or an empty one when it is optional and absent
+IOdictionary readCaseDict
+(
+    const fvMesh& mesh,
+    const word& name,
+    const fileName& instance,
+    bool required
+)
+{
+    IOobject io
+    (
+        name,
+        instance,
+        mesh,
+        required ? IOobject::MUST_READ : IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE,
+        false
+    );
+    return IOdictionary(io);
+}
+
+//- The uniform cell size: every cell an axis-aligned cube of one size. It is
+//  the box length over the cell count, exact for a blockMesh box
+scalar uniformSpacing(const fvMesh& mesh)
+{
+    const pointField& points = mesh.points();
+    const labelListList& cellPoints = mesh.cellPoints();
+    const vector length = mesh.bounds().span();
+    const scalar dx = length.x()/std::round(length.x()/std::cbrt(mesh.V()[0]));
+    forAll(cellPoints, celli)
+    {
+        const boundBox cellBox(points, cellPoints[celli], false);
+        const vector span = cellBox.span();
+        if
+        (
+            cmptMax(cmptMag(span - vector::one*dx)) > 1e-6*dx
+         || mag(mesh.V()[celli] - pow3(dx)) > 1e-6*pow3(dx)
+        )
+        {
+            FatalErrorInFunction
+                << "the lattice Boltzmann reference needs a mesh of uniform "
+                << "cubic cells (fluid.spacing): cell " << celli << " at "
+                << mesh.C()[celli] << " spans " << span << " m with volume "
+                << mesh.V()[celli] << " m^3, not a cube of " << dx
+                << " m; mesh the case with one uniform block (blockMeshDict)"
+                << exit(FatalError);
+        }
+    }
+    return dx;
+}
+
+//- The body-force acceleration of the fvOptions vectorSemiImplicitSource
+vector bodyForce(const fvMesh& mesh, const scalar endTime)
+{
+    IOdictionary options(readCaseDict(mesh, "fvOptions", mesh.time().constant(), false));
+    if (options.empty())
+    {
+        options = readCaseDict(mesh, "fvOptions", mesh.time().system(), false);
+    }
+    if (options.empty())
+    {
+        FatalIOErrorInFunction(options)
+            << "no fvOptions (constant/fvOptions or system/fvOptions): the lattice "
+            << "Boltzmann reference needs the driving body force, a "
+            << "vectorSemiImplicitSource on U with selectionMode all and "
+            << "volumeMode specific" << exit(FatalIOError);
+    }
+
+    bool found = false;
+    vector g(Zero);
+    for (const entry& e : options)
+    {
+        if (!e.isDict()) continue;
+        const dictionary& dict = e.dict();
+        if (!dict.getOrDefault<Switch>("active", true)) continue;
+        const word type = dict.get<word>("type");
+        if (type != "vectorSemiImplicitSource")
+        {
+            FatalIOErrorInFunction(dict)
+                << e.keyword() << ": type " << type << ": caseToScene translates "
+                << "only vectorSemiImplicitSource (the body force); the lattice "
+                << "Boltzmann reference has no counterpart of this source"
+                << exit(FatalIOError);
+        }
+        const dictionary& coeffs = dict.optionalSubDict(type + "Coeffs");
+
+        const word selection = coeffs.get<word>("selectionMode");
+        if (selection != "all")
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "selectionMode: expected all (a body force on the whole "
+                << "fluid), got " << selection << exit(FatalIOError);
+        }
+        const word volumeMode = coeffs.get<word>("volumeMode");
+        if (volumeMode != "specific")
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "volumeMode: expected specific (Su an acceleration in m/s^2), "
+                << "got " << volumeMode << exit(FatalIOError);
+        }
+        scalar timeStart = -1;
+        if (coeffs.readIfPresent("timeStart", timeStart))
+        {
+            const scalar duration = coeffs.get<scalar>("duration");
+            if (timeStart > 0 || timeStart + duration < endTime)
+            {
+                FatalIOErrorInFunction(coeffs)
+                    << "timeStart, duration: the source acts from " << timeStart
+                    << " to " << timeStart + duration << " s, not over the whole "
+                    << "run (0 to endTime " << endTime << " s); the lattice "
+                    << "Boltzmann reference drives with a constant force"
+                    << exit(FatalIOError);
+            }
+        }
+        const dictionary& rates = coeffs.subDict("injectionRateSuSp");
+        if (!rates.found("U"))
+        {
+            FatalIOErrorInFunction(rates)
+                << "injectionRateSuSp: no entry U ((gx gy gz) 0)"
+                << exit(FatalIOError);
+        }
+        const Tuple2<vector, scalar> suSp = rates.get<Tuple2<vector, scalar>>("U");
+        if (suSp.second() != 0)
+        {
+            FatalIOErrorInFunction(rates)
+                << "injectionRateSuSp: U: the implicit part Sp must be 0 (a "
+                << "constant body force), got " << suSp.second() << exit(FatalIOError);
+        }
+        if (found)
+        {
+            FatalIOErrorInFunction(dict)
+                << e.keyword() << ": a second body force; give one "
+                << "vectorSemiImplicitSource" << exit(FatalIOError);
+        }
+        found = true;
+        g = suSp.first();
+    }
+    if (!found)
+    {
+        FatalIOErrorInFunction(options)
+            << "no active vectorSemiImplicitSource in fvOptions: the lattice "
+            << "Boltzmann reference needs the driving body force U Su"
+            << exit(FatalIOError);
+    }
+    return g;
+}
+
+} // namespace
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Write the lattice Boltzmann reference's JSON scene of a CFD-DEM case"
+        " (default <case>/scene.json)"
+    );
+    argList::noParallel();
+    argList::addOption("output", "file", "the scene file to write");
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    fines::dem::Scene scene = Foam::demCloudScene(mesh);
+
+    const fileName output = args.getOrDefault<fileName>
+    (
+        "output", runTime.path()/"scene.json"
+    );
+
+    // Fluid properties
+    const IOdictionary transport
+    (
+        readCaseDict(mesh, "transportProperties", runTime.constant(), true)
+    );
+    const scalar nu = dimensionedScalar("nu", dimViscosity, transport).value();
+    const scalar rho = dimensionedScalar("rho", dimDensity, transport).value();
+
+    // Run control: the lattice takes its own step (eq (19)); end and output
+    // times are the case's
+    const dictionary& control = runTime.controlDict();
+    const scalar endTime = runTime.endTime().value();
+    const word writeControl = control.get<word>("writeControl");
+    if (writeControl != "runTime" && writeControl != "adjustableRunTime")
+    {
+        FatalIOErrorInFunction(control)
+            << "writeControl: expected runTime or adjustableRunTime (the output "
+            << "interval in seconds, the same for both methods), got "
+            << writeControl << exit(FatalIOError);
+    }
+    scene.run.timeStep = 0;
+    scene.run.endTime = endTime;
+    scene.run.outputInterval = control.get<scalar>("writeInterval");
+
+    // lbmDict: tau and the lattice's own options
+    const IOdictionary lbmDict
+    (
+        readCaseDict(mesh, "lbmDict", runTime.system(), false)
+    );
+    const wordList lbmKeys
+    {
+        "tau", "vtkInterval", "maxMach", "solidCollision", "demSubSteps",
+        "driveOnParticles", "outputDirectory"
+    };
+    for (const entry& e : lbmDict)
+    {
+        if (!lbmKeys.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(lbmDict)
+                << "unknown keyword " << e.keyword() << "; valid keywords: "
+                << lbmKeys << exit(FatalIOError);
+        }
+    }
+    scene.run.outputDirectory =
+        lbmDict.getOrDefault<fileName>("outputDirectory", "lbmDem");
+
+    nlohmann::json fluid =
+    {
+        {"density", rho},
+        {"viscosity", nu},
+        {"spacing", uniformSpacing(mesh)},
+        {"tau", lbmDict.getOrDefault<scalar>("tau", 1.0)},
+        {"bodyForce", toJson(bodyForce(mesh, endTime))}
+    };
+    for (const word key : {"vtkInterval", "maxMach"})
+    {
+        if (lbmDict.found(key)) fluid[key] = lbmDict.get<scalar>(key);
+    }
+    if (lbmDict.found("solidCollision"))
+    {
+        fluid["solidCollision"] = lbmDict.get<word>("solidCollision");
+    }
+    if (lbmDict.found("demSubSteps"))
+    {
+        fluid["demSubSteps"] = lbmDict.get<label>("demSubSteps");
+    }
+    if (lbmDict.found("driveOnParticles"))
+    {
+        fluid["driveOnParticles"] = bool(lbmDict.get<Switch>("driveOnParticles"));
+    }
+
+    scene.document = {{"description", "from the OpenFOAM case " + runTime.path()}};
+    try
+    {
+        fines::dem::writeScene(scene, output, fluid);
+        // The written file must read back: the DEM checks of the reader
+        fines::dem::readScene(output);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << e.what() << exit(FatalError);
+    }
+
+    Info<< "Wrote " << output << ": " << scene.particles.size() << " particles, "
+        << "lattice spacing " << fluid["spacing"].get<double>() << " m, tau "
+        << fluid["tau"].get<double>() << ", body force " << fluid["bodyForce"].dump()
+        << " m/s^2" << nl << nl << "End" << nl << endl;
+
+    return 0;
+}
+
+// ************************************************************************* //

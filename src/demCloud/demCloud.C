@@ -1,0 +1,189 @@
+#include "demCloud.H"
+#include "demCloudScene.H"
+#include "demCloudDictionary.H"
+
+#include "passiveParticleCloud.H"
+#include "IOField.H"
+#include "Time.H"
+
+#include <cmath>
+
+namespace Foam
+{
+    defineTypeNameAndDebug(demCloud, 0);
+}
+
+
+Foam::demCloud::demCloud(const fvMesh& mesh)
+:
+    mesh_(mesh),
+    scene_(demCloudScene(mesh)),
+    system_
+    (
+        // The DEM engine's neighbour list needs particles: an empty cloud
+        // gets a bare system and never steps
+        scene_.particles.empty()
+      ? fines::dem::DemSystem
+        (
+            scene_.box, scene_.laws, scene_.lockRotation, scene_.neighbourSkin
+        )
+      : fines::dem::buildSystem(scene_)
+    ),
+    series_(),
+    lastSubSteps_(0)
+{
+    if (size())
+    {
+        system_.prepare();
+    }
+
+    if (Pstream::master())
+    {
+        
+        const fileName path
+        (
+            mesh.time().globalPath()/"particles.csv"
+        );
+        try
+        {
+            series_.reset(new fines::dem::ParticleTimeSeriesWriter(path));
+        }
+        catch (const std::runtime_error& e)
+        {
+            FatalErrorInFunction << e.what() << exit(FatalError);
+        }
+    }
+
+    const scalar bound = system_.timeStepBound(scene_.run.lambda);
+    Info<< "demCloud: " << size() << " particles, box "
+        << demCloudDictionary::toFoam(scene_.box.lo) << " to "
+        << demCloudDictionary::toFoam(scene_.box.hi) << nl
+        << "    DEM sub-step bound: "
+        << (
+               std::isfinite(bound)
+             ? system_.stepBoundText(scene_.run.lambda).c_str()
+             : "none (no contact or lubrication law, or no free particle)"
+           ) << nl
+        << "    laws: contact " << (scene_.laws.contact ? "on" : "off")
+        << ", DLVO " << (scene_.laws.dlvo ? "on" : "off")
+        << ", lubrication " << (scene_.laws.lubrication ? "on" : "off")
+        << ", gravity " << (scene_.laws.gravity ? "on" : "off") << nl
+        << endl;
+}
+
+
+void Foam::demCloud::setHydrodynamicForces
+(
+    const vectorList& force,
+    const vectorList& torque
+)
+{
+    fines::dem::Particles& P = system_.particles();
+    forAll(force, p)
+    {
+        P.externalForce[p] = demCloudDictionary::toEigen(force[p]);
+        P.externalTorque[p] = demCloudDictionary::toEigen(torque[p]);
+    }
+}
+
+
+void Foam::demCloud::evolve(const scalar dt)
+{
+    if (!size())
+    {
+        lastSubSteps_ = 0;
+        return;
+    }
+    const scalar bound = system_.timeStepBound(scene_.run.lambda);
+    lastSubSteps_ =
+        std::isfinite(bound) ? max(label(1), label(std::ceil(dt/bound))) : 1;
+    const scalar subDt = dt/lastSubSteps_;
+    try
+    {
+        for (label i = 0; i < lastSubSteps_; ++i)
+        {
+            system_.step(subDt);
+        }
+    }
+    catch (const fines::dem::SimulationError& e)
+    {
+        FatalErrorInFunction
+            << "DEM failed at t = " << mesh_.time().value() << " s: "
+            << e.what() << exit(FatalError);
+    }
+}
+
+
+void Foam::demCloud::write() const
+{
+    using demCloudDictionary::toFoam;
+    const fines::dem::Particles& P = system_.particles();
+
+    // The particles whose centres lie in this processor's cells
+    passiveParticleCloud cloud(mesh_, "demCloud", IDLList<passiveParticle>());
+    DynamicList<label> local;
+    for (label p = 0; p < size(); ++p)
+    {
+        // Nudged off the box faces: the particle's tracking from its cell
+        // centre fails for a centre exactly on a (cyclic) face
+        point x(toFoam(system_.wrappedPosition(p)));
+        for (direction a = 0; a < 3; ++a)
+        {
+            const scalar margin = 1e-9*(scene_.box.hi[a] - scene_.box.lo[a]);
+            x[a] = min(max(x[a], scene_.box.lo[a] + margin), scene_.box.hi[a] - margin);
+        }
+        const label celli = mesh_.findCell(x);
+        if (celli >= 0)
+        {
+            cloud.addParticle(new passiveParticle(mesh_, x, celli));
+            local.append(p);
+        }
+    }
+
+    auto writeVectors = [&](const word& name, auto value)
+    {
+        IOField<vector> field
+        (
+            cloud.fieldIOobject(name, IOobject::NO_READ), local.size()
+        );
+        forAll(local, i)
+        {
+            field[i] = value(local[i]);
+        }
+        field.write(local.size() > 0);
+    };
+
+    cloud.write();
+
+    IOField<scalar> d(cloud.fieldIOobject("d", IOobject::NO_READ), local.size());
+    forAll(local, i)
+    {
+        d[i] = 2*P.radius[local[i]];
+    }
+    d.write(local.size() > 0);
+
+    writeVectors("U", [&](label p) { return toFoam(P.velocity[p]); });
+    writeVectors
+    (
+        "omega", [&](label p) { return toFoam(P.angularVelocity[p]); }
+    );
+    writeVectors
+    (
+        "fHydro", [&](label p) { return toFoam(P.externalForce[p]); }
+    );
+    writeVectors("fDlvo", [&](label p) { return toFoam(P.dlvoForce[p]); });
+    writeVectors
+    (
+        "fLub", [&](label p) { return toFoam(P.lubricationForce[p]); }
+    );
+    writeVectors
+    (
+        "fContact", [&](label p) { return toFoam(P.contactForce[p]); }
+    );
+
+    if (series_)
+    {
+        // The DEM's clock is the fluid's (both start at the case's start)
+        series_->write(system_);
+    }
+}

@@ -1,0 +1,51 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The translator from an OpenFOAM case to the project's DEM scene
+    (src/dem/scene.h), the one place where a case becomes a Scene: the solver
+    builds its DEM system from it (fines::dem::buildSystem) and caseToScene
+    writes it as the JSON scene of the lattice Boltzmann reference.
+
+    - box: the mesh bounds; per axis 'periodic' when a cyclic patch pair is
+      normal to it, 'wall' when wall patches are (an axis with neither or
+      both, or a patch of any other type, is an error naming the patch);
+    - constant/transportProperties: nu [m^2/s] and rho [kg/m^3] (the
+      lubrication viscosity rho nu, the buoyancy of gravity);
+    - constant/demCloudProperties: solution, material, the submodels
+      contactModel, colloidModel, lubricationModel (run-time selected, each
+      setting its law in Scene::laws), gravity, damping, particles (an empty
+      list is allowed: flow without particles); 'coupling' is the solver's
+      (resolvedCoupling) and not part of the scene.
+    - In a decomposed case the box and boundaries are those of the whole
+      mesh (a cyclic pair split between processors counts as periodic).
+    - run: endTime from system/controlDict, lambda from solution; the DEM
+      step is left to the fluid (run.timeStep = 0, sub-steps by eq (14)).
+
+    Bad input is a FatalIOError naming the file and the entry; the particles
+    are checked against the box and for overlaps (buildSystem's checks) here,
+    before any time step.
+
+SourceFiles
+    demCloudScene.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demCloudScene_H
+#define demCloudScene_H
+
+#include "fvMesh.H"
+
+#include "dem/scene.h"
+
+namespace Foam
+{
+
+//- The DEM scene of the case of mesh
+fines::dem::Scene demCloudScene(const fvMesh& mesh);
+
+//- The DEM boundaries of the mesh: per axis periodic (cyclic patches) or
+//  wall (wall patches); FatalError otherwise
+fines::dem::Box demCloudBox(const fvMesh& mesh);
+
+} // End namespace Foam
+
+#endif

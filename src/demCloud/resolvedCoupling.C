@@ -1,0 +1,418 @@
+#include "resolvedCoupling.H"
+#include "demCloudDictionary.H"
+
+#include "IOdictionary.H"
+#include "fvm.H"
+#include "fvc.H"
+#include "boundBox.H"
+#include "mathematicalConstants.H"
+
+#include <cmath>
+
+namespace Foam
+{
+    defineTypeNameAndDebug(resolvedCoupling, 0);
+}
+
+
+void Foam::resolvedCoupling::checkAndMapMesh()
+{
+    const fines::dem::Box& box = cloud_.scene().box;
+    const vector length(demCloudDictionary::toFoam(box.length()));
+    const pointField& points = mesh_.points();
+    const cellList& cells = mesh_.cells();
+    const faceList& faces = mesh_.faces();
+
+    // The cell size from the first cell of any processor
+    vector size(Zero);
+    if (mesh_.nCells())
+    {
+        size = boundBox(points, mesh_.cellPoints()[0], false).span();
+    }
+    reduce(size, maxOp<vector>());
+
+    Vector<label> n;
+    for (direction a = 0; a < 3; ++a)
+    {
+        n[a] = label(std::round(length[a]/size[a]));
+        grid_.cells[a] = n[a];
+        grid_.spacing[a] = length[a]/n[a];
+        grid_.origin[a] = box.lo[a];
+        grid_.periodic[a] = box.periodic(a);
+    }
+    cellOfIndex_.setSize(n.x()*n.y()*n.z(), -1);
+
+    const scalar tol = 1e-6;
+    forAll(cells, celli)
+    {
+        const boundBox bb(points, mesh_.cellPoints()[celli], false);
+        const vector span(bb.span());
+        bool uniform = cells[celli].size() == 6;
+        for (direction a = 0; a < 3; ++a)
+        {
+            uniform = uniform && mag(span[a] - grid_.spacing[a]) < tol*grid_.spacing[a];
+        }
+        uniform = uniform
+            && mag(mesh_.V()[celli] - bb.volume()) < tol*bb.volume();
+        for (const label facei : cells[celli])
+        {
+            uniform = uniform && faces[facei].size() == 4;
+        }
+        if (!uniform)
+        {
+            FatalErrorInFunction
+                << "cell " << celli << " (centre " << mesh_.C()[celli]
+                << ") is not an axis-aligned hexahedron of the uniform"
+                << " spacing " << demCloudDictionary::toFoam(grid_.spacing)
+                << " m: the resolved coupling needs a uniform box mesh"
+                << " (blockMesh, one block, no grading)" << exit(FatalError);
+        }
+        const point& c = mesh_.C()[celli];
+        label index = 0;
+        for (direction a = 3; a-- > 0;)
+        {
+            const label i =
+                label(std::floor((c[a] - grid_.origin[a])/grid_.spacing[a]));
+            index = index*n[a] + min(max(i, 0), n[a] - 1);
+        }
+        cellOfIndex_[index] = celli;
+    }
+    if (returnReduce(mesh_.nCells(), sumOp<label>()) != n.x()*n.y()*n.z())
+    {
+        FatalErrorInFunction
+            << "the mesh has " << returnReduce(mesh_.nCells(), sumOp<label>())
+            << " cells, a uniform box of its bounds and spacing " << n.x()
+            << " x " << n.y() << " x " << n.z() << exit(FatalError);
+    }
+}
+
+
+Foam::resolvedCoupling::resolvedCoupling
+(
+    const fvMesh& mesh,
+    demCloud& cloud,
+    const scalar rho,
+    const scalar nu
+)
+:
+    mesh_(mesh),
+    cloud_(cloud),
+    rho_(rho),
+    nu_(nu),
+    grid_(),
+    cellOfIndex_(),
+    chiScale_(0),
+    chiMax_(0),
+    epsilonSolid_
+    (
+        IOobject
+        (
+            "epsilonSolid",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimless, Zero)
+    ),
+    chi_
+    (
+        IOobject
+        (
+            "chiPenalty",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimless/dimTime, Zero)
+    ),
+    Urigid_
+    (
+        IOobject
+        (
+            "Urigid",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedVector(dimVelocity, Zero)
+    ),
+    covers_(),
+    lastVelocity_(),
+    lastOmega_(),
+    lastForce_(),
+    lastTorque_(),
+    lastTime_(0),
+    haveLast_(false),
+    implicitDrag_(true),
+    dragCoefficient_(),
+    rotationalDragCoefficient_()
+{
+    checkAndMapMesh();
+
+    const IOdictionary cloudProperties
+    (
+        IOobject
+        (
+            "demCloudProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    const dictionary& controls = cloudProperties.subOrEmptyDict("coupling");
+    demCloudDictionary::allowOnly
+    (
+        controls, {"penalty", "penaltyCap", "implicitDrag"}
+    );
+    implicitDrag_ = controls.getOrDefault<bool>("implicitDrag", true);
+    const scalar penalty = demCloudDictionary::positive
+    (
+        controls, "penalty", "penalty coefficient c of the rigid-body forcing [-]", 25
+    );
+    const scalar h = cmptMin(demCloudDictionary::toFoam(grid_.spacing));
+    chiScale_ = penalty*nu_/(h*h);
+    chiMax_ = demCloudDictionary::positive
+    (
+        controls, "penaltyCap", "largest penalty rate in units of nu/h^2 [-]", 1e3
+    )*nu_/(h*h);
+
+    Info<< "resolvedCoupling: uniform grid " << grid_.cells.x() << " x "
+        << grid_.cells.y() << " x " << grid_.cells.z() << ", spacing "
+        << demCloudDictionary::toFoam(grid_.spacing) << " m, penalty " << penalty
+        << ", implicit drag " << (implicitDrag_ ? "on" : "off") << nl << endl;
+
+    // Stokes' and Kirchhoff's coefficients to start with
+    const fines::dem::Particles& P = cloud_.system().particles();
+    const scalar mu = rho_*nu_;
+    dragCoefficient_.setSize(cloud_.size());
+    rotationalDragCoefficient_.setSize(cloud_.size());
+    forAll(dragCoefficient_, p)
+    {
+        const scalar a = P.radius[p];
+        dragCoefficient_[p] = 6*constant::mathematical::pi*mu*a;
+        rotationalDragCoefficient_[p] = 8*constant::mathematical::pi*mu*a*a*a;
+    }
+
+    update();
+}
+
+
+void Foam::resolvedCoupling::update()
+{
+    const fines::dem::DemSystem& system = cloud_.system();
+    const fines::dem::Particles& P = system.particles();
+    const Eigen::Vector3i& n = grid_.cells;
+
+    scalarField& eps = epsilonSolid_.primitiveFieldRef();
+    vectorField& Ur = Urigid_.primitiveFieldRef();
+    eps = 0;
+    Ur = Zero;
+    covers_.clear();
+
+    for (label p = 0; p < cloud_.size(); ++p)
+    {
+        fines::geometry::forEachCellTouched
+        (
+            system.wrappedPosition(p),
+            P.radius[p],
+            grid_,
+            [&](int i, int j, int k, double fraction)
+            {
+                const label celli = cellOfIndex_[i + n.x()*(j + n.y()*k)];
+                if (celli >= 0)
+                {
+                    covers_.append(Cover{celli, p, fraction});
+                }
+            }
+        );
+    }
+
+    // Solid fraction (capped) and the fraction-weighted rigid velocity
+    const vector L(demCloudDictionary::toFoam(cloud_.scene().box.length()));
+    for (const Cover& c : covers_)
+    {
+        const label p = c.particle;
+        vector r(mesh_.C()[c.cell] - demCloudDictionary::toFoam(system.wrappedPosition(p)));
+        for (direction a = 0; a < 3; ++a)
+        {
+            if (grid_.periodic[a])
+            {
+                r[a] -= L[a]*std::round(r[a]/L[a]);
+            }
+        }
+        const vector Up(demCloudDictionary::toFoam(P.velocity[p]));
+        const vector wp(demCloudDictionary::toFoam(P.angularVelocity[p]));
+        eps[c.cell] += c.fraction;
+        Ur[c.cell] += c.fraction*(Up + (wp ^ r));
+    }
+    scalarField& chi = chi_.primitiveFieldRef();
+    forAll(eps, celli)
+    {
+        if (eps[celli] > 0)
+        {
+            Ur[celli] /= eps[celli];
+            eps[celli] = min(eps[celli], scalar(1));
+        }
+        chi[celli] = eps[celli] < 1
+          ? min(chiScale_*eps[celli]/(1 - eps[celli]), chiMax_)
+          : chiMax_;
+    }
+    epsilonSolid_.correctBoundaryConditions();
+    chi_.correctBoundaryConditions();
+    Urigid_.correctBoundaryConditions();
+}
+
+
+Foam::tmp<Foam::fvVectorMatrix>
+Foam::resolvedCoupling::penalty(volVectorField& U) const
+{
+    return fvm::Sp(chi_, U) - chi_*Urigid_;
+}
+
+
+void Foam::resolvedCoupling::setForces(const volVectorField& U)
+{
+    const fines::dem::DemSystem& system = cloud_.system();
+    const fines::dem::Particles& P = system.particles();
+    const label np = cloud_.size();
+    const vector L(demCloudDictionary::toFoam(cloud_.scene().box.length()));
+
+    // Total fraction of the particles in each cell, before the cap, for
+    // sharing a cell's exchange among the particles that cover it
+    scalarField fractionSum(mesh_.nCells(), Zero);
+    for (const Cover& c : covers_)
+    {
+        fractionSum[c.cell] += c.fraction;
+    }
+
+    vectorList force(np, Zero);
+    vectorList torque(np, Zero);
+    for (const Cover& c : covers_)
+    {
+        const label celli = c.cell;
+        const vector dF
+        (
+            rho_*chi_[celli]*(U[celli] - Urigid_[celli])*mesh_.V()[celli]
+           *c.fraction/fractionSum[celli]
+        );
+        vector r
+        (
+            mesh_.C()[celli]
+          - demCloudDictionary::toFoam(system.wrappedPosition(c.particle))
+        );
+        for (direction a = 0; a < 3; ++a)
+        {
+            if (grid_.periodic[a])
+            {
+                r[a] -= L[a]*std::round(r[a]/L[a]);
+            }
+        }
+        force[c.particle] += dF;
+        torque[c.particle] += r ^ dF;
+    }
+    Pstream::listCombineGather(force, plusEqOp<vector>());
+    Pstream::listCombineScatter(force);
+    Pstream::listCombineGather(torque, plusEqOp<vector>());
+    Pstream::listCombineScatter(torque);
+
+    // The rigid internal fluid's inertia, from the last step's acceleration
+    const scalar t = mesh_.time().value();
+    vectorList velocity(np), omega(np);
+    for (label p = 0; p < np; ++p)
+    {
+        velocity[p] = demCloudDictionary::toFoam(P.velocity[p]);
+        omega[p] = demCloudDictionary::toFoam(P.angularVelocity[p]);
+    }
+    // The momentum exchange alone, for the drag coefficients
+    const vectorList exchangeForce(force), exchangeTorque(torque);
+
+    const scalar mu = rho_*nu_;
+    if (haveLast_ && t > lastTime_)
+    {
+        const scalar dt = t - lastTime_;
+        for (label p = 0; p < np; ++p)
+        {
+            const scalar a = P.radius[p];
+            const scalar fluidMass =
+                rho_*4.0/3.0*constant::mathematical::pi*a*a*a;
+            force[p] += fluidMass*(velocity[p] - lastVelocity_[p])/dt;
+            torque[p] += 0.4*fluidMass*a*a*(omega[p] - lastOmega_[p])/dt;
+
+            // Secant estimates of the drag coefficients, within bounds
+            const scalar stokes = 6*constant::mathematical::pi*mu*a;
+            const scalar kirchhoff = 8*constant::mathematical::pi*mu*a*a*a;
+            auto secant = [](const vector& dF, const vector& dU, scalar old,
+                             scalar lo, scalar hi, scalar speed)
+            {
+                const scalar dU2 = magSqr(dU);
+                if (dU2 <= sqr(1e-3*speed) || dU2 <= VSMALL)
+                {
+                    return old;
+                }
+                return min(max(-(dF & dU)/dU2, lo), hi);
+            };
+            dragCoefficient_[p] = secant
+            (
+                exchangeForce[p] - lastForce_[p], velocity[p] - lastVelocity_[p],
+                dragCoefficient_[p], stokes, 100*stokes,
+                mag(velocity[p]) + mag(lastVelocity_[p])
+            );
+            rotationalDragCoefficient_[p] = secant
+            (
+                exchangeTorque[p] - lastTorque_[p], omega[p] - lastOmega_[p],
+                rotationalDragCoefficient_[p], kirchhoff, 100*kirchhoff,
+                mag(omega[p]) + mag(lastOmega_[p])
+            );
+        }
+    }
+    lastVelocity_ = velocity;
+    lastOmega_ = omega;
+    lastForce_ = exchangeForce;
+    lastTorque_ = exchangeTorque;
+    lastTime_ = t;
+    haveLast_ = true;
+
+    // Backward-Euler drag over the coming DEM step (free particles)
+    if (implicitDrag_)
+    {
+        const scalar dt = mesh_.time().deltaTValue();
+        for (label p = 0; p < np; ++p)
+        {
+            if (P.fixed[p])
+            {
+                continue;
+            }
+            const vector demForce
+            (
+                demCloudDictionary::toFoam
+                (
+                    system.totalForce(p) - P.externalForce[p]
+                )
+            );
+            const vector demTorque
+            (
+                demCloudDictionary::toFoam(P.contactTorque[p])
+            );
+            const scalar C = dragCoefficient_[p];
+            const scalar Cr = rotationalDragCoefficient_[p];
+            force[p] -= C*dt*(force[p] + demForce)/(P.mass[p] + C*dt);
+            torque[p] -= Cr*dt*(torque[p] + demTorque)/(P.inertia[p] + Cr*dt);
+        }
+    }
+
+    cloud_.setHydrodynamicForces(force, torque);
+}
+
+
+Foam::scalar Foam::resolvedCoupling::solidVolume() const
+{
+    return gSum(epsilonSolid_.primitiveField()*mesh_.V());
+}

@@ -1,0 +1,158 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::resolvedCoupling
+
+Description
+    Resolved (particles larger than cells) coupling of the DEM cloud and an
+    incompressible flow on a uniform box mesh, a fictitious-domain method:
+    the fluid fills the whole box, the particles' volume included, and is
+    held at the particles' rigid-body velocity U_p + omega x r where they
+    cover it.
+
+    - epsilonSolid: the solid fraction of each cell, the exact sphere-box
+      overlap of src/geometry (the same as the lattice Boltzmann reference),
+      periodic images included, several spheres added and capped at 1.
+    - The rigid velocity is imposed inside the momentum equation, as a
+      penalty (Brinkman) term chi (U - U_rigid), chi = c nu/h^2 eps/(1 - eps)
+      [1/s] (h the smallest cell edge, c = coupling.penalty, capped at
+      1e6 nu/h^2): fully covered cells follow the particle, partly covered
+      ones are held in proportion. Being implicit in the PIMPLE solve (it is
+      part of the matrix diagonal, so of rAU in the pressure equation too),
+      the forcing is consistent with the pressure correction, the flow stays
+      divergence-free, and the result does not depend on the time step. The
+      post-solve blending of cfdemSolverIB, U <- (1-eps) U + eps U_rigid
+      followed by a Poisson correction, holds the covered fluid only at the
+      end of each step: at steps above the viscous time of a cell dx^2/nu
+      the fluid leaks through the particle during the solve.
+    - Hydrodynamic force on a particle, the momentum exchange of the
+      penalty plus the rigid internal fluid's inertia:
+          F = rho sum_cells chi (U - U_rigid) V_c + rho V_p dU_p/dt,
+          T = rho sum_cells r x chi (U - U_rigid) V_c + rho I_p/rho_p domega/dt,
+      r from the particle centre (minimum image) to the cell centre. The
+      body force of the fluid (fvOptions, the mean pressure gradient) acts
+      on the covered cells too, so F holds the particle's share of it, the
+      buoyancy rho V_p g of the driving: a fixed sphere of a periodic array
+      at steady state carries F = rho g V_box, as in Zick & Homsy (1982).
+      dU_p/dt is the particle's acceleration over the previous fluid step.
+    - Parallel: each processor sums its own cells, then the sums are
+      reduced, so every processor holds the same forces.
+
+    The mesh must be a uniform box of axis-aligned hexahedra (blockMesh);
+    the constructor checks it.
+
+    - Implicit drag (coupling.implicitDrag, default true): the force is
+      computed at the particle's old velocity, and an explicit update is
+      unstable once the fluid step exceeds about twice the particle
+      relaxation time m / C (C the drag coefficient, 6 pi mu a K). The force
+      held over the DEM step is therefore that of a backward-Euler drag,
+          F_held = F - C dt (F + F_dem) / (m + C dt),
+      F_dem the DEM's own forces at the step start, so that the velocity
+      change is dt (F + F_dem)/(m + C dt) (stable for any step when the
+      estimate of C is above C/2; the steady state is unchanged, F + F_dem =
+      0 there). C is estimated per particle from the change of force with
+      velocity over the last step (secant), between 1 and 100 times the
+      Stokes 6 pi mu a (rotation: 8 pi mu a^3). Fixed particles are not
+      affected; the written fHydro of a free particle is F_held. During a
+      transient F_held differs from the momentum given to the fluid, so a
+      fully periodic box picks up a uniform drift (walls take it up); steady
+      forces and relative velocities are not affected.
+
+    Controls, optional, in constant/demCloudProperties:
+        coupling { penalty 25; penaltyCap 1000; implicitDrag true; }
+
+SourceFiles
+    resolvedCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef resolvedCoupling_H
+#define resolvedCoupling_H
+
+#include "demCloud.H"
+#include "volFields.H"
+#include "fvMatrices.H"
+
+#include "geometry/sphereCellOverlap.h"
+
+namespace Foam
+{
+
+class resolvedCoupling
+{
+    //- A cell covered (partly) by a particle
+    struct Cover
+    {
+        label cell;
+        label particle;
+        scalar fraction;
+    };
+
+    const fvMesh& mesh_;
+
+    demCloud& cloud_;
+
+    //- Fluid density [kg/m^3] and kinematic viscosity [m^2/s]
+    const scalar rho_;
+    const scalar nu_;
+
+    //- The mesh as a uniform grid, and the local cell of each grid index
+    //  (-1 when on another processor)
+    fines::geometry::UniformGrid grid_;
+    labelList cellOfIndex_;
+
+    //- Penalty rate per unit eps/(1-eps) [1/s], and its cap
+    scalar chiScale_;
+    scalar chiMax_;
+
+    volScalarField epsilonSolid_;
+    volScalarField chi_;
+    volVectorField Urigid_;
+
+    DynamicList<Cover> covers_;
+
+    //- Particle velocities and hydrodynamic forces at the last force
+    //  evaluation, for dU_p/dt and the drag coefficients
+    vectorList lastVelocity_;
+    vectorList lastOmega_;
+    vectorList lastForce_;
+    vectorList lastTorque_;
+    scalar lastTime_;
+    bool haveLast_;
+
+    //- Treat the drag implicitly in the DEM step (coupling.implicitDrag)
+    bool implicitDrag_;
+
+    //- Estimated drag coefficients -dF/dU_p [kg/s] and -dT/domega [kg m^2/s]
+    scalarList dragCoefficient_;
+    scalarList rotationalDragCoefficient_;
+
+    void checkAndMapMesh();
+
+public:
+
+    //- Runtime type information
+    ClassName("resolvedCoupling");
+
+    resolvedCoupling(const fvMesh& mesh, demCloud& cloud, scalar rho, scalar nu);
+
+    //- Solid fraction, penalty and rigid velocity from the particles' current
+    //  positions and velocities
+    void update();
+
+    //- The penalty term, to add to the left-hand side of the momentum
+    //  equation: chi U - chi U_rigid
+    tmp<fvVectorMatrix> penalty(volVectorField& U) const;
+
+    //- Hydrodynamic force and torque of each particle from the solved U,
+    //  set in the cloud for its next evolve
+    void setForces(const volVectorField& U);
+
+    const volScalarField& epsilonSolid() const { return epsilonSolid_; }
+
+    //- Solid volume over the mesh [m^3], all processors
+    scalar solidVolume() const;
+};
+
+} // End namespace Foam
+
+#endif

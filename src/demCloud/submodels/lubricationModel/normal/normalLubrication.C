@@ -1,0 +1,49 @@
+#include "normalLubrication.H"
+#include "demCloudDictionary.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace lubricationModels
+{
+    defineTypeNameAndDebug(normal, 0);
+    addToRunTimeSelectionTable(lubricationModel, normal, dictionary);
+}
+}
+
+
+Foam::lubricationModels::normal::normal
+(
+    const dictionary& cloudProperties,
+    const demCloudModelInputs& inputs
+)
+{
+    using namespace demCloudDictionary;
+    const dictionary& coeffs = cloudProperties.subDict("normalCoeffs");
+    allowOnly(coeffs, {"innerCutoff", "outerRange"});
+
+    fines::colloid::LubricationParameters& p = law_.parameters;
+    p.viscosity = inputs.viscosity;
+    p.innerCutoff = nonNegative
+    (
+        coeffs, "innerCutoff", "inner cut-off h_min [m]",
+        0.01*inputs.smallestRadius
+    );
+    p.outerRange = positive(coeffs, "outerRange", "outer range h_N [m]");
+    if (!(p.outerRange > p.innerCutoff))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "entry 'outerRange' in " << coeffs.name()
+            << " must exceed innerCutoff (" << p.innerCutoff << " m), got "
+            << p.outerRange << exit(FatalIOError);
+    }
+}
+
+
+void Foam::lubricationModels::normal::configure
+(
+    fines::dem::ForceLaws& laws
+) const
+{
+    laws.lubrication = law_;
+}

@@ -1,0 +1,61 @@
+#!/bin/bash
+# caseToScene: a small case (blockMesh, placeParticles) becomes a scene.json
+# whose every value matches the case's dictionaries, which lbmDem then runs
+# for its few steps; bad cases exit non-zero with a message naming the entry.
+# Usage: testCaseToScene.sh <project dir> <work folder>
+set -u
+project="$1"
+work="$2"
+here="$project/tests/openfoam/caseToScene"
+. "$project/etc/bashrc" || exit 1
+rm -rf "$work"
+mkdir -p "$work"
+failures=0
+passes=0
+check() { if eval "$2"; then echo "ok: $1"; passes=$((passes + 1)); else echo "FAILED: $1"; failures=$((failures + 1)); fi; }
+
+# --- The good case
+c="$work/case"
+cp -r "$here/case" "$c"
+blockMesh -case "$c" > "$c/log.blockMesh" 2>&1 && placeParticles -case "$c" > "$c/log.placeParticles" 2>&1
+check "blockMesh and placeParticles" "[ $? -eq 0 ]"
+caseToScene -case "$c" > "$c/log.caseToScene" 2>&1
+check "caseToScene runs" "[ $? -eq 0 ] && [ -f '$c/scene.json' ]"
+result=$(python3 "$here/compareScene.py" "$c" "$c/scene.json" 2>&1)
+check "scene.json matches the case's dictionaries ($result)" '[ "$result" = ok ]'
+
+(cd "$c" && lbmDem scene.json > log.lbmDem 2>&1)
+check "lbmDem runs the scene" "[ $? -eq 0 ]"
+check "lbmDem completed the case's end time in 16 lattice steps" "python3 -c \"
+import json, sys
+s = json.load(open('$c/lbmDem/summary.json'))
+sys.exit(not (s['completed'] and s['steps'] == 16 and s['particles'] == 9))\""
+
+caseToScene -case "$c" -output "$work/elsewhere.json" > "$c/log.caseToScene2" 2>&1
+check "-output writes the given file, the same scene" "cmp -s '$c/scene.json' '$work/elsewhere.json'"
+
+# --- Bad cases: a copy of the good one (mesh and particles included), changed
+bad() {  # name, file, sed expression, text the message must hold
+    local b="$work/bad_$1"
+    rm -rf "$b"
+    cp -r "$c" "$b"
+    rm -rf "$b/lbmDem" "$b/scene.json"
+    if [ "$3" = delete ]; then rm "$b/$2"; else sed -i "$3" "$b/$2"; fi
+    if [ "$2" = system/blockMeshDict ]; then blockMesh -case "$b" > "$b/log.blockMesh" 2>&1; fi
+    caseToScene -case "$b" > "$b/log.caseToScene" 2>&1
+    local rc=$?
+    check "bad $1: exit non-zero ($rc) naming '$4'" "[ $rc -ne 0 ] && grep -q -- '$4' '$b/log.caseToScene'"
+}
+bad gradedMesh system/blockMeshDict 's/simpleGrading (1 1 1)/simpleGrading (2 1 1)/' "uniform cubic cells"
+bad flatCells system/blockMeshDict 's/(16 12 8)/(16 12 4)/' "uniform cubic cells"
+bad noFvOptions constant/fvOptions delete "fvOptions"
+bad absoluteSource constant/fvOptions 's/volumeMode      specific;/volumeMode      absolute;/' "volumeMode"
+bad implicitPart constant/fvOptions 's/((500 0 0) 0)/((500 0 0) -1)/' "injectionRateSuSp"
+bad noU constant/fvOptions 's/            U  /            k  /' "injectionRateSuSp"
+bad pointSelection constant/fvOptions 's/selectionMode   all;/selectionMode   points;/' "selectionMode"
+bad stepWrites system/controlDict 's/adjustableRunTime/timeStep/' "writeControl"
+bad lbmKeyword system/lbmDict 's/^tau /taw /' "taw"
+bad noRho constant/transportProperties 's/^rho .*//' "rho"
+
+echo "$passes passed, $failures failed"
+[ "$failures" -eq 0 ]

@@ -1,0 +1,55 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# checkBadInput.sh WORKDIR: resolvedDemFoam on broken copies of the parallel
+# case must stop before the first time step with exit status 1 and a message
+# naming the file and the entry (or listing the valid submodels).
+#------------------------------------------------------------------------------
+set -o pipefail
+here="$(cd "${0%/*}" && pwd)"
+. "$here/../../../etc/bashrc"
+work="${1:?usage: checkBadInput.sh WORKDIR}/badInput"
+failed=0
+
+# expectFailure LABEL EXPECTED-TEXT FILE SED-EXPRESSION
+expectFailure()
+{
+    local label="$1" expected="$2" file="$3" edit="$4"
+    local dir="$work/$label"
+    rm -rf "$dir"
+    cp -r "$here/parallel" "$dir"
+    sed -i "$edit" "$dir/$file"
+    blockMesh -case "$dir" > "$dir/log.blockMesh" 2>&1
+    resolvedDemFoam -case "$dir" > "$dir/log.resolvedDemFoam" 2>&1
+    local status=$?
+    if [ "$status" -ne 1 ] || grep -q "^Time = " "$dir/log.resolvedDemFoam" \
+        || ! grep -q -- "$expected" "$dir/log.resolvedDemFoam"
+    then
+        echo "FAILED: $label: exit status $status, expected 1 before any time step" \
+             "and a message with '$expected'"
+        tail -20 "$dir/log.resolvedDemFoam"
+        failed=1
+    else
+        echo "$label: exit status 1, message:" \
+             "$(grep -m1 -A1 "FOAM FATAL" "$dir/log.resolvedDemFoam" | tail -1)"
+    fi
+}
+
+mkdir -p "$work"
+expectFailure misspeltEntry "unknown entry 'normalStifness'" \
+    constant/demCloudProperties 's/normalStiffness /normalStifness /'
+expectFailure unknownSubmodel "hookeCoulomb" \
+    constant/demCloudProperties 's/^contactModel .*/contactModel hooke;/'
+expectFailure missingEntry "outerRange" \
+    constant/demCloudProperties 's/outerRange 2e-7;//'
+expectFailure particleOutsideMesh "outside the box" \
+    constant/demCloudProperties 's/(3.95e-6 2.4e-6 1.5e-6)/(3.95e-6 3.5e-6 1.5e-6)/'
+expectFailure patchMismatch "has type patch" \
+    system/blockMeshDict 's/upperWall { type wall;/upperWall { type patch;/'
+expectFailure gradedMesh "uniform box mesh" \
+    system/blockMeshDict 's/simpleGrading (1 1 1)/simpleGrading (2 1 1)/'
+expectFailure missingDensity "rho" \
+    constant/transportProperties 's/^rho .*//'
+
+[ "$failed" -eq 0 ] && echo "passed"
+exit "$failed"
+#------------------------------------------------------------------------------

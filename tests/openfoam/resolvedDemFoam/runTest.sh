@@ -1,0 +1,85 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# runTest.sh NAME WORKDIR: one validation of resolvedDemFoam (ctest
+# openfoam.resolvedDemFoam.NAME). The case folders next to this script are
+# copied to WORKDIR (under build/) and run there; the checks are Python
+# scripts reading the particle time series and the fields. Exits non-zero
+# when a check fails.
+#   poiseuille      body-force plane Poiseuille flow between walls, no
+#                   particles: error against the parabola below 1e-2
+#   zickHomsy       fixed sphere of a simple cubic array, 8 cells per diameter,
+#                   phi = 0.027, 0.064, 0.125, 0.216: K within 8% of Zick & Homsy
+#   settlingSphere  free sphere in a periodic box: terminal velocity within 5%
+#                   of the array prediction, at steps below and far above the
+#                   particle relaxation time
+#   spinningSphere  free sphere spinning in fluid at rest: spin-down rate within
+#                   10% of Kirchhoff's torque -8 pi mu a^3 omega
+#   parallel        serial against decomposePar + mpirun -np 2 + reconstructPar:
+#                   particle displacements within 1e-6 relative
+#   badInput        misspelt entries and unknown submodels: FatalIOError, exit 1
+#------------------------------------------------------------------------------
+set -eo pipefail
+here="$(cd "${0%/*}" && pwd)"
+. "$here/../../../etc/bashrc"
+name="${1:?usage: runTest.sh NAME WORKDIR}"
+work="${2:?usage: runTest.sh NAME WORKDIR}"
+mkdir -p "$work"
+python=/usr/bin/python3
+
+# Copy case $1 to $work/$2 and run blockMesh there
+newCase()
+{
+    rm -rf "$work/$2"
+    cp -r "$here/$1" "$work/$2"
+    blockMesh -case "$work/$2" > "$work/$2/log.blockMesh" 2>&1
+}
+
+# Run application $2... in case $1, log to log.$2; show the log on failure
+runIn()
+{
+    local dir="$1"; shift
+    "$@" -case "$dir" > "$dir/log.$1" 2>&1 \
+        || { tail -30 "$dir/log.$1"; echo "FAILED: $1 in $dir"; exit 1; }
+}
+
+case "$name" in
+poiseuille)
+    newCase poiseuille poiseuille
+    runIn "$work/poiseuille" resolvedDemFoam
+    "$python" "$here/checkPoiseuille.py" "$work/poiseuille"
+    ;;
+zickHomsy)
+    "$python" "$here/zickHomsy.py" "$work" 8 0.027 0.064 0.125 0.216 --tolerance 0.08
+    ;;
+settlingSphere)
+    # below the particle relaxation time m/C (0.6 us), and 30 times above it
+    # (the implicit drag)
+    "$python" "$here/settlingSphere.py" "$work" --maxDeltaT 5e-7 --tolerance 0.05
+    "$python" "$here/settlingSphere.py" "$work" --maxDeltaT 2e-5 --tolerance 0.05
+    ;;
+spinningSphere)
+    "$python" "$here/spinningSphere.py" "$work" --tolerance 0.1
+    ;;
+parallel)
+    newCase parallel parallelSerial
+    runIn "$work/parallelSerial" resolvedDemFoam
+    newCase parallel parallelRun
+    dir="$work/parallelRun"
+    runIn "$dir" decomposePar -force
+    mpirun --allow-run-as-root --oversubscribe -np 2 \
+        resolvedDemFoam -parallel -case "$dir" > "$dir/log.resolvedDemFoam" 2>&1 \
+        || { tail -30 "$dir/log.resolvedDemFoam"; echo "FAILED: mpirun"; exit 1; }
+    runIn "$dir" reconstructPar
+    [ -f "$dir/1e-05/lagrangian/demCloud/positions" ] \
+        || { echo "FAILED: no reconstructed lagrangian cloud"; exit 1; }
+    "$python" "$here/checkParallel.py" "$work/parallelSerial" "$dir" 4e-6
+    ;;
+badInput)
+    "$here/checkBadInput.sh" "$work"
+    ;;
+*)
+    echo "runTest.sh: unknown test '$name'" 1>&2
+    exit 1
+    ;;
+esac
+#------------------------------------------------------------------------------
