@@ -89,7 +89,16 @@ void NeighbourList::rebuild(Particles& particles, const Box& box)
                 << reach << " m)";
             throw std::runtime_error(msg.str());
         }
-        cells[a] = std::max(1, int(std::floor(length[a]/reach)));
+        cells[a] = int(std::clamp(std::floor(length[a]/reach), 1.0, 1e6));
+    }
+    // Cells at least as large as the reach are all the search needs; more
+    // than a few per particle only cost memory (tiny particles in a large box
+    // would ask for billions)
+    const long long cellLimit = std::max(64LL, 8LL*static_cast<long long>(particles.size()));
+    while (static_cast<long long>(cells[0])*cells[1]*cells[2] > cellLimit)
+    {
+        const int a = int(std::max_element(cells.begin(), cells.end()) - cells.begin());
+        cells[a] = (cells[a] + 1)/2;
     }
     const auto cellOf = [&](const Vector3& x) {
         std::array<int, 3> c;

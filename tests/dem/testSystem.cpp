@@ -182,6 +182,28 @@ TEST(System, LubricationStepBound)
     EXPECT_LT(relativeSpeedAfter(1.0), 2e-6) << "below it the approach must decay";
 }
 
+// A reach of 1e-12 m in a 1e-5 m box asked the linked-cell grid for 1e21
+// cells (an int overflow and a crash); the grid is capped at a few cells per
+// particle, and the pair is still found
+TEST(System, TinyParticlesInALargeBox)
+{
+    Box box;
+    box.hi = Vector3(1e-5, 1e-5, 1e-5);
+    ForceLaws laws;
+    ContactLaw contact;
+    contact.normalStiffness = 1.0;
+    contact.tangentialStiffness = 1.0;
+    laws.contact = contact;
+    DemSystem system(box, laws, false, 1e-13);
+    system.addParticle({0, 1e-12, 2650, {5e-6, 5e-6, 5e-6}});
+    system.addParticle({1, 1e-12, 2650, {5e-6 + 1.9e-12, 5e-6, 5e-6}});
+    system.prepare();
+    system.step(system.timeStepBound(0.1));
+    EXPECT_NEAR(system.particles().contactForce[0].x(), -1e-13, 2e-15)
+        << "the pair, overlapping by 1e-13 m (less 1% moved in the step), repels by k_n "
+           "times that";
+}
+
 TEST(System, DetectsParticleLeavingThroughAWall)
 {
     Box box;
