@@ -114,3 +114,20 @@ fines_add_tutorial_test(detachment
     ARGS -quick
     CHECK checkDetachment.py
     FILES ${detachment_files})
+
+# Paper section 4.3, Figs 19-24, Tables 6-7: liberation through the OpenFOAM
+# case with lbmDem; the quick set (75 Pa, both brines, 1e-4 s)
+set(liberation_files
+    results/summary.json
+    results/table6_lbm.csv
+    results/table6_lbm.md
+    results/table7_lbm.csv
+    results/table7_lbm.md
+    results/fig24_erosionRate.png)
+foreach(run attractive_75 repulsive_75)
+    list(APPEND liberation_files results/${run}/erosion_lbm.csv)
+endforeach()
+fines_add_tutorial_test(liberation
+    ARGS -quick
+    CHECK checkLiberation.py
+    FILES ${liberation_files})
