@@ -22,9 +22,14 @@ endif()
 
 set(FINES_RUN_TUTORIAL ${CMAKE_CURRENT_SOURCE_DIR}/runTutorial.sh)
 
-# fines_add_tutorial_test(NAME [CHECK file] [ARGS "allrun arguments"] FILES file...)
+# fines_add_tutorial_test(NAME [TUTORIAL folder] [ALLRUN script] [CHECK file]
+#                         [ARGS "allrun arguments"] FILES file...)
+# NAME is the test's name and, without TUTORIAL, the tutorial's folder.
 function(fines_add_tutorial_test name)
-    cmake_parse_arguments(arg "" "CHECK;ARGS" "FILES" ${ARGN})
+    cmake_parse_arguments(arg "" "CHECK;ARGS;TUTORIAL;ALLRUN" "FILES" ${ARGN})
+    if(NOT arg_TUTORIAL)
+        set(arg_TUTORIAL ${name})
+    endif()
     set(check_args)
     if(arg_CHECK)
         set(check_args -check ${CMAKE_CURRENT_SOURCE_DIR}/${arg_CHECK})
@@ -32,13 +37,16 @@ function(fines_add_tutorial_test name)
     if(arg_ARGS)
         list(APPEND check_args -args "${arg_ARGS}")
     endif()
+    if(arg_ALLRUN)
+        list(APPEND check_args -allrun ${arg_ALLRUN})
+    endif()
     add_test(NAME tutorials.${name}
         COMMAND bash ${FINES_RUN_TUTORIAL}
             -root ${PROJECT_SOURCE_DIR}
-            -dest ${CMAKE_BINARY_DIR}/tutorials
+            -dest ${CMAKE_BINARY_DIR}/tutorials/${name}
             -python ${FINES_PYTHON}
             ${check_args}
-            ${name} ${arg_FILES})
+            ${arg_TUTORIAL} ${arg_FILES})
     set_tests_properties(tutorials.${name} PROPERTIES
         TIMEOUT 300 LABELS tutorial)
 endfunction()
@@ -131,3 +139,16 @@ fines_add_tutorial_test(liberation
     ARGS -quick
     CHECK checkLiberation.py
     FILES ${liberation_files})
+
+# Both methods on the detachment case (Allrun.compare -quick, 1e-4 s):
+# compareMethods' report, and the two methods' agreement
+fines_add_tutorial_test(detachmentCompare
+    TUTORIAL detachment
+    ALLRUN Allrun.compare
+    ARGS -quick
+    CHECK checkDetachmentCompare.py
+    FILES results/compare/case/comparison/report.md
+          results/compare/case/comparison/comparison.csv
+          results/compare/case/comparison/summary.json
+          results/compare/case/comparison/trajectories.png
+          results/compare/case/comparison/forces.png)

@@ -14,12 +14,13 @@
 #   -python PY   interpreter of a .py CHECK (default /usr/bin/python3)
 #   -check FILE  run FILE in the copied folder after the file checks
 #   -args "A..." arguments of Allrun (e.g. -quick)
+#   -allrun NAME the tutorial's script to run instead of Allrun
 # FILE paths are relative to the copied tutorial folder. Allrun takes the
 # executables from ROOT's etc/bashrc, i.e. the project's platform folder.
 #------------------------------------------------------------------------------
 set -eo pipefail
 
-usage() { sed -n '3,18p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
+usage() { sed -n '3,19p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
 fail() { echo "runTutorial.sh: $*" 1>&2; exit 1; }
 
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -27,6 +28,7 @@ dest=""
 python=/usr/bin/python3
 check=""
 allrunArgs=""
+allrun=Allrun
 while [ "$#" -gt 0 ]
 do
     case "$1" in
@@ -34,6 +36,7 @@ do
         -dest)   dest="$2"; shift 2 ;;
         -python) python="$2"; shift 2 ;;
         -args)   allrunArgs="$2"; shift 2 ;;
+        -allrun) allrun="$2"; shift 2 ;;
         -check)  check="$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"; shift 2 ;;
         -h | -help | --help) usage 0 ;;
         -*) fail "unknown option '$1' (try -help)" ;;
@@ -44,7 +47,7 @@ done
 tutorial="$1"
 shift
 source="$root/tutorials/$tutorial"
-[ -x "$source/Allrun" ] || fail "no executable $source/Allrun"
+[ -x "$source/$allrun" ] || fail "no executable $source/$allrun"
 dest="${dest:-$root/build/tutorials}"
 run="$dest/$tutorial"
 
@@ -57,11 +60,11 @@ then
     "$run/Allclean"
 fi
 
-echo "Running $run/Allrun $allrunArgs"
+echo "Running $run/$allrun $allrunArgs"
 # shellcheck disable=SC2086 # the arguments are words
-FINES_DIR="$root" "$run/Allrun" $allrunArgs > "$run/log.Allrun" 2>&1 \
-    || { cat "$run/log.Allrun"; fail "$tutorial: Allrun failed"; }
-cat "$run/log.Allrun"
+FINES_DIR="$root" "$run/$allrun" $allrunArgs > "$run/log.$allrun" 2>&1 \
+    || { cat "$run/log.$allrun"; fail "$tutorial: $allrun failed"; }
+cat "$run/log.$allrun"
 
 cd "$run"
 for file in "$@"
