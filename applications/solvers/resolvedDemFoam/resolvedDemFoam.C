@@ -15,7 +15,8 @@ Description
 
     The flow is driven by fvOptions (the paper's applied body force / mean
     pressure gradient, e.g. vectorSemiImplicitSource). The time step is
-    adjustable on maxCo (and maxDeltaT). Each time step: PIMPLE, then the
+    adjustable on maxCo (and maxDeltaT), and held below the diffusion bound
+    of the PISO loop with particles (diffusionLimit.H, maxDiffusionNumber). Each time step: PIMPLE, then the
     hydrodynamic force and torque on each particle, then the DEM sub-steps of
     eq (14) under that force, then the solid fraction at the new positions.
 
@@ -67,6 +68,16 @@ int main(int argc, char *argv[])
         cloud.write();
     }
 
+    // The smallest cell edge, for the diffusion bound of the time step
+    scalar smallestCellEdge = GREAT;
+    forAll(mesh.cells(), celli)
+    {
+        const boundBox bb(mesh.points(), mesh.cellPoints()[celli], false);
+        smallestCellEdge = min(smallestCellEdge, cmptMin(bb.span()));
+    }
+    reduce(smallestCellEdge, minOp<scalar>());
+    bool diffusionWarned = false;
+
     const auto start = fines::dem::ProgressClock::now();
     const scalar startTime = runTime.value();
     const scalar nCells = returnReduce(mesh.nCells(), sumOp<label>());
@@ -79,6 +90,7 @@ int main(int argc, char *argv[])
         #include "readTimeControls.H"
         #include "CourantNo.H"
         #include "setDeltaT.H"
+        #include "diffusionLimit.H"
 
         ++runTime;
 
