@@ -42,8 +42,8 @@ if full <= set(summary["runs"]):
     for method, p in summary["physics"].items():
         check(p.get("rateGrowsWithPressure") is True,
               "%s: the erosion rate grows with the pressure difference" % method)
-        check(p.get("repulsiveOverAttractiveTotal", 0.0) > 1.0,
-              "%s: the repulsive brine erodes more (%s)"
+        check(p.get("repulsiveErodesMore") is True,
+              "%s: the repulsive brine erodes more (repulsive / attractive total rate %s)"
               % (method, p.get("repulsiveOverAttractiveTotal")))
         check((p.get("randomOverUniform15Pa") or 2.0) < 1.0,
               "%s: the random-radius bed erodes less (%s)"

@@ -170,8 +170,9 @@ def main():
             p["rateGrowsWithPressure"] = a[hi] > a[lo]
         common = [dp for dp in a if dp in r]
         if common:
-            p["repulsiveOverAttractiveTotal"] = (sum(r[dp] for dp in common)
-                                                 / max(sum(a[dp] for dp in common), 1e-300))
+            ra, rr = sum(a[dp] for dp in common), sum(r[dp] for dp in common)
+            p["repulsiveOverAttractiveTotal"] = rr / ra if ra > 0 else None
+            p["repulsiveErodesMore"] = rr > ra
         rnd = rate("random", 15, method)
         if rnd is not None and 15.0 in a:
             p["randomOverUniform15Pa"] = rnd / a[15.0] if a[15.0] > 0 else None
