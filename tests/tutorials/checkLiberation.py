@@ -45,7 +45,8 @@ if full <= set(summary["runs"]):
         check(p.get("repulsiveErodesMore") is True,
               "%s: the repulsive brine erodes more (repulsive / attractive total rate %s)"
               % (method, p.get("repulsiveOverAttractiveTotal")))
-        check((p.get("randomOverUniform15Pa") or 2.0) < 1.0,
+        ratio = p.get("randomOverUniform15Pa")
+        check(ratio is not None and ratio < 1.0,
               "%s: the random-radius bed erodes less (%s)"
               % (method, p.get("randomOverUniform15Pa")))
 if failures:

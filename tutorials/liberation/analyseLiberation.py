@@ -143,8 +143,9 @@ def main():
         for dp in both:
             a, r = rate("attractive", dp, method), rate("repulsive", dp, method)
             pa, pr = TABLE7[dp]
-            inc = 100.0 * (r / a - 1.0) if a > 0 else float("inf")
-            lines7.append("| %g | %.3g (%.3g) | %.3g (%.3g) | %.0f%% (%.0f%%) |"
+            inc = ("%.0f%%" % (100.0 * (r / a - 1.0)) if a > 0
+                   else "from none" if r > 0 else "none eroded")
+            lines7.append("| %g | %.3g (%.3g) | %.3g (%.3g) | %s (%.0f%%) |"
                           % (dp, a, pa, r, pr, inc, 100.0 * (pr / pa - 1.0)))
             rows7.append([dp, a, r, pa, pr])
         with open(os.path.join(results, "table7_%s.md" % method), "w") as f:
