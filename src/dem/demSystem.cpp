@@ -145,10 +145,7 @@ double DemSystem::lubricationStepBound() const
     double bound = std::numeric_limits<double>::infinity();
     if (!laws_.lubrication) return bound;
     const colloid::LubricationParameters& lp = laws_.lubrication->parameters;
-    const double hMin = std::max(lp.innerCutoff, 1e-300);
-    if (!(hMin < lp.outerRange)) return bound;
-    // c / a*^2 at the inner cut-off
-    const double perArea = 6.0*colloid::constants::pi*lp.viscosity*(1.0/hMin - 1.0/lp.outerRange);
+    if (!(lp.innerCutoff < lp.outerRange)) return bound;
     double rMax = 0.0;
     for (const double r : particles_.radius) rMax = std::max(rMax, r);
     int wallAxes = 0;
@@ -158,8 +155,11 @@ double DemSystem::lubricationStepBound() const
     {
         if (particles_.fixed[p]) continue;
         const double r = particles_.radius[p];
-        const double aPair = r*rMax/(r + rMax);
-        const double sumC = perArea*(kissingNumber*aPair*aPair + wallAxes*r*r);
+        // The dashpot coefficients are eq (23)'s force per unit approach
+        // speed at the inner cut-off
+        const double sumC =
+            kissingNumber*colloid::lubricationForceSphereSphere(lp, r, rMax, lp.innerCutoff, 1.0)
+            + wallAxes*colloid::lubricationForceSpherePlate(lp, r, lp.innerCutoff, 1.0);
         bound = std::min(bound, particles_.mass[p]/sumC);
     }
     return bound;

@@ -1,4 +1,5 @@
 #include "dem/scene.h"
+#include "dem/sceneDefaults.h"
 
 #include "colloid/constants.h"
 #include "colloid/electricDoubleLayer.h"
@@ -47,7 +48,8 @@ ContactLaw readContact(const SceneSection& material)
     ContactLaw c;
     c.normalStiffness = material.positive("normalStiffness", "normal stiffness k_n [N/m]");
     c.tangentialStiffness = material.nonNegative(
-        "tangentialStiffness", "tangential stiffness k_t [N/m]", 2.0/7.0*c.normalStiffness);
+        "tangentialStiffness", "tangential stiffness k_t [N/m]",
+        defaults::tangentialStiffness(c.normalStiffness));
     c.friction = material.nonNegative("friction", "Coulomb friction coefficient [-]", 0.0);
     c.restitution = material.number("restitution", "coefficient of restitution [-]", 1.0);
     if (!(c.restitution > 0.0 && c.restitution <= 1.0))
@@ -83,9 +85,10 @@ DlvoLaw readDlvo(const SceneSection& s, double smallestRadius)
     d.wallPotential = s.number("wallPotential", "wall surface potential [V]",
                                d.particlePotential);
     d.parameters.cutoff =
-        s.nonNegative("cutoff", "DLVO cut-off separation [m]", 0.01*smallestRadius);
+        s.nonNegative("cutoff", "DLVO cut-off separation [m]",
+                      defaults::dlvoCutoff(smallestRadius));
     d.range = s.positive("range", "separation beyond which DLVO is neglected [m]",
-                         smallestRadius);
+                         defaults::dlvoRange(smallestRadius));
     return d;
 }
 
@@ -95,7 +98,8 @@ LubricationLaw readLubrication(const SceneSection& s, double smallestRadius)
     LubricationLaw l;
     l.parameters.viscosity = s.positive("viscosity", "dynamic viscosity [Pa s]");
     l.parameters.innerCutoff =
-        s.nonNegative("innerCutoff", "inner cut-off h_min [m]", 0.01*smallestRadius);
+        s.nonNegative("innerCutoff", "inner cut-off h_min [m]",
+                      defaults::lubricationInnerCutoff(smallestRadius));
     l.parameters.outerRange = s.positive("outerRange", "outer range h_N [m]");
     if (!(l.parameters.outerRange > l.parameters.innerCutoff))
     {
@@ -144,7 +148,7 @@ RunControl readRun(const SceneSection& time, const std::optional<SceneSection>& 
     r.timeStep = hasFluid && !time.has("step") ? 0.0
                                                : time.positive("step", "DEM time step [s]");
     r.endTime = time.positive("end", "end time [s]");
-    r.lambda = time.positive("lambda", "lambda of eq (14) [-]", 0.1);
+    r.lambda = time.positive("lambda", "lambda of eq (14) [-]", defaults::lambda);
     r.allowStepAboveBound = time.boolean("allowStepAboveBound", false);
     r.outputInterval = r.endTime/100.0;
     if (output)
@@ -223,7 +227,8 @@ Scene readScene(const std::string& file)
     }
 
     scene.lockRotation = root.boolean("lockRotation", false);
-    scene.neighbourSkin = root.positive("neighbourSkin", "Verlet skin [m]", 0.25*smallest);
+    scene.neighbourSkin = root.positive("neighbourSkin", "Verlet skin [m]",
+                                        defaults::neighbourSkin(smallest));
     scene.run = readRun(root.section("time"), root.optionalSection("output"), root.has("fluid"));
     return scene;
 }

@@ -1,6 +1,8 @@
 #include "demCloudScene.H"
 #include "demCloudDictionary.H"
 #include "contactModel.H"
+
+#include "dem/sceneDefaults.h"
 #include "colloidModel.H"
 #include "lubricationModel.H"
 
@@ -317,10 +319,14 @@ fines::dem::Scene Foam::demCloudScene(const fvMesh& mesh)
     scene.lockRotation = solution.getOrDefault<bool>("lockRotation", false);
     scene.neighbourSkin = positive
     (
-        solution, "neighbourSkin", "Verlet skin [m]", 0.25*smallest
+        solution, "neighbourSkin", "Verlet skin [m]",
+        fines::dem::defaults::neighbourSkin(smallest)
     );
     scene.run.lambda =
-        positive(solution, "lambda", "lambda of eq (14) [-]", 0.1);
+        positive
+        (
+            solution, "lambda", "lambda of eq (14) [-]", fines::dem::defaults::lambda
+        );
     scene.run.timeStep = 0;
     scene.run.endTime = mesh.time().endTime().value();
     scene.run.outputInterval = scene.run.endTime/100;

@@ -2,6 +2,8 @@
 #include "demCloudDictionary.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include "dem/sceneDefaults.h"
+
 #include "colloid/constants.h"
 #include "colloid/electricDoubleLayer.h"
 
@@ -82,12 +84,12 @@ Foam::colloidModels::dlvo::dlvo
     p.cutoff = nonNegative
     (
         coeffs, "cutoff", "DLVO cut-off separation [m]",
-        0.01*inputs.smallestRadius
+        fines::dem::defaults::dlvoCutoff(inputs.smallestRadius)
     );
     law_.range = positive
     (
         coeffs, "range", "separation beyond which DLVO is neglected [m]",
-        inputs.smallestRadius
+        fines::dem::defaults::dlvoRange(inputs.smallestRadius)
     );
 }
 

@@ -2,6 +2,8 @@
 #include "demCloudDictionary.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include "dem/sceneDefaults.h"
+
 namespace Foam
 {
 namespace contactModels
@@ -26,7 +28,7 @@ Foam::contactModels::hookeCoulomb::hookeCoulomb
     law_.tangentialStiffness = nonNegative
     (
         material, "tangentialStiffness", "tangential stiffness k_t [N/m]",
-        2.0/7.0*law_.normalStiffness
+        fines::dem::defaults::tangentialStiffness(law_.normalStiffness)
     );
     law_.friction = nonNegative
     (

@@ -2,6 +2,8 @@
 #include "demCloudDictionary.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include "dem/sceneDefaults.h"
+
 namespace Foam
 {
 namespace lubricationModels
@@ -27,7 +29,7 @@ Foam::lubricationModels::normal::normal
     p.innerCutoff = nonNegative
     (
         coeffs, "innerCutoff", "inner cut-off h_min [m]",
-        0.01*inputs.smallestRadius
+        fines::dem::defaults::lubricationInnerCutoff(inputs.smallestRadius)
     );
     p.outerRange = positive(coeffs, "outerRange", "outer range h_N [m]");
     if (!(p.outerRange > p.innerCutoff))
