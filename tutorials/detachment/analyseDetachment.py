@@ -25,25 +25,14 @@ import json
 import os
 import sys
 
+sys.path.insert(0, os.path.join(os.environ["FINES_DIR"], "bin"))
+import particleTimeSeries as pts  # noqa: E402  (bin/particleTimeSeries.py)
+
 METHODS = {"lbm": "lbmDem/particles.csv", "foam": "particles.csv"}
 
 
-def read_series(path, length_x):
-    """{id: [(t, x_unwrapped, y, z, vx, vy)]} of the free particles."""
-    out = {}
-    with open(path) as f:
-        for row in csv.DictReader(f):
-            if row["fixed"] not in ("0", "false", "False"):
-                continue
-            x = float(row["x_m"]) + int(row["ix"]) * length_x
-            out.setdefault(int(row["id"]), []).append(
-                (float(row["time_s"]), x, float(row["y_m"]), float(row["z_m"]),
-                 float(row["vx_m_s"]), float(row["vy_m_s"])))
-    return out
-
-
 def analyse(series):
-    ids = sorted(series, key=lambda i: series[i][0][1])
+    ids = sorted(series, key=lambda i: series[i][0].position[0])
     if len(ids) != 2:
         sys.exit("analyseDetachment: expected two free particles, found %d" % len(ids))
     up, down = series[ids[0]], series[ids[1]]
@@ -51,15 +40,16 @@ def analyse(series):
     rows = []
     tumble = None
     for k in range(n):
-        t = up[k][0]
+        u, d, u0, d0 = up[k].position, down[k].position, up[0].position, down[0].position
+        t = up[k].time
         rows.append({"time_s": t,
-                     "upstream_dx_m": up[k][1] - up[0][1], "upstream_dy_m": up[k][2] - up[0][2],
-                     "downstream_dx_m": down[k][1] - down[0][1],
-                     "downstream_dy_m": down[k][2] - down[0][2],
-                     "upstream_vx_m_s": up[k][4], "downstream_vx_m_s": down[k][4]})
-        if tumble is None and up[k][1] > down[k][1]:
-            tumble = {"time_s": t, "upstreamHigher": up[k][2] > down[k][2],
-                      "heightDifference_m": up[k][2] - down[k][2]}
+                     "upstream_dx_m": u[0] - u0[0], "upstream_dy_m": u[1] - u0[1],
+                     "downstream_dx_m": d[0] - d0[0], "downstream_dy_m": d[1] - d0[1],
+                     "upstream_vx_m_s": up[k].velocity[0],
+                     "downstream_vx_m_s": down[k].velocity[0]})
+        if tumble is None and u[0] > d[0]:
+            tumble = {"time_s": t, "upstreamHigher": u[1] > d[1],
+                      "heightDifference_m": u[1] - d[1]}
     last = rows[-1]
     return rows, {
         "upstreamId": ids[0], "downstreamId": ids[1],
@@ -86,8 +76,8 @@ def main():
                 continue
             if scene is None:
                 sys.exit("analyseDetachment: %s has no scene.json (caseToScene)" % case)
-            length_x = scene["box"]["hi"][0] - scene["box"]["lo"][0]
-            rows, result = analyse(read_series(path, length_x))
+            lengths = [h - l for h, l in zip(scene["box"]["hi"], scene["box"]["lo"])]
+            rows, result = analyse(pts.read_free(path, lengths))
             out = os.path.join(results, run, "displacement_%s.csv" % method)
             with open(out, "w", newline="") as f:
                 w = csv.DictWriter(f, fieldnames=list(rows[0]), lineterminator="\n")

@@ -20,7 +20,6 @@ at the end of the run (lbmDem's finalMaxSpeed_m_s).
 """
 import csv
 import json
-import math
 import os
 import sys
 
@@ -35,32 +34,20 @@ TABLE7 = {1.5: (9.51e-4, 2.53e-3), 3.0: (3.07e-4, 3.08e-3), 4.5: (2.79e-3, 3.81e
 RANDOM_PAPER = {"uniform": 0.00409, "random": 0.00170}  # 15 Pa, kg/m^2 s
 METHODS = {"lbm": "lbmDem/particles.csv", "foam": "particles.csv"}
 
-
-def cap_volume(r, z):
-    """Volume of a sphere of radius r centred at height z above PLANE."""
-    h = z + r - PLANE  # height of the part above the plane
-    if h <= 0.0:
-        return 0.0
-    if h >= 2.0 * r:
-        return 4.0 / 3.0 * math.pi * r ** 3
-    return math.pi * h * h * (3.0 * r - h) / 3.0
+sys.path.insert(0, os.path.join(os.environ["FINES_DIR"], "bin"))
+import particleTimeSeries as pts  # noqa: E402  (bin/particleTimeSeries.py)
 
 
-def eroded_mass_series(path, densities, length_x):
+def eroded_mass_series(path, densities, lengths):
     """[(t, mass above the plane)] and the mean downstream displacement of the
     free particles at the end (x unwrapped across the periodic boundary)."""
-    by_time, first, last = {}, {}, {}
-    with open(path) as f:
-        for row in csv.DictReader(f):
-            if row["fixed"] not in ("0", "false", "False"):
-                continue
-            t = float(row["time_s"])
-            m = densities[int(row["id"])] * cap_volume(float(row["radius_m"]), float(row["z_m"]))
-            by_time[t] = by_time.get(t, 0.0) + m
-            x = float(row["x_m"]) + int(row["ix"]) * length_x
-            first.setdefault(row["id"], x)
-            last[row["id"]] = x
-    shift = sum(last[i] - first[i] for i in last) / max(len(last), 1)
+    free = pts.read_free(path, lengths)
+    by_time = {}
+    for pid, series in free.items():
+        for s in series:
+            by_time[s.time] = by_time.get(s.time, 0.0) + densities[pid] * pts.volume_above(
+                s.radius, s.position[2], PLANE)
+    shift = sum(s[-1].position[0] - s[0].position[0] for s in free.values()) / max(len(free), 1)
     return sorted(by_time.items()), shift
 
 
@@ -82,7 +69,8 @@ def main():
             path = os.path.join(case, rel)
             if not os.path.exists(path):
                 continue
-            series, shift = eroded_mass_series(path, densities, hi[0] - lo[0])
+            series, shift = eroded_mass_series(path, densities,
+                                               [h - l for h, l in zip(hi, lo)])
             m0 = series[0][1]
             rows = []
             for k, (t, m) in enumerate(series):
