@@ -5,6 +5,7 @@ find_package(OpenMP REQUIRED)
 add_library(finesLbm SHARED
     src/lbm/coupledSystem.cpp
     src/lbm/fluidLattice.cpp
+    src/lbm/fluidSettings.cpp
     src/lbm/immersedBoundary.cpp
     src/lbm/units.cpp
     src/lbm/vtkWriter.cpp

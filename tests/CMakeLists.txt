@@ -8,6 +8,7 @@ add_subdirectory(dem)
 add_subdirectory(lbm)
 add_subdirectory(geometry)
 add_subdirectory(tutorials)
+add_subdirectory(sceneCheck)
 
 # The OpenFOAM part is built by wmake (Allwmake) into the same platform folder;
 # its tests run from there, in the environment of etc/bashrc.
@@ -34,8 +35,10 @@ if(FINES_OPENFOAM_TESTS)
 
     # resolvedDemFoam validations (tests/openfoam/resolvedDemFoam/runTest.sh):
     # case folders copied to the build tree and run with blockMesh and the
-    # solver, Python checks; parallel runs decomposePar and mpirun -np 2
-    foreach(name poiseuille zickHomsy settlingSphere spinningSphere parallel badInput)
+    # solver, Python checks; parallel runs decomposePar and mpirun -np 2;
+    # detectors provokes each run-time failure, restart continues a run
+    foreach(name poiseuille zickHomsy settlingSphere spinningSphere parallel badInput
+                 detectors restart)
         add_test(NAME openfoam.resolvedDemFoam.${name}
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/resolvedDemFoam/runTest.sh
                     ${name} ${CMAKE_CURRENT_BINARY_DIR}/openfoam/resolvedDemFoam)
@@ -56,4 +59,19 @@ if(FINES_OPENFOAM_TESTS)
         TIMEOUT 300
         FAIL_REGULAR_EXPRESSION "FAILED"
         ENVIRONMENT "WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
+endif()
+
+# The speed-accuracy study and the stability map (benchmarks/*/run) in their
+# -quick form, into the build tree: the scripts run both methods and write
+# CSV, PNG and summary; checkStudy.py checks what they wrote (a smoke test,
+# not a timing)
+if(FINES_OPENFOAM_TESTS)
+    foreach(study speedAccuracy stabilityMap)
+        add_test(NAME benchmarks.${study}.quick
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/runStudy.sh ${PROJECT_SOURCE_DIR}
+                    ${study} ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/${study})
+        set_tests_properties(benchmarks.${study}.quick PROPERTIES
+            TIMEOUT 600
+            ENVIRONMENT "FINES_DIR=${PROJECT_SOURCE_DIR};WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
+    endforeach()
 endif()

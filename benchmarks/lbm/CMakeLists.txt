@@ -53,3 +53,11 @@ elseif(FINES_LBM_BENCHMARK_PALABOS)
 else()
     message(STATUS "lbmBenchmark: the Palabos comparison is switched off")
 endif()
+
+# sceneSwitchBenchmark: the time the scene check's switches and the incremental
+# immersed-boundary update save on a coupled scene (runSceneSwitchBenchmark.sh:
+# the liberation scene). sceneCheckLib comes from applications/utilities/sceneCheck.
+if(TARGET sceneCheckLib)
+    add_executable(sceneSwitchBenchmark sceneSwitchBenchmark.cpp)
+    target_link_libraries(sceneSwitchBenchmark PRIVATE sceneCheckLib finesLbm)
+endif()

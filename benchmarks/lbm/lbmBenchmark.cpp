@@ -22,7 +22,9 @@
 // several rounds, and each round measures every case once, so that a burst of
 // other work does not fall on one case only.
 //
-// Usage: lbmBenchmark [--quick]   (--quick: two short rounds, a smoke run)
+// Usage: lbmBenchmark [--quick] [--coupled]
+//                                  (--quick: two short rounds, a smoke run;
+//                                  --coupled: the coupled scene (5.) only)
 //        mpirun -np N lbmBenchmark --palabos-only [--quick]
 //                                  (Palabos alone on the N processes of mpirun,
 //                                  where MPI cannot spawn processes itself)
@@ -224,6 +226,9 @@ struct CoupledSceneResult
     Domain domain;
     std::int64_t markedCells = 0;
     double coupled = 0.0;
+    //- The same with a full immersed-boundary update every step (the update
+    //  before it became incremental), timed in the same rounds
+    double coupledFullUpdate = 0.0;
     double fluidOnly = 0.0;
 };
 
@@ -268,20 +273,34 @@ CoupledSceneResult coupledScene(int cellsPerDiameter, int steps, int rounds)
     CoupledSceneResult out;
     out.domain = d;
     {
-        FluidLattice fluid(d, units.tau);
-        fluid.setAcceleration({units.accelerationToLattice(g), 0.0, 0.0});
-        fluid.initialiseUniform(1.0, {0.0, 0.0, 0.0});
+        // Incremental (k = 0) and full (k = 1) immersed-boundary updates,
+        // alternating round by round on their own copies of the scene
+        fines::dem::DemSystem demFull = dem;
+        FluidLattice fluid(d, units.tau), fluidFull(d, units.tau);
+        for (FluidLattice* f : {&fluid, &fluidFull})
+        {
+            f->setAcceleration({units.accelerationToLattice(g), 0.0, 0.0});
+            f->initialiseUniform(1.0, {0.0, 0.0, 0.0});
+        }
         ImmersedBoundary ib(fluid, units, SolidCollision::bounceBackNonEquilibrium, box.lo);
+        ImmersedBoundary ibFull(fluidFull, units, SolidCollision::bounceBackNonEquilibrium, box.lo);
+        ibFull.setIncremental(false);
         CouplingOptions options;
         options.drivingForceDensity = Eigen::Vector3d(1000.0*g, 0.0, 0.0);
         CoupledSystem coupled(fluid, ib, dem, units, options);
+        CoupledSystem coupledFull(fluidFull, ibFull, demFull, units, options);
         coupled.run(2);
+        coupledFull.run(2);
         out.markedCells = std::int64_t(ib.cellCount());
         for (int k = 0; k < rounds; ++k)
         {
-            const auto t0 = std::chrono::steady_clock::now();
+            auto t0 = std::chrono::steady_clock::now();
             coupled.run(steps);
             out.coupled = std::max(out.coupled, double(d.cells())*steps/seconds(t0)/1e6);
+            t0 = std::chrono::steady_clock::now();
+            coupledFull.run(steps);
+            out.coupledFullUpdate =
+                std::max(out.coupledFullUpdate, double(d.cells())*steps/seconds(t0)/1e6);
         }
     }
     {
@@ -299,6 +318,31 @@ CoupledSceneResult coupledScene(int cellsPerDiameter, int steps, int rounds)
     return out;
 }
 
+void coupledSection(bool quick)
+{
+    omp_set_num_threads(2);
+    std::printf("\nCoupled dislodgement scene (tutorials/dislodgement: walls, body force, 6 fixed "
+                "+ 1 free particle, tau = 0.6), 2 threads:\n");
+    std::printf("  %-22s %10s %14s %16s %18s %10s\n", "lattice", "cells", "marked cells",
+                "coupled MLUPS", "full IB update", "fluid only");
+    for (const int cpd : {8, 16})
+    {
+        const CoupledSceneResult c =
+            coupledScene(cpd, quick ? 20 : (cpd == 8 ? 600 : 60), quick ? 1 : 9);
+        char lattice[40];
+        std::snprintf(lattice, sizeof lattice, "%dx%dx%d (%d/diameter)", c.domain.nx,
+                      c.domain.ny, c.domain.nz, cpd);
+        std::printf("  %-22s %10lld %14lld %16.1f %18.1f %10.1f\n", lattice,
+                    static_cast<long long>(c.domain.cells()),
+                    static_cast<long long>(c.markedCells), c.coupled, c.coupledFullUpdate,
+                    c.fluidOnly);
+    }
+    std::printf("  (coupled: the incremental immersed-boundary update, the default; full IB "
+                "update: every step from scratch, as before it; the two alternate round by "
+                "round, best of 9 short rounds, so that load falls on both)\n");
+    std::printf("  (lattices below 32768 cells run on one thread: too small to share)\n");
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -306,11 +350,12 @@ int main(int argc, char* argv[])
 #ifdef FINES_HAVE_PALABOS
     fines::benchmark::palabosInit(&argc, &argv); // a spawned worker never returns
 #endif
-    bool quick = false, palabosOnly = false;
+    bool quick = false, palabosOnly = false, coupledOnly = false;
     for (int i = 1; i < argc; ++i)
     {
         if (std::strcmp(argv[i], "--quick") == 0) quick = true;
         if (std::strcmp(argv[i], "--palabos-only") == 0) palabosOnly = true;
+        if (std::strcmp(argv[i], "--coupled") == 0) coupledOnly = true;
     }
     const int rounds = quick ? 2 : 9;
 #ifdef FINES_HAVE_PALABOS
@@ -336,6 +381,13 @@ int main(int argc, char* argv[])
     }
 #endif
     const CpuShare share;
+    if (coupledOnly)
+    {
+        coupledSection(quick);
+        const double others = share.others();
+        std::printf("\nOther processes used %.2f cores on average during the run\n", others);
+        return 0;
+    }
 
     const char* waitPolicy = std::getenv("OMP_WAIT_POLICY");
     std::printf("lbmBenchmark: D3Q15 BGK fluid sweep (AA pattern, double, SoA), tau = %.2f\n"
@@ -434,23 +486,7 @@ int main(int argc, char* argv[])
                 "configure time, or -DFINES_LBM_BENCHMARK_PALABOS=OFF); no comparison.\n");
 #endif
 
-    omp_set_num_threads(2);
-    std::printf("\nCoupled dislodgement scene (tutorials/dislodgement: walls, body force, 6 fixed "
-                "+ 1 free particle, tau = 0.6), 2 threads:\n");
-    std::printf("  %-22s %10s %14s %16s %10s\n", "lattice", "cells", "marked cells",
-                "coupled MLUPS", "fluid only");
-    for (const int cpd : {8, 16})
-    {
-        const CoupledSceneResult c =
-            coupledScene(cpd, quick ? 20 : (cpd == 8 ? 2000 : 200), quick ? 1 : 3);
-        char lattice[40];
-        std::snprintf(lattice, sizeof lattice, "%dx%dx%d (%d/diameter)", c.domain.nx,
-                      c.domain.ny, c.domain.nz, cpd);
-        std::printf("  %-22s %10lld %14lld %16.1f %10.1f\n", lattice,
-                    static_cast<long long>(c.domain.cells()),
-                    static_cast<long long>(c.markedCells), c.coupled, c.fluidOnly);
-    }
-    std::printf("  (lattices below 32768 cells run on one thread: too small to share)\n");
+    coupledSection(quick);
 
     const double others = share.others();
     std::printf("\nOther processes used %.2f cores on average during the run%s\n", others,

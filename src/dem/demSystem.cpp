@@ -222,12 +222,22 @@ double DemSystem::kineticEnergy() const
     return energy;
 }
 
+void DemSystem::resetEnergyLedger()
+{
+    measureContacts();
+    ledger_.energy = kineticEnergy() + springEnergy_;
+    ledger_.startEnergy = ledger_.energy;
+    ledger_.sourceWork = 0.0;
+}
+
 void DemSystem::prepare()
 {
     if (forcesReady_) return;
     rebuildNeighbours();
     computeForces(0.0, false);
     forcesReady_ = true;
+    // The ledger starts here, and again after particles were added
+    resetEnergyLedger();
 }
 
 void DemSystem::step(double dt)
@@ -236,17 +246,71 @@ void DemSystem::step(double dt)
 
     // First half kick and drift in one pass, which also finds how far the
     // particles have moved since the neighbour list was built
-    const double moved2 = kick(0.5*dt, dt);
+    stepWork_ = stepGrossWork_ = 0.0;
+    // The kicks without the ledger's terms of absent laws (no loads of
+    // arrays that stay zero)
+    const bool gravity = laws_.gravity.has_value(), dlvo = laws_.dlvo.has_value();
+    const double moved2 = gravity ? (dlvo ? firstKick<true, true>(0.5*dt, dt)
+                                          : firstKick<true, false>(0.5*dt, dt))
+                                  : (dlvo ? firstKick<false, true>(0.5*dt, dt)
+                                          : firstKick<false, false>(0.5*dt, dt));
     if (moved2 > 0.25*neighbours_.skin()*neighbours_.skin())
     {
         rebuildNeighbours();
     }
     computeForces(dt, true);
-    kick(0.5*dt, 0.0);
+    if (dlvo) secondKick<true>(0.5*dt, dt);
+    else secondKick<false>(0.5*dt, dt);
 
+    ledger_.sourceWork += stepWork_;
+    ledger_.grossWork += stepGrossWork_;
     time_ += dt;
     ++steps_;
-    check();
+    // The state functions of the ledger (kinetic and spring energy) only
+    // every few steps: the work has to be summed each step, the energy
+    // costs a pass over the particles and contacts
+    const bool measure = steps_ % DemChecks::interval == 0;
+    if (measure)
+    {
+        measureContacts();
+        ledger_.energy = kineticEnergy() + springEnergy_;
+    }
+    check(dt, measure);
+}
+
+void DemSystem::measureContacts()
+{
+    springEnergy_ = 0.0;
+    if (!laws_.contact) return;
+    const ContactLaw& law = *laws_.contact;
+    const Particles& P = particles_;
+    const Vector3 length = box_.length();
+    double energy = 0.0;
+    for (const NeighbourPair& pair : neighbours_.pairs())
+    {
+        const double ri = P.radius[pair.i], rj = P.radius[pair.j];
+        const Vector3 d = pair.shifted
+            ? Vector3(P.position[pair.j] + NeighbourList::shift(pair, length) - P.position[pair.i])
+            : Vector3(P.position[pair.j] - P.position[pair.i]);
+        const double sum = ri + rj;
+        if (d.squaredNorm() >= sum*sum) continue;
+        const double overlap = sum - d.norm();
+        energy += law.normalStiffness*overlap*overlap
+                + law.tangentialStiffness*pair.tangentialDisplacement.squaredNorm();
+    }
+    for (const WallCandidate& candidate : wallCandidates_)
+    {
+        const std::size_t p = candidate.particle;
+        const int a = candidate.wall/2;
+        const double r = P.radius[p];
+        const double overlap = candidate.wall % 2 == 0 ? box_.lo[a] + r - P.position[p][a]
+                                                       : P.position[p][a] + r - box_.hi[a];
+        if (overlap <= 0.0) continue;
+        energy += law.normalStiffness*overlap*overlap
+                + law.tangentialStiffness
+                  *wallHistory_[6*p + std::size_t(candidate.wall)].squaredNorm();
+    }
+    springEnergy_ = 0.5*energy;
 }
 
 double DemSystem::dashpot(std::size_t i, std::size_t j) const
@@ -292,34 +356,86 @@ void DemSystem::rebuildNeighbours()
     }
 }
 
-double DemSystem::kick(double dt, double drift)
+template<bool Gravity, bool Dlvo>
+double DemSystem::firstKick(double dt, double drift)
 {
     // eqs (11)-(12): m a + c_t v = sum F, I alpha + c_r omega = sum T. Fixed
-    // particles have zero inverse mass and inertia: they keep zero velocity.
+    // particles never move, whatever the force (a non-finite fluid force on
+    // one must not turn its state into NaN).
+    //
+    // The ledger's work in the step of the forces that are sources, with the
+    // mid-step velocity v(n+1/2) = the drift: external (coupling) and gravity
+    // are constant over the step, so F . v dt is their exact work; DLVO is
+    // integrated by the trapezoidal rule, half of it with the force at the
+    // start (here) and half with the force at the end (secondKick)
     const double ct = laws_.translationalDamping;
     const double cr = laws_.rotationalDamping;
     Particles& P = particles_;
     const std::vector<Vector3>& built = neighbours_.positionsAtBuild();
-    double moved2 = 0.0;
+    double moved2 = 0.0, work = 0.0, gross = 0.0;
     for (std::size_t p = 0; p < P.size(); ++p)
     {
+        if (inverseMass_[p] == 0.0) continue;   // fixed
         Vector3& v = P.velocity[p];
         v += dt*inverseMass_[p]*(internalForce_[p] + P.externalForce[p] - ct*v);
-        if (drift != 0.0)
-        {
-            P.position[p] += drift*v;
-            moved2 = std::max(moved2, (P.position[p] - built[p]).squaredNorm());
-        }
+        P.position[p] += drift*v;
+        moved2 = std::max(moved2, (P.position[p] - built[p]).squaredNorm());
+        Vector3 source = P.externalForce[p];
+        if constexpr (Gravity) source += buoyantWeight_[p];
+        if constexpr (Dlvo) source += 0.5*P.dlvoForce[p];
+        const double w = drift*source.dot(v);
+        work += w;
+        gross += std::abs(w);
     }
     if (!lockRotation_)
     {
         for (std::size_t p = 0; p < P.size(); ++p)
         {
+            if (inverseInertia_[p] == 0.0) continue;   // fixed
+            Vector3& w = P.angularVelocity[p];
+            w += dt*inverseInertia_[p]*(internalTorque_[p] + P.externalTorque[p] - cr*w);
+            const double torqueWork = drift*P.externalTorque[p].dot(w);
+            work += torqueWork;
+            gross += std::abs(torqueWork);
+        }
+    }
+    stepWork_ += work;
+    stepGrossWork_ += gross;
+    return moved2;
+}
+
+template<bool Dlvo>
+void DemSystem::secondKick(double dt, double fullStep)
+{
+    // The second half of the DLVO work with the new force and v(n+1/2),
+    // then the kick
+    const double ct = laws_.translationalDamping;
+    const double cr = laws_.rotationalDamping;
+    Particles& P = particles_;
+    double work = 0.0, gross = 0.0;
+    for (std::size_t p = 0; p < P.size(); ++p)
+    {
+        if (inverseMass_[p] == 0.0) continue;   // fixed
+        Vector3& v = P.velocity[p];
+        if constexpr (Dlvo)
+        {
+            const double w = 0.5*fullStep*P.dlvoForce[p].dot(v);
+            work += w;
+            gross += std::abs(w);
+        }
+        v += dt*inverseMass_[p]*(internalForce_[p] + P.externalForce[p] - ct*v);
+    }
+    if (!lockRotation_)
+    {
+        for (std::size_t p = 0; p < P.size(); ++p)
+        {
+            if (inverseInertia_[p] == 0.0) continue;   // fixed
             Vector3& w = P.angularVelocity[p];
             w += dt*inverseInertia_[p]*(internalTorque_[p] + P.externalTorque[p] - cr*w);
         }
     }
-    return moved2;
+    stepWork_ += work;
+    stepGrossWork_ += gross;
 }
 
 void DemSystem::computeForces(double dt, bool advanceHistory)
@@ -332,6 +448,7 @@ void DemSystem::computeForces(double dt, bool advanceHistory)
         std::fill(P.contactTorque.begin(), P.contactTorque.end(), Vector3::Zero());
     }
     if (laws_.dlvo) std::fill(P.dlvoForce.begin(), P.dlvoForce.end(), Vector3::Zero());
+    worstOverlap_ = OverlapRecord{};
     if (laws_.lubrication)
     {
         std::fill(P.lubricationForce.begin(), P.lubricationForce.end(), Vector3::Zero());
@@ -389,6 +506,12 @@ void DemSystem::pairForces(double dt, bool advanceHistory)
     Vector3* contactForce_ = P.contactForce.data();
     Vector3* contactTorque = P.contactTorque.data();
     const ContactLaw contactLaw = laws_.contact ? *laws_.contact : ContactLaw{};
+    // The overlap bound, every step: the largest ratio is kept locally (a
+    // member store in the loop would make the compiler reload the arrays)
+    const double overlapFraction = checks_.maxOverlapFraction > 0.0
+                                 ? checks_.maxOverlapFraction
+                                 : std::numeric_limits<double>::infinity();
+    OverlapRecord worst;
 
     for (NeighbourPair& pair : neighbours_.pairs())
     {
@@ -429,6 +552,11 @@ void DemSystem::pairForces(double dt, bool advanceHistory)
                 const Vector3 arm = n.cross(ft);
                 contactTorque[i] += ci*arm;
                 contactTorque[j] += cj*arm;
+                const double allowed = overlapFraction*std::min(ri, rj);
+                if (-h > allowed && -h > worst.ratio*allowed)
+                {
+                    worst = {-h/allowed, -h, std::size_t(i), std::size_t(j), -1};
+                }
             }
             else
             {
@@ -460,6 +588,7 @@ void DemSystem::pairForces(double dt, bool advanceHistory)
             }
         }
     }
+    if (worst.ratio > worstOverlap_.ratio) worstOverlap_ = worst;
 }
 
 template<bool Contact, bool Dlvo, bool Lubrication>
@@ -471,6 +600,9 @@ void DemSystem::wallForces(double dt, bool advanceHistory)
     }
     const double range = neighbours_.range();
     Particles& P = particles_;
+    const double overlapFraction = checks_.maxOverlapFraction > 0.0
+                                 ? checks_.maxOverlapFraction
+                                 : std::numeric_limits<double>::infinity();
 
     for (const WallCandidate& candidate : wallCandidates_)
     {
@@ -502,6 +634,8 @@ void DemSystem::wallForces(double dt, bool advanceHistory)
                                                   relative, dt, advanceHistory,
                                                   history, ft);
                 P.contactTorque[p] += c*n.cross(ft);
+                const double allowed = overlapFraction*r;
+                if (-h > allowed) recordOverlap(-h/allowed, -h, p, p, candidate.wall);
             }
             else
             {
@@ -532,7 +666,7 @@ void DemSystem::wallForces(double dt, bool advanceHistory)
     }
 }
 
-void DemSystem::check() const
+void DemSystem::check(double dt, bool measured) const
 {
     // Fast pass: a NaN or Inf anywhere makes the sum non-finite, and the
     // extremes along the wall axes say whether a centre left the box; only
@@ -552,36 +686,129 @@ void DemSystem::check() const
         outside = outside || (!box_.periodic(a) && (lowest[a] < box_.lo[a]
                                                      || highest[a] > box_.hi[a]));
     }
-    if (std::isfinite(sum) && !outside) return;
-
-    for (std::size_t p = 0; p < particles_.size(); ++p)
+    if (!std::isfinite(sum) || outside)
     {
-        if (particles_.fixed[p]) continue;
-        const Vector3& x = particles_.position[p];
-        const Vector3& v = particles_.velocity[p];
-        if (!x.allFinite() || !v.allFinite() || !particles_.angularVelocity[p].allFinite())
+        for (std::size_t p = 0; p < particles_.size(); ++p)
         {
-            std::ostringstream msg;
-            msg << "particle id " << particles_.id[p] << " has a non-finite state at t = "
-                << time_ << " s (step " << steps_ << "): position " << vectorText(x)
-                << " m, velocity " << vectorText(v) << " m/s";
-            throw SimulationError(msg.str());
-        }
-        for (int a = 0; a < 3; ++a)
-        {
-            if (box_.periodic(a)) continue;
-            if (x[a] < box_.lo[a] || x[a] > box_.hi[a])
+            if (particles_.fixed[p]) continue;
+            const Vector3& x = particles_.position[p];
+            const Vector3& v = particles_.velocity[p];
+            if (!x.allFinite() || !v.allFinite() || !particles_.angularVelocity[p].allFinite())
             {
                 std::ostringstream msg;
-                msg << "particle id " << particles_.id[p] << " left the domain through the "
-                    << (x[a] < box_.lo[a] ? "lower " : "upper ") << "xyz"[a]
-                    << " wall at t = " << time_ << " s (step " << steps_
-                    << "): position " << vectorText(x) << " m, velocity " << vectorText(v)
-                    << " m/s";
+                msg << "particle id " << particles_.id[p] << " has a non-finite state at t = "
+                    << time_ << " s (step " << steps_ << "): position " << vectorText(x)
+                    << " m, velocity " << vectorText(v) << " m/s, external force "
+                    << vectorText(particles_.externalForce[p]) << " N; " << stepText(dt);
                 throw SimulationError(msg.str());
+            }
+            for (int a = 0; a < 3; ++a)
+            {
+                if (box_.periodic(a)) continue;
+                if (x[a] < box_.lo[a] || x[a] > box_.hi[a])
+                {
+                    const bool lower = x[a] < box_.lo[a];
+                    std::ostringstream msg;
+                    msg << "particle id " << particles_.id[p] << " left the domain through the "
+                        << (lower ? "lower " : "upper ") << "xyz"[a] << " wall at t = " << time_
+                        << " s (step " << steps_ << "): position " << vectorText(x)
+                        << " m, velocity " << vectorText(v) << " m/s; the wall is at "
+                        << "xyz"[a] << " = " << (lower ? box_.lo[a] : box_.hi[a]) << " m";
+                    throw SimulationError(msg.str());
+                }
             }
         }
     }
+    if (worstOverlap_.ratio > 1.0) throwOverlap(dt);
+    if (!measured) return;
+    if (checks_.energy && ledger_.excess() > checks_.energyTolerance*ledger_.scale())
+    {
+        throwEnergy(dt);
+    }
+}
+
+std::string DemSystem::stepText(double dt) const
+{
+    std::ostringstream s;
+    s << "the step dt = " << dt << " s";
+    const double period = contactStepBound(1.0);
+    if (std::isfinite(period))
+    {
+        s << " is lambda = " << dt/period << " times sqrt(min m / k_n) = " << period
+          << " s (eq (14) asks lambda <= 0.1-0.3)";
+    }
+    const double lubrication = lubricationStepBound();
+    if (std::isfinite(lubrication))
+    {
+        s << (std::isfinite(period) ? " and " : " is ") << dt/lubrication
+          << " times the lubrication bound min m / sum c(h_min) = " << lubrication << " s";
+    }
+    return s.str();
+}
+
+void DemSystem::throwOverlap(double dt) const
+{
+    const OverlapRecord& o = worstOverlap_;
+    const Particles& P = particles_;
+    std::ostringstream msg;
+    msg << "contact overlap above the bound at t = " << time_ << " s (step " << steps_ << "): ";
+    const double smaller =
+        o.wall >= 0 ? P.radius[o.i] : std::min(P.radius[o.i], P.radius[o.j]);
+    if (o.wall >= 0)
+    {
+        const int a = o.wall/2;
+        msg << "particle id " << P.id[o.i] << " at " << vectorText(P.position[o.i])
+            << " m overlaps the " << (o.wall % 2 == 0 ? "lower " : "upper ") << "xyz"[a]
+            << " wall (" << "xyz"[a] << " = " << (o.wall % 2 == 0 ? box_.lo[a] : box_.hi[a])
+            << " m) by " << o.overlap << " m, ";
+    }
+    else
+    {
+        msg << "particles id " << P.id[o.i] << " at " << vectorText(P.position[o.i])
+            << " m and id " << P.id[o.j] << " at " << vectorText(P.position[o.j])
+            << " m (positions in the box) overlap by " << o.overlap << " m, ";
+    }
+    msg << 100.0*o.overlap/smaller << "% of the " << (o.wall >= 0 ? "" : "smaller ")
+        << "radius " << smaller << " m, above the limit of " << 100.0*checks_.maxOverlapFraction
+        << "% (DemChecks::maxOverlapFraction): the particles pass through each other. The "
+           "contact is too soft for the load (k_n = "
+        << (laws_.contact ? laws_.contact->normalStiffness : 0.0)
+        << " N/m) or the step too large: " << stepText(dt);
+    throw SimulationError(msg.str());
+}
+
+void DemSystem::throwEnergy(double dt) const
+{
+    // Where: the free particle of the largest kinetic energy
+    const Particles& P = particles_;
+    std::size_t fastest = 0;
+    double largest = -1.0;
+    for (std::size_t p = 0; p < P.size(); ++p)
+    {
+        if (P.fixed[p]) continue;
+        const double e = P.mass[p]*P.velocity[p].squaredNorm()
+                       + P.inertia[p]*P.angularVelocity[p].squaredNorm();
+        if (e > largest)
+        {
+            largest = e;
+            fastest = p;
+        }
+    }
+    const EnergyLedger& l = ledger_;
+    std::ostringstream msg;
+    msg << "energy grew without a source at t = " << time_ << " s (step " << steps_
+        << "): the free particles' mechanical energy (kinetic + contact springs) is "
+        << l.energy << " J, its start value plus the work of the external, gravity and DLVO "
+           "forces "
+        << l.startEnergy + l.sourceWork << " J; the excess " << l.excess()
+        << " J is above the tolerance " << checks_.energyTolerance
+        << " (DemChecks::energyTolerance) of the energy that flowed through, " << l.scale()
+        << " J. The most energetic particle is id " << P.id[fastest] << " at "
+        << vectorText(P.position[fastest]) << " m, velocity " << vectorText(P.velocity[fastest])
+        << " m/s. An explicit contact spring (or lubrication dashpot) stepped above its "
+           "stability limit does this: "
+        << stepText(dt);
+    throw SimulationError(msg.str());
 }
 
 } // namespace fines::dem

@@ -12,6 +12,8 @@
 #include "dem/neighbourList.h"
 #include "dem/particles.h"
 
+#include <cmath>
+#include <iosfwd>
 #include <stdexcept>
 #include <string>
 
@@ -36,6 +38,37 @@ struct ParticleSpec
 struct SimulationError : std::runtime_error
 {
     using std::runtime_error::runtime_error;
+};
+
+//- The run-time checks of DemSystem::step beyond NaN and leaving the box
+//  (DemSystem::check), with their thresholds; see DemSystem::setChecks
+struct DemChecks
+{
+    //- The energy check runs every this many steps: the work of the
+    //  sources is summed each step, the energy is measured by an extra pass
+    //  over the particles and contacts. An instability above eq (14) grows
+    //  by a factor 16 in energy per step, so the delay costs no finite
+    //  state. The overlap bound is checked every step, in the force loop.
+    static constexpr long interval = 8;
+
+    //- Energy ledger: the free particles' mechanical energy E (kinetic,
+    //  translational and rotational, plus the elastic energy of the contact
+    //  springs, normal and tangential) may not grow beyond its start value
+    //  plus the work W supplied by the external (coupling), gravity and DLVO
+    //  forces by more than energyTolerance times the energy scale
+    //  E_start + sum |dW| (the energy that has flowed through the ledger).
+    //  Dissipation (dashpots, friction, lubrication, global damping) only
+    //  lowers E - W. A contact spring stepped above the stability limit of
+    //  eq (14) gains energy at every oscillation, exponentially; a stable
+    //  step keeps velocity Verlet's error near (dt^2 k / 4m) of the spring
+    //  energy, a few per cent at lambda = 0.1-0.3 and bounded.
+    bool energy = true;
+    double energyTolerance = 0.1;
+    //- Largest overlap of a contact as a fraction of the smaller radius
+    //  (against a wall: of the radius). Above it the contact is too soft for
+    //  the load or the step too large: particles pass through each other.
+    //  Zero or less switches the check off.
+    double maxOverlapFraction = 0.1;
 };
 
 class DemSystem
@@ -97,6 +130,41 @@ public:
     //- Translational plus rotational kinetic energy of the free particles [J]
     double kineticEnergy() const;
 
+    //- The energy ledger of DemChecks::energy [J]: E = kinetic + contact
+    //  spring energy of the free particles at the last step, E at the start
+    //  (first prepare), W the work of the external, gravity and DLVO forces
+    //  since then, and the scale sum |dW| + E_start the tolerance applies to
+    struct EnergyLedger
+    {
+        double energy = 0.0;
+        double startEnergy = 0.0;
+        double sourceWork = 0.0;
+        double grossWork = 0.0;
+        //- E - E_start - W: the energy that came from nowhere [J]
+        double excess() const { return energy - startEnergy - sourceWork; }
+        double scale() const { return std::abs(startEnergy) + grossWork; }
+    };
+    const EnergyLedger& energyLedger() const { return ledger_; }
+    //- Start the ledger again from the current state: for a caller that
+    //  sets velocities or positions itself (not by forces)
+    void resetEnergyLedger();
+
+    const DemChecks& checks() const { return checks_; }
+    void setChecks(const DemChecks& checks) { checks_ = checks; }
+
+    //- The full state for a restart, binary with a versioned header and exact
+    //  doubles: particles (all arrays, periodic images included), the
+    //  neighbour list (pairs, tangential histories, positions at the build),
+    //  wall histories and candidates, the forces of the last evaluation, time,
+    //  step count and the energy ledger. readState restores it into a system
+    //  constructed with the same box, laws, rotation lock and skin (checked:
+    //  a mismatch throws naming the item); one without particles, or with the
+    //  same particle ids in the same order (as built from the same scene).
+    //  The restored system continues bit-for-bit as the saved one would.
+    //  Errors throw std::runtime_error starting with source.
+    void writeState(std::ostream& out) const;
+    void readState(std::istream& in, const std::string& source = "DEM state");
+
 private:
     //- Reach beyond contact of the pair forces [m]
     double pairRange() const;
@@ -117,11 +185,54 @@ private:
     //- Rebuild the neighbour list and set the pairs' dashpots
     void rebuildNeighbours();
 
-    //- Velocities advance by dt of acceleration, then positions by drift [s];
-    //  returns the largest squared displacement since the last list build
-    double kick(double dt, double drift);
+    //- Velocities of the free particles advance by dt [s] of acceleration,
+    //  then positions by drift [s]; adds the work of the source forces to
+    //  the step's ledger; returns the largest squared displacement since the
+    //  last list build
+    template<bool Gravity, bool Dlvo>
+    double firstKick(double dt, double drift);
+    //- Velocities advance by dt [s], after the second half of the step's
+    //  DLVO work (step fullStep [s])
+    template<bool Dlvo>
+    void secondKick(double dt, double fullStep);
 
-    void check() const;
+    //- NaN/Inf, leaving through a wall and the overlap bound after a step
+    //  of dt [s]; the energy where the step measured it
+    void check(double dt, bool measured) const;
+
+    //- The spring energy of the contacts from the current positions and
+    //  histories (springEnergy_)
+    void measureContacts();
+
+    //- Throw the overlap violation found by the last force evaluation, and
+    //  the energy ledger's
+    [[noreturn]] void throwOverlap(double dt) const;
+    [[noreturn]] void throwEnergy(double dt) const;
+    //- What the contact and lubrication bounds are, against dt [s]
+    std::string stepText(double dt) const;
+
+    //- Elastic energy of the contact springs at the last measurement [J]
+    double springEnergy_ = 0.0;
+    //- Largest overlap / allowed overlap of the last force evaluation, with its
+    //  contact (wall -1: a particle pair i, j; else the wall of particle i)
+    struct OverlapRecord
+    {
+        double ratio = 0.0;
+        double overlap = 0.0;
+        std::size_t i = 0, j = 0;
+        int wall = -1;
+    };
+    OverlapRecord worstOverlap_;
+    //- Keep the contact of the largest overlap ratio (rare: called only
+    //  above the limit)
+    void recordOverlap(double ratio, double overlap, std::size_t i, std::size_t j, int wall)
+    {
+        if (ratio > worstOverlap_.ratio) worstOverlap_ = {ratio, overlap, i, j, wall};
+    }
+    //- Work of the source forces in the current step, from the kicks [J]
+    double stepWork_ = 0.0, stepGrossWork_ = 0.0;
+    EnergyLedger ledger_;
+    DemChecks checks_;
 
     Box box_;
     ForceLaws laws_;

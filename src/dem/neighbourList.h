@@ -13,6 +13,7 @@
 #include "dem/particles.h"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace fines::dem
@@ -50,6 +51,17 @@ public:
     const std::vector<Vector3>& positionsAtBuild() const { return positionAtBuild_; }
 
     long builds() const { return builds_; }
+
+    //- Put back a list as it was (for a restart, DemSystem::readState): the
+    //  pairs with their histories, the positions at the build and the build
+    //  count
+    void restore(std::vector<NeighbourPair> pairs, std::vector<Vector3> positionsAtBuild,
+                 long builds)
+    {
+        pairs_ = std::move(pairs);
+        positionAtBuild_ = std::move(positionsAtBuild);
+        builds_ = builds;
+    }
     double range() const { return range_; }
     double skin() const { return skin_; }
 

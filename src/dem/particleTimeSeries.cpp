@@ -1,6 +1,9 @@
 #include "dem/particleTimeSeries.h"
 
+#include <cmath>
+#include <filesystem>
 #include <stdexcept>
+#include <string>
 
 namespace fines::dem
 {
@@ -20,6 +23,76 @@ ParticleTimeSeriesWriter::ParticleTimeSeriesWriter(const std::string& path)
         throw std::runtime_error("cannot write the particle time series '" + path + "'");
     }
     out_ << header() << '\n';
+    out_.precision(12);
+}
+
+ParticleTimeSeriesWriter::ParticleTimeSeriesWriter(const std::string& path,
+                                                   double continueAfter)
+    : path_(path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+    {
+        *this = ParticleTimeSeriesWriter(path);
+        return;
+    }
+    std::string line;
+    const bool read = bool(std::getline(in, line));
+    if (!read || (in.eof() && std::string(header()).rfind(line, 0) == 0))
+    {
+        // Empty, or the header alone, cut off or without its line end:
+        // nothing to keep
+        in.close();
+        *this = ParticleTimeSeriesWriter(path);
+        return;
+    }
+    if (line != header())
+    {
+        throw std::runtime_error("cannot continue the particle time series '" + path
+                                 + "': its first line is not the header " + header());
+    }
+    // Rows are in time order: keep the bytes up to the first row after the
+    // restart time (or the first line without its end, cut off by a stop)
+    const double limit = continueAfter + 1e-9*std::abs(continueAfter);
+    std::streamoff keep = in.tellg();
+    long lineNumber = 1;
+    while (std::getline(in, line))
+    {
+        ++lineNumber;
+        if (in.eof()) break;   // no newline: a line cut off when the run stopped
+        std::size_t used = 0;
+        double t = 0.0;
+        try
+        {
+            t = std::stod(line, &used);
+        }
+        catch (const std::exception&)
+        {
+            used = 0;
+        }
+        if (used == 0 || used >= line.size() || line[used] != ',')
+        {
+            throw std::runtime_error("cannot continue the particle time series '" + path
+                                     + "': line " + std::to_string(lineNumber)
+                                     + " does not start with a time: '" + line.substr(0, 60)
+                                     + "'");
+        }
+        if (t > limit) break;
+        keep = in.tellg();
+    }
+    in.close();
+    std::error_code error;
+    std::filesystem::resize_file(path, std::uintmax_t(keep), error);
+    if (error)
+    {
+        throw std::runtime_error("cannot continue the particle time series '" + path
+                                 + "': " + error.message());
+    }
+    out_.open(path, std::ios::app);
+    if (!out_)
+    {
+        throw std::runtime_error("cannot write the particle time series '" + path + "'");
+    }
     out_.precision(12);
 }
 

@@ -25,6 +25,14 @@ public:
     //  std::runtime_error naming the file when it cannot be written
     explicit ParticleTimeSeriesWriter(const std::string& path);
 
+    //- Continue an existing series after a restart: keep the header and the
+    //  rows of time_s <= continueAfter [s] (relative tolerance 1e-9, so that
+    //  the restart time's own rows stay, once), drop the later ones and any
+    //  cut-off last line, then append. A missing file is started fresh.
+    //  Throws std::runtime_error naming the file when its header is not this
+    //  format's or a row's time cannot be read.
+    ParticleTimeSeriesWriter(const std::string& path, double continueAfter);
+
     //- One row per particle at the system's current time; flushed, so that
     //  the file holds every written state if the run stops later
     void write(const DemSystem& system);

@@ -13,6 +13,7 @@ namespace fines::dem
 
 using Vector3 = Eigen::Vector3d;
 
+//- A new array here must also go into the restart state (demSystemState.cpp)
 struct Particles
 {
     //- User-given identifier

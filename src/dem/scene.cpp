@@ -153,7 +153,13 @@ RunControl readRun(const SceneSection& time, const std::optional<SceneSection>& 
     r.outputInterval = r.endTime/100.0;
     if (output)
     {
-        output->allowOnly({"interval", "directory", "progressInterval"});
+        // checkpointInterval [s] is lbmDem's (checked here, read by lbmDem
+        // from the document)
+        output->allowOnly({"interval", "directory", "progressInterval", "checkpointInterval"});
+        if (output->has("checkpointInterval"))
+        {
+            output->positive("checkpointInterval", "checkpoint interval [s]");
+        }
         r.outputInterval = output->positive("interval", "output interval [s]", r.outputInterval);
         if (output->has("directory"))
         {
@@ -165,6 +171,22 @@ RunControl readRun(const SceneSection& time, const std::optional<SceneSection>& 
             "progressInterval", "wall-clock seconds between progress lines", 5.0);
     }
     return r;
+}
+
+// The run-time checks of DemSystem::step (DemChecks); the defaults are
+// DemChecks'
+DemChecks readChecks(const SceneSection& checks)
+{
+    checks.allowOnly({"energy", "energyTolerance", "maxOverlapFraction"});
+    DemChecks c;
+    c.energy = checks.boolean("energy", c.energy);
+    c.energyTolerance = checks.positive(
+        "energyTolerance", "tolerance of the energy ledger, a fraction of the energy scale [-]",
+        c.energyTolerance);
+    c.maxOverlapFraction = checks.nonNegative(
+        "maxOverlapFraction", "largest contact overlap, a fraction of the smaller radius [-]",
+        c.maxOverlapFraction);
+    return c;
 }
 
 std::string particleName(const Scene& scene, std::size_t k)
@@ -181,8 +203,13 @@ Scene readScene(const std::string& file)
     scene.file = file;
     scene.document = SceneSection::parseFile(file);
     const SceneSection root(file, "", scene.document);
+    // restart (true/false) is lbmDem's: continue from its checkpoint
     root.allowOnly({"description", "box", "material", "forces", "particles", "lockRotation",
-                    "neighbourSkin", "time", "output", "fluid"});
+                    "neighbourSkin", "time", "output", "fluid", "restart", "checks"});
+    root.boolean("restart", false);
+    // Checked here, applied by buildSystem from the document (Scene keeps
+    // its layout)
+    if (const auto checks = root.optionalSection("checks")) readChecks(*checks);
 
     scene.box = readBox(root.section("box"));
     const SceneSection material = root.section("material");
@@ -260,6 +287,11 @@ DemSystem buildSystem(const Scene& scene)
 
     DemSystem system(box, scene.laws, scene.lockRotation, scene.neighbourSkin);
     for (const ParticleSpec& p : scene.particles) system.addParticle(p);
+    if (scene.document.is_object() && scene.document.contains("checks"))
+    {
+        const SceneSection root(scene.file, "", scene.document);
+        system.setChecks(readChecks(root.section("checks")));
+    }
 
     // Overlaps, periodic images included, from a contact-range neighbour list
     Particles copy = system.particles();

@@ -5,8 +5,10 @@
 #include "passiveParticleCloud.H"
 #include "IOField.H"
 #include "Time.H"
+#include "OSspecific.H"
 
 #include <cmath>
+#include <fstream>
 
 namespace Foam
 {
@@ -30,23 +32,59 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
       : fines::dem::buildSystem(scene_)
     ),
     series_(),
-    lastSubSteps_(0)
+    lastSubSteps_(0),
+    restarted_(mesh.time().timeIndex() > 0)
 {
-    if (size())
+    // A run from a written time continues from its DEM state; a fresh run
+    // (time index 0) starts from constant/demCloudProperties, whatever lies
+    // in the start time's uniform/ (a stale state there is not read)
+    if (restarted_)
+    {
+        const fileName path(statePath());
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+        {
+            FatalErrorInFunction
+                << "the run starts from the written time "
+                << mesh.time().timeName() << " (time step "
+                << mesh.time().timeIndex() << ") but its DEM state " << path
+                << " is missing: restart from a time written by"
+                << " resolvedDemFoam, or start from the initial time"
+                << exit(FatalError);
+        }
+        try
+        {
+            system_.readState(in, path);
+        }
+        catch (const std::runtime_error& e)
+        {
+            FatalErrorInFunction
+                << "cannot continue from the DEM state: " << e.what()
+                << exit(FatalError);
+        }
+        Info<< "demCloud: continuing from the DEM state " << path
+            << " (t = " << system_.time() << " s, DEM step "
+            << system_.stepCount() << ")" << endl;
+    }
+    else if (size())
     {
         system_.prepare();
     }
 
     if (Pstream::master())
     {
-        
         const fileName path
         (
             mesh.time().globalPath()/"particles.csv"
         );
         try
         {
-            series_.reset(new fines::dem::ParticleTimeSeriesWriter(path));
+            series_.reset
+            (
+                restarted_
+              ? new fines::dem::ParticleTimeSeriesWriter(path, system_.time())
+              : new fines::dem::ParticleTimeSeriesWriter(path)
+            );
         }
         catch (const std::runtime_error& e)
         {
@@ -69,6 +107,12 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
         << ", lubrication " << (scene_.laws.lubrication ? "on" : "off")
         << ", gravity " << (scene_.laws.gravity ? "on" : "off") << nl
         << endl;
+}
+
+
+Foam::fileName Foam::demCloud::statePath() const
+{
+    return mesh_.time().timePath()/"uniform"/"demCloudState";
 }
 
 
@@ -98,18 +142,9 @@ void Foam::demCloud::evolve(const scalar dt)
     lastSubSteps_ =
         std::isfinite(bound) ? max(label(1), label(std::ceil(dt/bound))) : 1;
     const scalar subDt = dt/lastSubSteps_;
-    try
+    for (label i = 0; i < lastSubSteps_; ++i)
     {
-        for (label i = 0; i < lastSubSteps_; ++i)
-        {
-            system_.step(subDt);
-        }
-    }
-    catch (const fines::dem::SimulationError& e)
-    {
-        FatalErrorInFunction
-            << "DEM failed at t = " << mesh_.time().value() << " s: "
-            << e.what() << exit(FatalError);
+        system_.step(subDt);
     }
 }
 
@@ -185,5 +220,22 @@ void Foam::demCloud::write() const
     {
         // The DEM's clock is the fluid's (both start at the case's start)
         series_->write(system_);
+    }
+
+    // The full state for a restart (uniform/: every processor's own copy,
+    // reconstructPar takes processor0's); not at the initial time, which a
+    // fresh run rebuilds from constant/demCloudProperties
+    if (mesh_.time().timeIndex() > 0)
+    {
+        const fileName path(statePath());
+        mkDir(path.path());
+        std::ofstream out(path, std::ios::binary);
+        system_.writeState(out);
+        out.close();
+        if (!out)
+        {
+            FatalErrorInFunction
+                << "cannot write the DEM state " << path << exit(FatalError);
+        }
     }
 }

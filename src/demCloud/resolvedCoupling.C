@@ -6,6 +6,9 @@
 #include "fvc.H"
 #include "boundBox.H"
 #include "mathematicalConstants.H"
+#include "IFstream.H"
+#include "OFstream.H"
+#include "OSspecific.H"
 
 #include <cmath>
 
@@ -199,6 +202,11 @@ Foam::resolvedCoupling::resolvedCoupling
         const scalar a = P.radius[p];
         dragCoefficient_[p] = 6*constant::mathematical::pi*mu*a;
         rotationalDragCoefficient_[p] = 8*constant::mathematical::pi*mu*a*a*a;
+    }
+
+    if (cloud_.restarted())
+    {
+        readState();
     }
 
     update();
@@ -409,6 +417,103 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
     }
 
     cloud_.setHydrodynamicForces(force, torque);
+}
+
+
+Foam::resolvedCoupling::State Foam::resolvedCoupling::state() const
+{
+    State s;
+    s.lastVelocity = lastVelocity_;
+    s.lastOmega = lastOmega_;
+    s.lastForce = lastForce_;
+    s.lastTorque = lastTorque_;
+    s.lastTime = lastTime_;
+    s.haveLast = haveLast_;
+    s.dragCoefficient = dragCoefficient_;
+    s.rotationalDragCoefficient = rotationalDragCoefficient_;
+    return s;
+}
+
+
+void Foam::resolvedCoupling::setState(const State& s)
+{
+    lastVelocity_ = s.lastVelocity;
+    lastOmega_ = s.lastOmega;
+    lastForce_ = s.lastForce;
+    lastTorque_ = s.lastTorque;
+    lastTime_ = s.lastTime;
+    haveLast_ = s.haveLast;
+    dragCoefficient_ = s.dragCoefficient;
+    rotationalDragCoefficient_ = s.rotationalDragCoefficient;
+}
+
+
+Foam::fileName Foam::resolvedCoupling::statePath() const
+{
+    return mesh_.time().timePath()/"uniform"/"resolvedCouplingState";
+}
+
+
+void Foam::resolvedCoupling::writeState() const
+{
+    const fileName path(statePath());
+    mkDir(path.path());
+    // OpenFOAM's binary stream: the doubles exactly, whatever writeFormat
+    OFstream os(path, IOstream::BINARY);
+    os  << word("resolvedCouplingState") << token::SPACE << label(1) << nl
+        << lastVelocity_ << lastOmega_ << lastForce_ << lastTorque_
+        << lastTime_ << token::SPACE << label(haveLast_) << nl
+        << dragCoefficient_ << rotationalDragCoefficient_ << nl;
+    if (!os.good())
+    {
+        FatalErrorInFunction
+            << "cannot write the coupling state " << path << exit(FatalError);
+    }
+}
+
+
+void Foam::resolvedCoupling::readState()
+{
+    const fileName path(statePath());
+    IFstream is(path, IOstream::BINARY);
+    if (!is.good())
+    {
+        FatalErrorInFunction
+            << "the run continues from the DEM state of time "
+            << mesh_.time().timeName() << " but the coupling state " << path
+            << " is missing" << exit(FatalError);
+    }
+    word header;
+    label version = 0;
+    is >> header >> version;
+    if (header != "resolvedCouplingState" || version != 1)
+    {
+        FatalIOErrorInFunction(is)
+            << "not a coupling state of version 1: '" << header << "' "
+            << version << exit(FatalIOError);
+    }
+    State s;
+    label haveLast = 0;
+    is  >> s.lastVelocity >> s.lastOmega >> s.lastForce >> s.lastTorque
+        >> s.lastTime >> haveLast
+        >> s.dragCoefficient >> s.rotationalDragCoefficient;
+    s.haveLast = haveLast;
+    const label np = cloud_.size();
+    if
+    (
+        is.bad()
+     || s.dragCoefficient.size() != np
+     || s.rotationalDragCoefficient.size() != np
+     || (s.haveLast && s.lastVelocity.size() != np)
+    )
+    {
+        FatalIOErrorInFunction(is)
+            << "the coupling state does not hold " << np << " particles"
+            << " (drag coefficients of " << s.dragCoefficient.size() << ")"
+            << exit(FatalIOError);
+    }
+    setState(s);
+    Info<< "resolvedCoupling: continuing from " << path << endl;
 }
 
 

@@ -128,7 +128,26 @@ class resolvedCoupling
 
     void checkAndMapMesh();
 
+    //- Read the memory written by writeState at the current time
+    void readState();
+
 public:
+
+    //- The coupling's memory between steps: the particles' velocities and
+    //  forces at the last force evaluation (for dU_p/dt and the secant drag
+    //  coefficients) and the drag coefficients; with the DEM state and the
+    //  fluid fields it makes the state a run continues from
+    struct State
+    {
+        vectorList lastVelocity;
+        vectorList lastOmega;
+        vectorList lastForce;
+        vectorList lastTorque;
+        scalar lastTime = 0;
+        bool haveLast = false;
+        scalarList dragCoefficient;
+        scalarList rotationalDragCoefficient;
+    };
 
     //- Runtime type information
     ClassName("resolvedCoupling");
@@ -148,6 +167,22 @@ public:
     void setForces(const volVectorField& U);
 
     const volScalarField& epsilonSolid() const { return epsilonSolid_; }
+
+    //- Whether the drag is implicit in the DEM step (coupling.implicitDrag)
+    bool implicitDrag() const { return implicitDrag_; }
+
+    //- The memory between steps, and setting it back (last good state,
+    //  restart)
+    State state() const;
+    void setState(const State& state);
+
+    //- The file of the coupling's memory at the current time
+    fileName statePath() const;
+
+    //- Write the memory to statePath() (binary, exact), at the write times
+    //  beside the cloud's DEM state; a restarted cloud's coupling reads it
+    //  back in the constructor (FatalError when missing)
+    void writeState() const;
 
     //- Solid volume over the mesh [m^3], all processors
     scalar solidVolume() const;

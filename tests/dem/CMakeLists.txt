@@ -1,8 +1,10 @@
 add_executable(demTests
     testCollision.cpp
+    testDetectors.cpp
     testDlvoApproach.cpp
     testForceLaws.cpp
     testNeighbourList.cpp
+    testRestart.cpp
     testScene.cpp
     testSceneWriter.cpp
     testSliding.cpp

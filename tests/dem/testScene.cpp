@@ -179,8 +179,27 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"noParticles", [](json& s) { s["particles"] = json::array(); },
                  "particles: the scene has no particles"},
         BadScene{"contactWithoutStiffness", [](json& s) { s["material"].erase("normalStiffness"); },
-                 "material.normalStiffness: missing"}),
+                 "material.normalStiffness: missing"},
+        BadScene{"checksMisspelt", [](json& s) { s["checks"] = {{"maxOverlap", 0.2}}; },
+                 "checks.maxOverlap: unknown key"},
+        BadScene{"checksNegativeTolerance", [](json& s) { s["checks"] = {{"energyTolerance", -1}}; },
+                 "checks.energyTolerance: expected a positive number"},
+        BadScene{"checksEnergyText", [](json& s) { s["checks"] = {{"energy", "off"}}; },
+                 "checks.energy: expected true or false"}),
     [](const ::testing::TestParamInfo<BadScene>& param) { return param.param.name; });
+
+// The "checks" section sets the thresholds of the run-time detectors
+TEST(Scene, ChecksSetTheDetectors)
+{
+    json scene = validScene();
+    EXPECT_EQ(buildSystem(readScene(writeScene(scene, "defaultChecks"))).checks().maxOverlapFraction,
+              DemChecks{}.maxOverlapFraction);
+    scene["checks"] = {{"energy", false}, {"energyTolerance", 0.3}, {"maxOverlapFraction", 0.05}};
+    const DemSystem system = buildSystem(readScene(writeScene(scene, "checks")));
+    EXPECT_FALSE(system.checks().energy);
+    EXPECT_EQ(system.checks().energyTolerance, 0.3);
+    EXPECT_EQ(system.checks().maxOverlapFraction, 0.05);
+}
 
 TEST(Scene, StepAboveBoundRunsWhenAllowed)
 {

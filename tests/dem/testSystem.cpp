@@ -23,9 +23,15 @@ ForceLaws elasticContact()
     return laws;
 }
 
-// A loose gas of millimetre spheres with random velocities on a lattice
+// A loose gas of millimetre spheres with random velocities on a lattice.
+// Soft on purpose (fast crossings of the periodic box): at up to 1.7 m/s on
+// k_n = 1e3 N/m a head-on impact overlaps by 10% of the radius, so the
+// overlap bound is raised to 20% here.
 void addGas(DemSystem& system, int perAxis, double spacing, unsigned seed, double fixedShare)
 {
+    DemChecks checks;
+    checks.maxOverlapFraction = 0.2;
+    system.setChecks(checks);
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     long id = 0;
@@ -166,11 +172,16 @@ TEST(System, LubricationStepBound)
     EXPECT_EQ(system.timeStepBound(0.1), system.lubricationStepBound());
     EXPECT_NE(system.stepBoundText(0.1).find("lubrication bound"), std::string::npos);
 
-    // Two equal spheres 10 nm apart (below h_min) approaching head-on
+    // Two equal spheres 10 nm apart (below h_min) approaching head-on; the
+    // energy detector is off here to see the blow-up itself (testDetectors
+    // has it on)
     auto relativeSpeedAfter = [&](double stepOverMeffC) {
         Box wide;
         wide.hi = Vector3(1e-4, 1e-4, 1e-4);
         DemSystem pair(wide, laws, false, 5e-7);
+        DemChecks checks;
+        checks.energy = false;
+        pair.setChecks(checks);
         pair.addParticle({0, 2e-6, 2650, {5e-5, 5e-5, 5e-5}, {1e-6, 0, 0}});
         pair.addParticle({1, 2e-6, 2650, {5.401e-5, 5e-5, 5e-5}, {-1e-6, 0, 0}});
         const double meff = 0.5*pair.particles().mass[0];

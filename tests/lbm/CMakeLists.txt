@@ -4,6 +4,7 @@ add_executable(lbmTests
     testImmersedBoundary.cpp
     testMarkedCells.cpp
     testPoiseuille.cpp
+    testRestart.cpp
     testSettlingSphere.cpp
     testStreaming.cpp
     testTaylorGreen.cpp
@@ -22,3 +23,15 @@ add_test(NAME lbm.lbmDemEndToEnd
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testLbmDem.sh $<TARGET_FILE:lbmDem>
             ${CMAKE_CURRENT_BINARY_DIR}/lbmDemEndToEnd)
 set_tests_properties(lbm.lbmDemEndToEnd PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
+add_test(NAME lbm.lbmDemDetectors
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testLbmDemDetectors.sh $<TARGET_FILE:lbmDem>
+            ${CMAKE_CURRENT_BINARY_DIR}/lbmDemDetectors)
+set_tests_properties(lbm.lbmDemDetectors PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
+# Restart bit for bit: one thread, so that the sums of the immersed boundary's
+# forces are added in one order (the script sets OMP_NUM_THREADS=1 itself)
+add_test(NAME lbm.lbmDemRestart
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testLbmDemRestart.sh $<TARGET_FILE:lbmDem>
+            $<TARGET_FILE:demRun> ${CMAKE_CURRENT_BINARY_DIR}/lbmDemRestart)
+set_tests_properties(lbm.lbmDemRestart PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")

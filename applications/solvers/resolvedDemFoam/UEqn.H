@@ -20,4 +20,8 @@ if (pimple.momentumPredictor())
     solve(UEqn == -fvc::grad(p));
 
     fvOptions.correct(U);
+
+    // A NaN here would make OpenFOAM's own bookkeeping of the pressure
+    // solver fail (its solverPerformance entry reads back 'nan')
+    detectors.checkFluid("the momentum predictor");
 }

@@ -31,6 +31,7 @@ while (pimple.correctNonOrthogonal())
     pEqn.setReference(pRefCell, pRefValue);
 
     pEqn.solve(mesh.solver(p.select(pimple.finalInnerIter())));
+    detectors.checkFluid("the pressure solution");
 
     if (pimple.finalNonOrthogonalIter())
     {
@@ -46,3 +47,4 @@ p.relax();
 U = HbyA - rAU*fvc::grad(p);
 U.correctBoundaryConditions();
 fvOptions.correct(U);
+detectors.checkFluid("the velocity correction");

@@ -21,8 +21,18 @@ Description
     eq (14) under that force, then the solid fraction at the new positions.
 
     At each write time: the fields (U, p, epsilonSolid), the lagrangian cloud
-    lagrangian/demCloud, a row per particle of particles.csv, and a progress
-    line (simulated time, percentage, time left).
+    lagrangian/demCloud, a row per particle of particles.csv, the DEM and
+    coupling states in uniform/ (demCloudState, resolvedCouplingState), and
+    a progress line (simulated time, percentage, time left). A run started
+    from a written time (startFrom latestTime) continues from those states
+    and continues particles.csv (src/demCloud/README.md, Restart).
+
+    Failures are detected at run time (failureDetectors, libdemCloud): a
+    fixed step's Courant number above maxCo, the step against a light
+    particle's relaxation time, a non-finite U or p, and the DEM's errors
+    (a particle's state not finite, a centre through a wall, DemSystem's
+    own detectors). The run then writes the last good state at its time and
+    stops with a FatalError naming what failed, where and when.
 
 \*---------------------------------------------------------------------------*/
 
@@ -32,8 +42,11 @@ Description
 
 #include "demCloud.H"
 #include "resolvedCoupling.H"
+#include "failureDetectors.H"
 
 #include "dem/progress.h"
+
+#include "sigFpe.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -47,6 +60,12 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
+
+    // OpenFOAM's floating-point trap (trapFpe) would end a run that produces
+    // a NaN or an overflow with a bare SIGFPE; untrapped, the NaN reaches the
+    // failure detectors, which name the cell or particle and write the last
+    // good state first
+    sigFpe::unset(true);
     #include "createTime.H"
     #include "createMesh.H"
     #include "createControl.H"
@@ -67,6 +86,12 @@ int main(int argc, char *argv[])
     {
         cloud.write();
     }
+
+    // Run-time failure detection; the start is the first good state
+    failureDetectors detectors
+    (
+        runTime, U, p, phi, cloud, coupling, rho.value(), nu.value()
+    );
 
     // The smallest cell edge, for the diffusion bound of the time step
     scalar smallestCellEdge = GREAT;
@@ -91,6 +116,7 @@ int main(int argc, char *argv[])
         #include "CourantNo.H"
         #include "setDeltaT.H"
         #include "diffusionLimit.H"
+        detectors.checkBeforeStep(adjustTimeStep, maxCo);
 
         ++runTime;
 
@@ -110,8 +136,9 @@ int main(int argc, char *argv[])
 
         // --- The particles: forces from the flow, DEM sub-steps, new cover
         coupling.setForces(U);
-        cloud.evolve(runTime.deltaTValue());
+        detectors.evolveCloud(runTime.deltaTValue());
         coupling.update();
+        detectors.keep();
         ++steps;
 
         Info<< "demCloud: " << cloud.lastSubSteps() << " DEM sub-steps" << endl;
@@ -121,6 +148,8 @@ int main(int argc, char *argv[])
         if (runTime.writeTime())
         {
             cloud.write();
+            coupling.writeState();
+            detectors.written();
             if (Pstream::master())
             {
                 const scalar wall = fines::dem::secondsSince(start);

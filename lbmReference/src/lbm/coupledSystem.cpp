@@ -75,6 +75,19 @@ void CoupledSystem::step()
     time_ = steps_ * units_.dt;
 }
 
+void CoupledSystem::restoreSteps(std::int64_t steps, int lastSubSteps)
+{
+    if (steps < 0 || lastSubSteps < 0)
+    {
+        throw std::invalid_argument("CoupledSystem::restoreSteps: negative step count "
+                                    + std::to_string(steps) + " or sub-steps "
+                                    + std::to_string(lastSubSteps));
+    }
+    steps_ = steps;
+    lastSubSteps_ = lastSubSteps;
+    time_ = steps_ * units_.dt;
+}
+
 void CoupledSystem::run(std::int64_t steps)
 {
     for (std::int64_t s = 0; s < steps; ++s)

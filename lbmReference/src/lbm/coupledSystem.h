@@ -79,6 +79,10 @@ class CoupledSystem
     //- Simulated time [s] and coupled steps taken
     double time() const { return time_; }
     std::int64_t stepCount() const { return steps_; }
+    //- For a restart: the step count (time = steps dt, as step() sets it) and
+    //  the sub-steps of the last step. The lattice and the DEM restore their
+    //  own state (FluidLattice::readState, DemSystem::readState).
+    void restoreSteps(std::int64_t steps, int lastSubSteps);
 
     FluidLattice& lattice() { return lattice_; }
     ImmersedBoundary& immersedBoundary() { return ib_; }

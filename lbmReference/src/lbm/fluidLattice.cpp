@@ -1,8 +1,12 @@
 #include "lbm/fluidLattice.h"
 
+#include "lbm/binaryState.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <istream>
+#include <ostream>
 #include <new>
 #include <sstream>
 #include <stdexcept>
@@ -282,6 +286,122 @@ void FluidLattice::setPopulations(int ix, int iy, int iz, const std::array<doubl
     for (int i = 0; i < q; ++i) data_[0][storedAt(kind, n, i)] = f[i];
 }
 
+// ---- Restart -------------------------------------------------------------------
+
+namespace
+{
+
+const char* const latticeTag = "fines::lbm::FluidLattice";
+constexpr std::uint32_t latticeVersion = 1;
+
+std::string describe(const Domain& d, double omega)
+{
+    std::ostringstream s;
+    s << d.nx << " x " << d.ny << " x " << d.nz << " cells (";
+    for (int a = 0; a < 3; ++a)
+        s << (a ? ", " : "") << (d.boundary[a] == Boundary::wall ? "wall" : "periodic");
+    // 12 digits: tau as the user gave it (1/omega is a rounding away)
+    s.precision(12);
+    s << "), tau " << 1.0/omega;
+    return s.str();
+}
+
+} // namespace
+
+template<class Visit>
+void FluidLattice::forEachStored(const Visit& visit) const
+{
+    // storedAt, row by row: the offsets of a cell depend on its position
+    // class per axis only
+    const detail::SweepTables& t = tables(nextKind());
+    const int nx = domain_.nx, ny = domain_.ny, nz = domain_.nz;
+    std::int64_t at[q];
+    for (int iz = 0; iz < nz; ++iz)
+        for (int iy = 0; iy < ny; ++iy)
+        {
+            const auto& row = t.rows[detail::positionClass(iz, nz)][detail::positionClass(iy, ny)];
+            for (int ix = 0; ix < nx; ++ix)
+            {
+                const std::int64_t n = domain_.index(ix, iy, iz);
+                const detail::CellOffsets& o = row.x[detail::positionClass(ix, nx)];
+                for (int i = 0; i < q; ++i) at[i] = n + o.read[i];
+                visit(n, at);
+            }
+        }
+}
+
+void FluidLattice::writeState(std::ostream& out) const
+{
+    binary::putTag(out, latticeTag, latticeVersion);
+    binary::put(out, std::int32_t(domain_.nx));
+    binary::put(out, std::int32_t(domain_.ny));
+    binary::put(out, std::int32_t(domain_.nz));
+    for (int a = 0; a < 3; ++a)
+        binary::put(out, std::uint8_t(domain_.boundary[a] == Boundary::wall));
+    binary::put(out, omega_);
+    binary::put(out, time_);
+    const std::int64_t cells = domain_.cells();
+    std::vector<double> f(std::size_t(cells)*q);
+    const double* d = data_[0].get();
+    forEachStored([&](std::int64_t n, const std::int64_t (&at)[q]) {
+        for (int i = 0; i < q; ++i) f[std::size_t(n*q + i)] = d[at[i]];
+    });
+    out.write(reinterpret_cast<const char*>(f.data()), std::streamsize(f.size()*sizeof(double)));
+    if (!out) throw std::runtime_error("lbm::FluidLattice: writing the lattice state failed");
+}
+
+void FluidLattice::readState(std::istream& in)
+{
+    binary::getTag(in, latticeTag, latticeVersion);
+    Domain saved;
+    saved.nx = binary::get<std::int32_t>(in, "the lattice's cells along x");
+    saved.ny = binary::get<std::int32_t>(in, "the lattice's cells along y");
+    saved.nz = binary::get<std::int32_t>(in, "the lattice's cells along z");
+    for (int a = 0; a < 3; ++a)
+        saved.boundary[a] = binary::get<std::uint8_t>(in, "the lattice's boundaries")
+            ? Boundary::wall : Boundary::periodic;
+    const double omega = binary::get<double>(in, "the lattice's relaxation rate");
+    const auto time = binary::get<std::int64_t>(in, "the lattice's step count");
+    if (saved.nx != domain_.nx || saved.ny != domain_.ny || saved.nz != domain_.nz
+        || saved.boundary != domain_.boundary || omega != omega_)
+    {
+        throw std::runtime_error("the lattice state was written for " + describe(saved, omega)
+                                 + ", this lattice has " + describe(domain_, omega_));
+    }
+    if (time < 0) throw std::runtime_error("the lattice state has a negative step count");
+    const std::int64_t cells = domain_.cells();
+    std::vector<double> f(std::size_t(cells)*q);
+    if (!in.read(reinterpret_cast<char*>(f.data()), std::streamsize(f.size()*sizeof(double))))
+    {
+        throw std::runtime_error("the state ends early, reading the lattice's populations ("
+                                 + std::to_string(cells) + " cells)");
+    }
+    // Where the populations lie depends on the parity of the next step
+    time_ = time;
+    double* d = data_[0].get();
+    forEachStored([&](std::int64_t n, const std::int64_t (&at)[q]) {
+        for (int i = 0; i < q; ++i) d[at[i]] = f[std::size_t(n*q + i)];
+    });
+}
+
+void FluidLattice::save(Snapshot& snapshot) const
+{
+    snapshot.time = time_;
+    const double* d = data_[0].get();
+    snapshot.populations.assign(d, d + q*stride_);
+}
+
+void FluidLattice::restore(const Snapshot& snapshot)
+{
+    if (snapshot.time < 0 || snapshot.populations.size() != std::size_t(q*stride_))
+    {
+        throw std::invalid_argument("lbm::FluidLattice::restore: the snapshot is empty or of "
+                                    "another lattice");
+    }
+    std::copy(snapshot.populations.begin(), snapshot.populations.end(), data_[0].get());
+    time_ = snapshot.time;
+}
+
 namespace
 {
 
@@ -349,7 +469,13 @@ double FluidLattice::maxSpeed() const
 {
     const MacroscopicFields f = fields();
     double umax = 0.0;
-    for (const auto& u : f.u) umax = std::max(umax, std::sqrt(u[0]*u[0] + u[1]*u[1] + u[2]*u[2]));
+    for (const auto& u : f.u)
+    {
+        const double speed = std::sqrt(u[0]*u[0] + u[1]*u[1] + u[2]*u[2]);
+        // A non-finite speed is the answer: std::max would drop a NaN
+        if (!std::isfinite(speed)) return speed;
+        umax = std::max(umax, speed);
+    }
     return umax;
 }
 

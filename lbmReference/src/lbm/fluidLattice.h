@@ -32,6 +32,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -94,13 +95,39 @@ public:
     std::array<double, d3q15::q> populations(int ix, int iy, int iz) const;
     void setPopulations(int ix, int iy, int iz, const std::array<double, d3q15::q>& f);
 
+    //- The whole state for a restart: the populations of every cell (as
+    //  populations() gives them, so that either scheme and either AA parity
+    //  reads them back) and the step count, in a versioned binary block
+    //  (binaryState.h). The body force and the marks are not state: the owner
+    //  sets the force, the immersed boundary the marks.
+    void writeState(std::ostream& out) const;
+    //- Reads what writeState wrote. Throws std::runtime_error when the block
+    //  is not a lattice state, ends early, or was written for another domain
+    //  (cells, boundaries) or another tau; the lattice is unchanged then.
+    //  Restored, the lattice continues bit for bit as the one that wrote it.
+    void readState(std::istream& in);
+
+    //- A copy of the state in memory, the populations as they lie in
+    //  storage: a quick snapshot (one copy of the arrays, no reordering) of
+    //  a state to come back to, e.g. the last good state of a run. Not a
+    //  file format (writeState is).
+    struct Snapshot
+    {
+        std::int64_t time = -1;
+        std::vector<double> populations;
+    };
+    void save(Snapshot& snapshot) const;
+    //- Back to a snapshot of this lattice; throws std::invalid_argument for
+    //  an empty one or one of another size
+    void restore(const Snapshot& snapshot);
+
     //- Density and velocity of a cell, eqs (16), (17) with Guo's shift
     CellState cell(int ix, int iy, int iz) const;
     //- All cells
     MacroscopicFields fields() const;
     //- Sum of all populations: the total mass
     double totalMass() const;
-    //- Largest speed |u| over the cells
+    //- Largest speed |u| over the cells; NaN or Inf when a cell is not finite
     double maxSpeed() const;
     //- Lattice Mach number of the largest speed, maxSpeed()/c_s (report it, or
     //  check it with LatticeUnits::checkMachNumber in SI)
@@ -149,6 +176,9 @@ private:
     const detail::SweepTables& tables(StepKind kind) const;
     std::int64_t storedAt(StepKind kind, std::int64_t n, int i) const;
     void load(std::int64_t n, double (&f)[d3q15::q]) const;
+    //- visit(n, at) for every cell n, at[i] = where population i lies now
+    template<class Visit>
+    void forEachStored(const Visit& visit) const;
 
     template<class Cells>
     void stepWith(Cells* cells);

@@ -161,10 +161,26 @@ public:
                      const Eigen::Vector3d& origin = Eigen::Vector3d::Zero());
 
     //- Solid fractions, marks and rigid-body velocities from the spheres (SI).
-    //  Clears the old marks. Throws std::invalid_argument on a radius <= 0.
+    //  Replaces the old marks. Throws std::invalid_argument on a radius <= 0.
+    //  Incremental (the default, setIncremental): with the same number of
+    //  spheres as the last update, only the cells of the spheres that changed
+    //  (centre, radius, velocity or angular velocity; where they were and
+    //  where they are) are worked out again, the others keep theirs; the
+    //  result is bit-for-bit that of a full update (a cell's numbers depend
+    //  only on the spheres touching it, summed in sphere order either way).
+    //  A full update clears every mark of the lattice.
     void update(const std::vector<ImmersedSphere>& spheres);
     //- The same from the DEM's particles (unwrapped positions are not needed)
     void update(const dem::Particles& particles);
+
+    //- Incremental updates on (default) or every update a full one (for
+    //  comparison: the benchmark and the bit-for-bit test)
+    void setIncremental(bool on) { incremental_ = on; }
+    bool incremental() const { return incremental_; }
+    //- Updates since construction that were full ones, and the cells the
+    //  last update worked out (all marked cells for a full one)
+    std::size_t fullUpdates() const { return fullUpdates_; }
+    std::size_t cellsRecomputed() const { return cellsRecomputed_; }
 
     //- One lattice step with the immersed boundary, then reduce()
     void step();
@@ -201,6 +217,17 @@ public:
 private:
     //- Zeroes the per-thread accumulators (sized for omp_get_max_threads())
     void clearAccumulators();
+    //- The update from scratch: every slot and mark anew
+    void rebuild(const std::vector<ImmersedSphere>& spheres);
+    //- Overlaps anew for the spheres listed in movedSpheres_
+    void coverMoved(const std::vector<ImmersedSphere>& spheres);
+    //- eps, B_n and the shares of slot k from its touches in the bucket
+    void computeSlot(std::size_t k, const std::vector<ImmersedSphere>& spheres);
+    //- A new slot for a cell (marked), and the removal of an empty one
+    std::size_t addSlot(std::int64_t cell);
+    void removeSlot(std::size_t k);
+    //- Forces zeroed and the accumulators sized after an update
+    void finishUpdate(std::size_t nSpheres);
 
     FluidLattice& lattice_;
     LatticeUnits units_;
@@ -224,23 +251,44 @@ private:
     {
         Eigen::Vector3d centre = Eigen::Vector3d::Constant(std::nan(""));
         double radius = 0.0;
+        //- For the shares' rigid-body velocities: a sphere whose velocity
+        //  changed re-does its cells' shares
+        Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+        Eigen::Vector3d angularVelocity = Eigen::Vector3d::Zero();
         std::vector<std::pair<std::int64_t, double>> cells;
     };
     std::vector<CoveredCells> covered_;
 
-    //- Scratch of update(), kept to spare the allocations: per slot the
-    //  touches, summed fraction, first place in the bucket and fill cursor;
-    //  the bucket of touches (cell, sphere, fraction)
+    bool incremental_ = true;
+    //- Whether the slots describe the spheres of the last update
+    bool built_ = false;
+    std::size_t fullUpdates_ = 0, cellsRecomputed_ = 0;
+
+    //- The bucket of touches (cell, sphere, fraction): a slot's touches lie
+    //  at cells_[k].first, slotCount_[k] of them, sphere-major in sphere
+    //  order (a sphere's periodic images together), in room for
+    //  slotCapacity_[k]; its shares take the same places in shares_. An
+    //  incremental update that outgrows a slot's room moves it to the end;
+    //  the room left behind is counted in garbage_ and freed by a rebuild.
     struct Touch
     {
         std::int64_t cell;
         int particle;
         double fraction;
     };
-    std::vector<std::size_t> movedSpheres_;
-    std::vector<int> slotCount_, slotFirst_, slotFill_;
-    std::vector<double> slotEpsSum_;
     std::vector<Touch> touches_;
+    std::vector<int> slotCount_, slotCapacity_;
+    std::size_t garbage_ = 0;
+
+    //- Scratch of update(), kept to spare the allocations
+    std::vector<std::size_t> movedSpheres_;
+    std::vector<int> slotFirst_, slotFill_;
+    std::vector<std::uint8_t> changed_;
+    std::vector<std::uint32_t> stamp_;
+    std::uint32_t epoch_ = 0;
+    std::vector<std::int64_t> dirtyCells_;
+    std::vector<Touch> changedTouches_, merged_;
+    std::vector<ImmersedSphere> sphereScratch_;
 
     //- Per thread: 6 doubles per particle (force, torque), padded
     int threads_ = 1;

@@ -17,6 +17,11 @@
 #   parallel        serial against decomposePar + mpirun -np 2 + reconstructPar:
 #                   particle displacements within 1e-6 relative
 #   badInput        misspelt entries and unknown submodels: FatalIOError, exit 1
+#   detectors       each run-time failure detector provoked (checkDetectors.sh):
+#                   exit 1, the message, the last good state written
+#   restart         the parallel case to T, and to T/2 then startFrom
+#                   latestTime to T (writeFormat binary): particles.csv the
+#                   same to round-off, continued without duplicates
 #------------------------------------------------------------------------------
 set -eo pipefail
 here="$(cd "${0%/*}" && pwd)"
@@ -76,6 +81,29 @@ parallel)
     ;;
 badInput)
     "$here/checkBadInput.sh" "$work"
+    ;;
+detectors)
+    "$here/checkDetectors.sh" "$work"
+    ;;
+restart)
+    # writeFormat binary: the fluid fields are read back exactly
+    for run in restartFull restartHalf
+    do
+        newCase parallel $run
+        sed -i 's/^writeFormat .*/writeFormat binary;/' "$work/$run/system/controlDict"
+    done
+    runIn "$work/restartFull" resolvedDemFoam
+    dir="$work/restartHalf"
+    sed -i 's/^endTime .*/endTime 5e-6;/' "$dir/system/controlDict"
+    runIn "$dir" resolvedDemFoam
+    mv "$dir/log.resolvedDemFoam" "$dir/log.resolvedDemFoam.first"
+    sed -i 's/^endTime .*/endTime 1e-5;/; s/^startFrom .*/startFrom latestTime;/' \
+        "$dir/system/controlDict"
+    runIn "$dir" resolvedDemFoam
+    grep -q "demCloud: continuing from the DEM state .*5e-06/uniform/demCloudState" \
+        "$dir/log.resolvedDemFoam" \
+        || { echo "FAILED: the second run did not continue from 5e-06"; exit 1; }
+    "$python" "$here/checkRestart.py" "$work/restartFull" "$dir" 1e-9
     ;;
 *)
     echo "runTest.sh: unknown test '$name'" 1>&2

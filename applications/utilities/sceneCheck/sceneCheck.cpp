@@ -1,0 +1,986 @@
+#include "sceneCheck.h"
+
+#include "colloid/constants.h"
+#include "colloid/detachment.h"
+#include "colloid/dlvo.h"
+#include "dem/demSystem.h"
+#include "lbm/fluidSettings.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <utility>
+#include <sstream>
+#include <stdexcept>
+
+namespace fines::sceneCheck
+{
+
+namespace
+{
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double inf = std::numeric_limits<double>::infinity();
+using colloid::constants::pi;
+
+// ---- Thresholds (documented in sceneCheck.h and in the report) --------------
+
+//- Brownian motion is negligible above this Peclet number (Semwogerere et al.
+//  2007, as the paper cites them for eq (25))
+constexpr double brownianPeclet = 100.0;
+//- A force below this fraction of the dominant one is negligible
+constexpr double negligibleFraction = 0.01;
+//- The paper's lift coefficient chi of eq (9) for eq (27)'s F_N (Fig 11)
+constexpr double heleShawChi = 1190.0;
+//- Drag on a sphere touching a wall in shear flow over the Stokes drag of
+//  the velocity at its centre (Goldman, Cox and Brenner 1967, Chem. Eng. Sci.
+//  22, 653)
+constexpr double goldmanCoxBrenner = 1.7005;
+//- Bounds of the order of convergence fitted to the accuracy table
+constexpr double minOrder = 0.5, maxOrder = 2.0;
+//- Brine density [kg/m^3] assumed for the buoyancy of eq (24) in a dry scene
+//  without gravity (water, as the paper's scenes)
+constexpr double assumedFluidDensity = 1000.0;
+//- Separations sampled (log-spaced) between the DLVO cut-off and its range
+constexpr int dlvoSamples = 400;
+
+std::string num(double x, int digits = 3)
+{
+    if (std::isnan(x)) return "n/a";
+    if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+    std::ostringstream s;
+    s.precision(digits);
+    s << x;
+    return s.str();
+}
+
+double sphereVolume(double r) { return 4.0/3.0*pi*r*r*r; }
+
+//- Largest |F| and largest attraction -F over log-spaced separations from the
+//  cut-off to the range; f(h) returns the signed force (positive repulsive)
+template<class Force>
+std::pair<double, double> dlvoExtremes(double cutoff, double range, Force f)
+{
+    double largest = std::abs(f(cutoff)), attraction = std::max(0.0, -f(cutoff));
+    if (range > cutoff)
+    {
+        const double ratio = std::log(range/cutoff);
+        for (int k = 1; k <= dlvoSamples; ++k)
+        {
+            const double h = cutoff*std::exp(ratio*k/dlvoSamples);
+            const double F = f(h);
+            largest = std::max(largest, std::abs(F));
+            attraction = std::max(attraction, -F);
+        }
+    }
+    return {largest, attraction};
+}
+
+//- Smallest surface gap of a free particle to any other particle (nearest
+//  periodic image) or wall [m]; inf without free particles
+double smallestFreeGap(const dem::Scene& scene)
+{
+    const Eigen::Vector3d L = scene.box.length();
+    double gap = inf;
+    const auto& ps = scene.particles;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        if (ps[i].fixed) continue;
+        for (int a = 0; a < 3; ++a)
+        {
+            if (scene.box.periodic(a)) continue;
+            gap = std::min(gap, ps[i].position[a] - scene.box.lo[a] - ps[i].radius);
+            gap = std::min(gap, scene.box.hi[a] - ps[i].position[a] - ps[i].radius);
+        }
+        for (std::size_t j = 0; j < ps.size(); ++j)
+        {
+            if (j == i) continue;
+            Eigen::Vector3d d = ps[j].position - ps[i].position;
+            for (int a = 0; a < 3; ++a)
+                if (scene.box.periodic(a)) d[a] -= L[a]*std::round(d[a]/L[a]);
+            gap = std::min(gap, d.norm() - ps[i].radius - ps[j].radius);
+        }
+    }
+    return gap;
+}
+
+//- The advice word of a verdict
+std::string advise(bool active, bool matters)
+{
+    if (active) return matters ? "keep" : "can be switched off";
+    return matters ? "missing" : "off (fine)";
+}
+
+const char* collisionName(lbm::SolidCollision c)
+{
+    return c == lbm::SolidCollision::superposition ? "superposition" : "bounceBackNonEquilibrium";
+}
+
+} // namespace
+
+// ---- The accuracy table -----------------------------------------------------
+
+AccuracyTable builtInAccuracyTable()
+{
+    AccuracyTable t;
+    t.source = "built-in: Zick & Homsy (1982) periodic array drag, measured by "
+               "tests/lbm/testImmersedBoundary.cpp (table in lbmReference/README.md) and "
+               "tests/openfoam/resolvedDemFoam/zickHomsy.py (README.md: worst over phi <= 0.216)";
+    // phi, then per (operator, tau) the signed errors at 8 and 16 cells per
+    // diameter (NaN: not measured), copied from lbmReference/README.md
+    struct Row
+    {
+        double phi, bb055[2], sp055[2], bb1[2], sp1[2];
+    };
+    const Row rows[] = {
+        {0.027, {-0.0035, nan}, {-0.064, nan}, {-0.110, nan}, {-0.200, nan}},
+        {0.064, {-0.0124, 0.0077}, {-0.084, -0.034}, {-0.146, -0.041}, {-0.248, -0.123}},
+        {0.125, {-0.0162, nan}, {-0.111, nan}, {-0.198, nan}, {-0.317, nan}},
+        {0.216, {-0.0383, 0.0142}, {-0.161, -0.065}, {-0.292, -0.099}, {-0.416, -0.235}},
+        {0.343, {-0.061, 0.0022}, {-0.243, -0.106}, {-0.478, -0.187}, {-0.572, -0.334}},
+    };
+    const double cpd[2] = {8.0, 16.0};
+    for (const Row& r : rows)
+    {
+        for (int k = 0; k < 2; ++k)
+        {
+            auto add = [&](const char* method, double tau, double e) {
+                if (!std::isnan(e)) t.points.push_back({method, tau, r.phi, cpd[k], e});
+            };
+            add("bounceBackNonEquilibrium", 0.55, r.bb055[k]);
+            add("superposition", 0.55, r.sp055[k]);
+            add("bounceBackNonEquilibrium", 1.0, r.bb1[k]);
+            add("superposition", 1.0, r.sp1[k]);
+        }
+    }
+    // resolvedDemFoam: "within 2.6% at 8 and 1.1% at 16 cells per diameter"
+    // (README.md, the worst of phi up to 0.216; its penalty is calibrated at
+    // 8, so tau does not apply: stored at tau 0)
+    t.points.push_back({"resolvedDemFoam", 0.0, 0.216, 8.0, 0.026});
+    t.points.push_back({"resolvedDemFoam", 0.0, 0.216, 16.0, 0.011});
+    return t;
+}
+
+AccuracyTable readAccuracyTable(const std::string& file)
+{
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error(file + ": cannot read the accuracy table");
+    std::string line;
+    std::getline(in, line);
+    auto split = [](const std::string& s) {
+        std::vector<std::string> out;
+        std::string cell;
+        std::istringstream ss(s);
+        while (std::getline(ss, cell, ',')) out.push_back(cell);
+        return out;
+    };
+    const std::vector<std::string> header = split(line);
+    auto column = [&](std::initializer_list<const char*> names) -> int {
+        for (const char* n : names)
+            for (std::size_t k = 0; k < header.size(); ++k)
+                if (header[k] == n) return int(k);
+        return -1;
+    };
+    const int method = column({"method"}), op = column({"solidCollision", "operator"});
+    const int tau = column({"tau"}), phi = column({"solidFraction", "phi"});
+    const int cpd = column({"cellsPerDiameter", "cpd"});
+    const int err = column({"error", "relativeError"}), errPct = column({"errorPercent"});
+    const int kase = column({"case"}), status = column({"status"});
+    if (method < 0 || cpd < 0 || (err < 0 && errPct < 0))
+    {
+        throw std::runtime_error(file + ": the accuracy table needs the columns method, "
+                                 "cellsPerDiameter (or cpd) and error (or errorPercent); header: "
+                                 + line);
+    }
+    AccuracyTable t;
+    t.source = file + " (the most accurate setting at each resolution"
+               + std::string(phi < 0 ? "; no solid fraction given" : "") + ")";
+    while (std::getline(in, line))
+    {
+        const std::vector<std::string> c = split(line);
+        auto at = [&](int k) { return k >= 0 && k < int(c.size()) ? c[std::size_t(k)] : std::string(); };
+        // Only the Zick & Homsy array when the table holds several cases, and
+        // only runs that ended well
+        if (kase >= 0 && at(kase).find("ick") == std::string::npos) continue;
+        if (status >= 0 && at(status) != "ok") continue;
+        try
+        {
+            AccuracyPoint p;
+            std::string m = at(method);
+            if (m == "lbm" || m == "lbmDem" || m == "reference")
+                m = op >= 0 && !at(op).empty() ? at(op) : "bounceBackNonEquilibrium";
+            if (m == "foam" || m == "openfoam" || m == "OpenFOAM") m = "resolvedDemFoam";
+            p.method = m;
+            p.tau = tau >= 0 && !at(tau).empty() ? std::stod(at(tau)) : 0.0;
+            p.solidFraction = phi >= 0 && !at(phi).empty() ? std::stod(at(phi)) : 0.0;
+            p.cellsPerDiameter = std::stod(at(cpd));
+            p.error = err >= 0 ? std::stod(at(err)) : 0.01*std::stod(at(errPct));
+            if (!(std::isfinite(p.error) && p.cellsPerDiameter > 0.0)) continue;
+            // Several settings at one resolution (correctors, time steps):
+            // the most accurate stands for it
+            bool merged = false;
+            for (AccuracyPoint& q : t.points)
+                if (q.method == p.method && q.tau == p.tau && q.solidFraction == p.solidFraction
+                    && q.cellsPerDiameter == p.cellsPerDiameter)
+                {
+                    if (std::abs(p.error) < std::abs(q.error)) q.error = p.error;
+                    merged = true;
+                }
+            if (!merged) t.points.push_back(p);
+        }
+        catch (const std::exception&)
+        {
+            // a row of another kind (a failed run, a blank): not a point
+        }
+    }
+    return t;
+}
+
+Resolution resolutionFor(const AccuracyTable& table, const std::string& method, double tau,
+                         double solidFraction, double cpdNow, double accuracy)
+{
+    Resolution r;
+    r.method = method;
+    r.source = table.source;
+    r.errorNow = nan;
+    r.cellsPerDiameterNeeded = nan;
+    std::vector<AccuracyPoint> mine;
+    for (const AccuracyPoint& p : table.points)
+        if (p.method == method) mine.push_back(p);
+    if (mine.empty())
+    {
+        r.note = "no measurements of " + method + " in the table";
+        return r;
+    }
+    // The row: the smallest tabulated solid fraction at or above the scene's
+    // (the drag error grows with phi), else the densest
+    std::vector<double> phis;
+    for (const AccuracyPoint& p : mine) phis.push_back(p.solidFraction);
+    std::sort(phis.begin(), phis.end());
+    phis.erase(std::unique(phis.begin(), phis.end()), phis.end());
+    double phi = phis.back();
+    for (const double f : phis)
+        if (f >= solidFraction - 1e-12)
+        {
+            phi = f;
+            break;
+        }
+    // Error against cpd at this phi, interpolated linearly in tau between the
+    // tabulated relaxation times that bracket the scene's (clamped outside)
+    auto curveAt = [&](double rowPhi) {
+        std::map<double, std::map<double, double>> byTau; // tau -> cpd -> error
+        for (const AccuracyPoint& p : mine)
+            if (p.solidFraction == rowPhi) byTau[p.tau][p.cellsPerDiameter] = p.error;
+        std::map<double, double> curve;
+        auto hi = byTau.lower_bound(tau);
+        if (hi == byTau.end()) return std::prev(hi)->second;
+        if (hi->first == tau || hi == byTau.begin()) return hi->second;
+        auto lo = std::prev(hi);
+        const double w = (tau - lo->first)/(hi->first - lo->first);
+        for (const auto& [c, e] : lo->second)
+            if (hi->second.count(c)) curve[c] = e + w*(hi->second.at(c) - e);
+        return curve;
+    };
+    std::map<double, double> curve = curveAt(phi);
+    std::ostringstream row;
+    row << method << ", solid fraction ";
+    if (phi > 0.0) row << phi;
+    else
+    {
+        row << "not given";
+        r.note += "the table's array has one solid fraction, whatever the scene's (the error "
+                  "grows with it: lbmReference/README.md). ";
+    }
+    row << " (scene " << num(solidFraction) << ")";
+    if (method != "resolvedDemFoam") row << ", tau " << tau;
+    {
+        double taus[2] = {inf, -inf};
+        for (const AccuracyPoint& p : mine)
+        {
+            taus[0] = std::min(taus[0], p.tau);
+            taus[1] = std::max(taus[1], p.tau);
+        }
+        if (method != "resolvedDemFoam" && (tau < taus[0] || tau > taus[1]))
+        {
+            r.note += "tau outside the table's " + num(taus[0]) + ".." + num(taus[1])
+                      + ": the nearest is used (the error grows with tau, so above the "
+                        "table this is a lower bound). ";
+        }
+    }
+    r.row = row.str();
+    // |e| against cpd: log-log interpolation between the tabulated points;
+    // outside them the power law |e| ~ cpd^-p of the two nearest, p held in
+    // [1/2, 2] (the error may change sign between resolutions, bounce-back at
+    // small tau: -1.2% at 8, +0.8% at 16, which makes |e| fall faster than
+    // any scheme converges; the lattice is at best second order, the
+    // partially saturated cells first). A row with one resolution borrows p
+    // from the nearest row with two, else first order
+    for (auto& [c, e] : curve) e = std::max(std::abs(e), 1e-12);
+    auto orderOf = [](const std::map<double, double>& c, bool finest) {
+        if (c.size() < 2) return nan;
+        auto a = finest ? std::prev(std::prev(c.end())) : c.begin();
+        auto b = std::next(a);
+        return std::log(std::abs(a->second)/std::abs(b->second))/std::log(b->first/a->first);
+    };
+    auto held = [&](double q) {
+        if (!(q > 0.0)) return q;
+        if (q > maxOrder || q < minOrder)
+        {
+            r.note += "order " + num(q) + " held to " + num(std::clamp(q, minOrder, maxOrder)) + ". ";
+            q = std::clamp(q, minOrder, maxOrder);
+        }
+        return q;
+    };
+    double pFirst = orderOf(curve, false), pLast = orderOf(curve, true);
+    if (std::isnan(pFirst))
+    {
+        double best = inf;
+        for (const double f : phis)
+        {
+            const double q = orderOf(curveAt(f), true);
+            if (!std::isnan(q) && std::abs(f - phi) < best)
+            {
+                best = std::abs(f - phi);
+                pFirst = pLast = q;
+            }
+        }
+        if (!std::isnan(pFirst))
+            r.note += "one resolution in this row: the order " + num(pFirst)
+                      + " of the nearest row with two. ";
+        else
+        {
+            pFirst = pLast = 1.0;
+            r.note += "one resolution only: first order assumed. ";
+        }
+    }
+    pFirst = held(pFirst);
+    pLast = held(pLast);
+    auto errorAt = [&](double cpd) {
+        const auto hi = curve.lower_bound(cpd);
+        if (hi != curve.end() && hi->first == cpd) return hi->second;
+        if (hi == curve.begin()) return hi->second*std::pow(hi->first/cpd, pFirst);
+        const auto lo = std::prev(hi);
+        if (hi == curve.end()) return lo->second*std::pow(lo->first/cpd, pLast);
+        const double w = std::log(cpd/lo->first)/std::log(hi->first/lo->first);
+        return std::exp(std::log(lo->second) + w*(std::log(hi->second) - std::log(lo->second)));
+    };
+    if (std::isfinite(cpdNow) && cpdNow > 0.0) r.errorNow = errorAt(cpdNow);
+    // The first tabulated resolution that meets the accuracy, refined toward
+    // the point below it; beyond the table, the power law of its finest two
+    double needed = nan;
+    for (auto it = curve.begin(); it != curve.end(); ++it)
+    {
+        if (it->second > accuracy) continue;
+        if (it == curve.begin())
+            needed = pFirst > 0.0 ? it->first*std::pow(it->second/accuracy, 1.0/pFirst) : it->first;
+        else
+        {
+            const auto lo = std::prev(it);
+            const double q = std::log(lo->second/it->second)/std::log(it->first/lo->first);
+            needed = lo->first*std::pow(lo->second/accuracy, 1.0/q);
+        }
+        break;
+    }
+    if (std::isnan(needed))
+    {
+        const auto last = std::prev(curve.end());
+        if (!(pLast > 0.0))
+        {
+            r.note += "not reached in the table, and the error does not fall at its finest "
+                      "resolutions. ";
+            return r;
+        }
+        needed = last->first*std::pow(last->second/accuracy, 1.0/pLast);
+        r.note += "beyond the table's finest resolution: extrapolated. ";
+    }
+    r.cellsPerDiameterNeeded = std::ceil(needed - 1e-9);
+    return r;
+}
+
+// ---- The check ----------------------------------------------------------------
+
+Report checkScene(const dem::Scene& scene, const Options& options)
+{
+    Report report;
+    report.scene = scene.file;
+    report.options = options;
+    if (scene.document.contains("description") && scene.document["description"].is_string())
+        report.description = scene.document["description"].get<std::string>();
+    Numbers& n = report.numbers;
+    const dem::ForceLaws& laws = scene.laws;
+
+    // ---- The particles: the fine and the bed
+    n.particles = scene.particles.size();
+    double fineR = inf, bedR = 0.0, fineRho = 0.0, solid = 0.0, smallestR = inf;
+    double smallestRho = 0.0;
+    for (const dem::ParticleSpec& p : scene.particles)
+    {
+        solid += sphereVolume(p.radius);
+        if (p.radius < smallestR)
+        {
+            smallestR = p.radius;
+            smallestRho = p.density;
+        }
+        if (p.fixed)
+            bedR = std::max(bedR, p.radius);
+        else
+        {
+            ++n.freeParticles;
+            if (p.radius < fineR)
+            {
+                fineR = p.radius;
+                fineRho = p.density;
+            }
+        }
+    }
+    if (n.freeParticles == 0)
+    {
+        fineR = smallestR;
+        fineRho = smallestRho;
+    }
+    if (bedR == 0.0) bedR = fineR;
+    n.fineRadius = fineR;
+    n.bedRadius = bedR;
+    n.particleDensity = fineRho;
+    const Eigen::Vector3d L = scene.box.length();
+    n.solidFraction = solid/(L[0]*L[1]*L[2]);
+    n.smallestGap = n.freeParticles > 0 ? smallestFreeGap(scene) : nan;
+
+    // ---- The fluid: lbm::readFluid with the Mach limit lifted, so that a
+    //      scene above it is reported rather than refused
+    n.hasFluid = lbm::hasFluid(scene);
+    std::optional<lbm::FluidSettings> fluid;
+    lbm::PeakVelocityEstimate peak;
+    if (n.hasFluid)
+    {
+        dem::Scene probe = scene;
+        n.maxMach = 0.1;
+        if (probe.document["fluid"].contains("maxMach") && probe.document["fluid"]["maxMach"].is_number())
+            n.maxMach = probe.document["fluid"]["maxMach"].get<double>();
+        probe.document["fluid"]["maxMach"] = std::numeric_limits<double>::max();
+        fluid = lbm::readFluid(probe);
+        fluid->maxMach = n.maxMach;
+        peak = lbm::poiseuilleEstimate(probe, *fluid);
+        n.fluidDensity = fluid->units.rho;
+        n.kinematicViscosity = fluid->units.nu;
+        n.spacing = fluid->units.dx;
+        n.tau = fluid->units.tau;
+        n.latticeTimeStep = fluid->units.dt;
+        n.solidCollision = collisionName(fluid->collision);
+        n.cellsPerDiameterFine = 2.0*fineR/n.spacing;
+        n.cellsPerDiameterBed = 2.0*bedR/n.spacing;
+    }
+    else
+    {
+        // A dry scene: the fluid of the gravity (buoyancy) and lubrication laws
+        n.fluidDensity = laws.gravity ? laws.gravity->fluidDensity : 0.0;
+        n.spacing = n.tau = n.latticeTimeStep = n.mach = n.maxMach = nan;
+        n.cellsPerDiameterFine = n.cellsPerDiameterBed = nan;
+    }
+    n.dynamicViscosity = fluid ? fluid->units.nu*fluid->units.rho
+                       : laws.lubrication ? laws.lubrication->parameters.viscosity
+                                          : nan;
+    if (!fluid)
+        n.kinematicViscosity = n.fluidDensity > 0.0 ? n.dynamicViscosity/n.fluidDensity : nan;
+    const double mu = n.dynamicViscosity;
+
+    // ---- The characteristic flow
+    double closestWalls = inf;
+    for (int a = 0; a < 3; ++a)
+        if (!scene.box.periodic(a)) closestWalls = std::min(closestWalls, L[a]);
+    if (options.velocity > 0.0)
+    {
+        n.hasFlow = true;
+        n.velocity = options.velocity;
+        n.velocitySource = "given (-velocity)";
+        n.channelHeight = std::isfinite(closestWalls) ? closestWalls : L.minCoeff();
+    }
+    else if (fluid && peak.valid)
+    {
+        n.hasFlow = true;
+        n.velocity = peak.velocity;
+        n.channelHeight = peak.gap;
+        n.velocitySource = "plane Poiseuille peak g H^2/(8 nu) between the closest walls "
+                           "(an upper bound with particles in the channel)";
+    }
+    else
+    {
+        n.velocitySource = fluid ? "no drive along a periodic axis between walls: no estimate "
+                                   "(give -velocity)"
+                                 : "no fluid section: no flow";
+        n.velocity = n.channelHeight = nan;
+    }
+    n.shearRate = n.hasFlow ? colloid::channelShearRate(n.velocity, n.channelHeight) : nan;
+    if (fluid && n.hasFlow) n.mach = fluid->units.machNumber(n.velocity);
+    else if (fluid) n.mach = nan;
+
+    // ---- Dimensionless numbers of the flow
+    const double mass = fineRho*sphereVolume(fineR);
+    const double responseTime = mu > 0.0 ? mass/(6.0*pi*mu*fineR) : nan;
+    n.densityRatio = n.fluidDensity > 0.0 ? fineRho/n.fluidDensity : nan;
+    if (n.hasFlow && mu > 0.0)
+    {
+        n.reynolds = n.velocity*2.0*fineR/n.kinematicViscosity;
+        n.stokes = responseTime*n.shearRate;
+        n.peclet = colloid::pecletNumber(mu, n.shearRate, fineR, options.temperature);
+        n.stokesDrag = 6.0*pi*mu*fineR*n.velocity;
+        // A sphere touching a wall in a shear flow of rate gammaDot feels
+        // 1.7005 times the Stokes drag of the velocity at its centre, gammaDot r
+        // (Goldman, Cox and Brenner 1967); gammaDot is the Poiseuille wall
+        // shear 4 u / H
+        n.wallDrag = goldmanCoxBrenner*6.0*pi*mu*fineR*fineR*4.0*n.velocity/n.channelHeight;
+    }
+    else
+        n.reynolds = n.stokes = n.peclet = n.stokesDrag = n.wallDrag = nan;
+
+    // ---- Forces on the fine: weight, DLVO
+    const double g = laws.gravity ? laws.gravity->acceleration.norm()
+                                  : colloid::constants::standardGravity;
+    // Buoyancy: the gravity law's fluid, else the lattice's, else water (a
+    // dry scene without gravity still sits in brine in the paper's eq (24))
+    const double buoyancyRho = laws.gravity ? laws.gravity->fluidDensity
+                             : fluid        ? n.fluidDensity
+                                            : assumedFluidDensity;
+    n.weight = colloid::buoyantWeight(fineR, fineRho - buoyancyRho, g);
+    double attractionOnPlate = 0.0;
+    if (laws.dlvo)
+    {
+        const dem::DlvoLaw& d = *laws.dlvo;
+        const colloid::DlvoParameters& dp = d.parameters;
+        n.debyeLength = 1.0/dp.inverseDebyeLength;
+        n.dlvoCutoff = dp.cutoff;
+        n.dlvoRange = d.range;
+        const double psi = d.particlePotential;
+        n.maxDlvo = dlvoExtremes(dp.cutoff, d.range, [&](double h) {
+                        return colloid::dlvoForceSphereSphere(dp, fineR, fineR, psi, psi, h).total();
+                    }).first;
+        n.dlvoAtRange =
+            std::abs(colloid::dlvoForceSphereSphere(dp, fineR, fineR, psi, psi, d.range).total());
+        attractionOnPlate = dlvoExtremes(dp.cutoff, d.range, [&](double h) {
+                                return colloid::dlvoForceSpherePlate(dp, fineR, psi,
+                                                                     d.wallPotential, h)
+                                    .total();
+                            }).second;
+    }
+    else
+        n.debyeLength = n.dlvoCutoff = n.dlvoRange = n.maxDlvo = n.dlvoAtRange = nan;
+    n.bond = laws.dlvo ? colloid::bondNumber(n.maxDlvo, n.weight) : nan;
+
+    // ---- Dislodgement, eq (27)
+    if (n.hasFlow && mu > 0.0)
+    {
+        n.heleShawLift = n.fluidDensity > 0.0
+            ? colloid::heleShawLift(heleShawChi, n.fluidDensity, mu, fineR, n.velocity,
+                                    n.channelHeight)
+            : 0.0;
+        n.retainingForce = attractionOnPlate + (laws.gravity ? n.weight : 0.0) - n.heleShawLift;
+        n.dislodgement = n.retainingForce > 0.0
+            ? colloid::dislodgementNumber(mu, fineR, n.velocity, n.channelHeight, n.retainingForce)
+            : inf;
+    }
+    else
+        n.heleShawLift = n.retainingForce = n.dislodgement = nan;
+
+    // ---- DEM step bounds: the system as the solvers build it
+    {
+        dem::Scene dry = scene;
+        dry.run.timeStep = 0.0;
+        const dem::DemSystem system = dem::buildSystem(dry);
+        n.contactBound = system.contactStepBound(scene.run.lambda);
+        n.lubricationBound = system.lubricationStepBound();
+    }
+    const double bound = std::min(n.contactBound, n.lubricationBound);
+    if (fluid)
+    {
+        const int given = fluid->demSubSteps;
+        n.subSteps = given > 0 ? given
+                   : std::isfinite(bound) ? std::max(1.0, std::ceil(n.latticeTimeStep/bound))
+                                          : 1.0;
+        n.demStep = n.latticeTimeStep/n.subSteps;
+    }
+    else
+    {
+        n.demStep = scene.run.timeStep;
+        n.subSteps = nan;
+    }
+    if (laws.lubrication)
+    {
+        n.lubricationInnerCutoff = laws.lubrication->parameters.innerCutoff;
+        n.lubricationOuterRange = laws.lubrication->parameters.outerRange;
+    }
+    else
+        n.lubricationInnerCutoff = n.lubricationOuterRange = nan;
+
+    // ---- Warnings: what the run would meet
+    std::vector<std::string>& warn = report.warnings;
+    if (n.demStep > bound*(1.0 + 1e-12))
+    {
+        warn.push_back("the DEM step " + num(n.demStep) + " s exceeds the bound "
+                       + num(bound) + " s (eq (14): " + num(n.contactBound)
+                       + " s, lubrication: " + num(n.lubricationBound) + " s)"
+                       + (scene.run.allowStepAboveBound ? "; allowed by time.allowStepAboveBound"
+                                                        : ""));
+    }
+    if (fluid && n.hasFlow && n.mach > n.maxMach)
+    {
+        warn.push_back("the lattice Mach number " + num(n.mach) + " of the peak velocity exceeds "
+                       "fluid.maxMach = " + num(n.maxMach) + ": lbmDem refuses the scene");
+    }
+    if (fluid && n.cellsPerDiameterFine < 4.0)
+    {
+        warn.push_back("the fine has " + num(n.cellsPerDiameterFine) + " cells per diameter: "
+                       "below 4 the immersed boundary does not resolve it");
+    }
+    if (fluid && n.lubricationBound < n.contactBound)
+    {
+        warn.push_back("lubrication sets the DEM step: " + num(n.lubricationBound)
+                       + " s against eq (14)'s " + num(n.contactBound) + " s (h_min = "
+                       + num(n.lubricationInnerCutoff) + " m)");
+    }
+    if (laws.dlvo && n.debyeLength < n.dlvoCutoff)
+    {
+        warn.push_back("the Debye length " + num(n.debyeLength) + " m is below the DLVO cut-off "
+                       + num(n.dlvoCutoff) + " m: the double layer decays inside the "
+                       "cut-off, where the force is held constant");
+    }
+    if (laws.dlvo && n.dlvoAtRange > negligibleFraction*n.maxDlvo)
+    {
+        warn.push_back("the DLVO force at its range " + num(n.dlvoRange) + " m is "
+                       + num(100.0*n.dlvoAtRange/n.maxDlvo) + "% of its largest: the range "
+                       "truncates it");
+    }
+
+    // ---- Verdicts
+    const double kT = colloid::constants::boltzmann*options.temperature;
+    const bool attraction = attractionOnPlate > 0.0;
+    {
+        Verdict v{"Brownian motion", false, false, "", ""};
+        std::ostringstream why;
+        if (n.hasFlow)
+        {
+            v.matters = !(n.peclet >= brownianPeclet);
+            why << "Pe = " << num(n.peclet) << " (eq (25), T = " << options.temperature
+                << " K), threshold " << brownianPeclet;
+        }
+        else
+        {
+            // No shear: thermal energy against the work of gravity over a
+            // radius and the DLVO well at the cut-off
+            const double wellDepth = laws.dlvo
+                ? std::abs(colloid::dlvoEnergySphereSphere(
+                      laws.dlvo->parameters, fineR, fineR, laws.dlvo->particlePotential,
+                      laws.dlvo->particlePotential, laws.dlvo->parameters.cutoff))
+                : 0.0;
+            const double gravityWork = laws.gravity ? n.weight*fineR : 0.0;
+            const double ratio = std::max(wellDepth, gravityWork)/kT;
+            v.matters = !(ratio >= brownianPeclet);
+            why << "no flow: the larger of the DLVO energy at the cut-off (" << num(wellDepth)
+                << " J) and the buoyant weight times a radius (" << num(gravityWork)
+                << " J) is " << num(ratio) << " k_B T, threshold " << brownianPeclet;
+        }
+        v.advice = v.matters ? "missing (not modelled)" : "not modelled (fine)";
+        v.reason = why.str();
+        report.verdicts.push_back(v);
+    }
+    {
+        Verdict v{"gravity", bool(laws.gravity), true, "", ""};
+        const bool belowDlvo = laws.dlvo && n.weight < negligibleFraction*n.maxDlvo;
+        const bool belowDrag = !n.hasFlow || n.weight < negligibleFraction*n.stokesDrag;
+        v.matters = !(belowDlvo && belowDrag);
+        std::ostringstream why;
+        why << "buoyant weight " << num(n.weight) << " N; Bo = " << num(n.bond)
+            << " (eq (24), negligible above " << 1.0/negligibleFraction << ")";
+        if (n.hasFlow)
+            why << "; weight / Stokes drag 6 pi mu r u = " << num(n.weight/n.stokesDrag)
+                << " (negligible below " << negligibleFraction << ")";
+        v.reason = why.str();
+        v.advice = advise(v.active, v.matters);
+        report.verdicts.push_back(v);
+    }
+    {
+        Verdict v{"DLVO", bool(laws.dlvo), true, "", ""};
+        std::ostringstream why;
+        if (laws.dlvo)
+        {
+            // Against the weight, which every particle feels; not against the
+            // drag: a fine sheltered in a bed or a pocket feels much less of
+            // it than one exposed to the flow, and DLVO is what holds it
+            const double weight = laws.gravity ? n.weight : 0.0;
+            v.matters = !(weight > 0.0 && n.maxDlvo < negligibleFraction*weight);
+            why << "largest |F| " << num(n.maxDlvo) << " N (at the cut-off h_c = "
+                << num(n.dlvoCutoff) << " m, Debye length " << num(n.debyeLength)
+                << " m = " << num(n.debyeLength/n.dlvoCutoff) << " h_c); against the weight "
+                << num(weight) << " N (negligible below " << negligibleFraction << " of it)";
+            if (n.hasFlow && n.maxDlvo < negligibleFraction*n.wallDrag)
+                why << "; the drag on an exposed fine at the wall, " << num(n.wallDrag)
+                    << " N, detaches it regardless, but DLVO still holds the sheltered ones";
+        }
+        else
+        {
+            v.matters = false;
+            why << "no DLVO parameters in the scene to judge it by";
+        }
+        v.reason = why.str();
+        v.advice = advise(v.active, v.matters);
+        report.verdicts.push_back(v);
+    }
+    {
+        Verdict v{"lubrication", bool(laws.lubrication), true, "", ""};
+        std::ostringstream why;
+        // Gaps above a cell are resolved by the lattice; eq (23) adds nothing
+        // beyond h_N
+        double resolved = fluid ? n.spacing : 0.0;
+        if (laws.lubrication) resolved = std::max(resolved, n.lubricationOuterRange);
+        // What pulls a free particle onto a surface (a flow along the walls
+        // carries it parallel to them)
+        const bool closing = attraction || bool(laws.gravity);
+        if (n.freeParticles == 0)
+        {
+            v.matters = false;
+            why << "no particle moves";
+        }
+        else if (!(resolved > 0.0))
+        {
+            v.matters = false;
+            why << "no fluid and no lubrication range: nothing to judge the gaps by";
+        }
+        else
+        {
+            v.matters = n.smallestGap < resolved || closing;
+            why << "smallest gap of a free particle " << num(n.smallestGap) << " m against "
+                << num(resolved) << " m (" << (fluid ? "a cell" : "") << (fluid && laws.lubrication ? ", " : "")
+                << (laws.lubrication ? "h_N" : "") << ")";
+            if (closing)
+                why << "; " << (attraction ? "DLVO attraction" : "gravity") << " can close the gaps";
+        }
+        if (laws.lubrication)
+            why << "; its step bound " << num(n.lubricationBound) << " s (eq (14): "
+                << num(n.contactBound) << " s)";
+        v.reason = why.str();
+        v.advice = advise(v.active, v.matters);
+        report.verdicts.push_back(v);
+    }
+    {
+        Verdict v{"contact", bool(laws.contact), n.freeParticles > 0, "", ""};
+        v.reason = n.freeParticles > 0 ? "free particles can touch" : "no particle moves";
+        v.advice = advise(v.active, v.matters);
+        report.verdicts.push_back(v);
+    }
+    {
+        const bool drive = fluid && fluid->drive != lbm::FluidSettings::Drive::none;
+        Verdict v{"fluid", n.hasFluid, n.hasFluid && (drive || n.freeParticles > 0), "", ""};
+        v.reason = !n.hasFluid ? "DEM only by the scene's choice (no drag on the particles)"
+                 : drive       ? "a driven flow"
+                 : n.freeParticles > 0 ? "no drive, but free particles move the fluid"
+                                       : "no drive and no particle moves: the lattice adds "
+                                         "nothing (a scene without a fluid section runs DEM only)";
+        v.advice = advise(v.active, v.matters);
+        report.verdicts.push_back(v);
+    }
+
+    // ---- Resolution for the requested accuracy
+    if (fluid || options.openFoamCase)
+    {
+        AccuracyTable table;
+        if (options.accuracyTable.empty()) table = builtInAccuracyTable();
+        else
+        {
+            try
+            {
+                table = readAccuracyTable(options.accuracyTable);
+            }
+            catch (const std::runtime_error& e)
+            {
+                if (!options.accuracyTableFound) throw;
+                // The study's table, found rather than asked for, may be
+                // half written while the study runs: the built-in one
+                report.warnings.push_back(std::string(e.what()) + ": the built-in table is used");
+                table = builtInAccuracyTable();
+            }
+        }
+        std::vector<std::string> methods;
+        if (fluid) methods.push_back(n.solidCollision);
+        if (options.openFoamCase) methods.push_back("resolvedDemFoam");
+        for (const std::string& m : methods)
+        {
+            Resolution r = resolutionFor(table, m, fluid ? n.tau : 0.0, n.solidFraction,
+                                         n.cellsPerDiameterFine, options.accuracy);
+            if (r.row.empty() && table.source != builtInAccuracyTable().source)
+            {
+                // The study's table has no such method: the built-in one
+                r = resolutionFor(builtInAccuracyTable(), m, fluid ? n.tau : 0.0, n.solidFraction,
+                                  n.cellsPerDiameterFine, options.accuracy);
+                r.note = "not in " + table.source + ": " + r.note;
+            }
+            report.resolutions.push_back(r);
+        }
+    }
+    return report;
+}
+
+const Verdict& verdict(const Report& report, const std::string& physics)
+{
+    for (const Verdict& v : report.verdicts)
+        if (v.physics == physics) return v;
+    throw std::out_of_range("sceneCheck: no verdict about " + physics);
+}
+
+// ---- Output -------------------------------------------------------------------
+
+namespace
+{
+
+struct Row
+{
+    const char* name;
+    const char* key;
+    double value;
+    const char* unit;
+    const char* what;
+};
+
+std::vector<Row> rows(const Numbers& n)
+{
+    return {
+        {"particles (free)", "freeParticles", double(n.freeParticles), "", "free particles of all"},
+        {"fine radius r_s", "fineRadius_m", n.fineRadius, "m", "the smallest free particle"},
+        {"bed radius", "bedRadius_m", n.bedRadius, "m", "the largest fixed particle"},
+        {"solid fraction", "solidFraction", n.solidFraction, "", "particle volume / box volume"},
+        {"smallest gap", "smallestGap_m", n.smallestGap, "m", "of a free particle to a surface"},
+        {"peak velocity u", "velocity_m_s", n.velocity, "m/s", "characteristic flow (below)"},
+        {"channel height H", "channelHeight_m", n.channelHeight, "m", "closest walls"},
+        {"shear rate", "shearRate_1_s", n.shearRate, "1/s", "u / (H/2), as for eq (25)"},
+        {"particle Reynolds Re_p", "reynolds", n.reynolds, "", "u 2 r_s / nu"},
+        {"Stokes St", "stokes", n.stokes, "", "t_p gammaDot, t_p = m / (6 pi mu r_s)"},
+        {"Peclet Pe", "peclet", n.peclet, "", "eq (25), 6 pi mu gammaDot r_s^3 / (k_B T)"},
+        {"Bond Bo", "bond", n.bond, "", "eq (24), max |F_DLVO| / buoyant weight"},
+        {"dislodgement eps", "dislodgement", n.dislodgement, "",
+         "eq (27), mu r_s^2 u / (H F_N)"},
+        {"density ratio", "densityRatio", n.densityRatio, "", "rho_p / rho_f"},
+        {"buoyant weight", "weight_N", n.weight, "N", "eq (10)"},
+        {"Stokes drag", "stokesDrag_N", n.stokesDrag, "N", "6 pi mu r_s u (a fine in the bulk)"},
+        {"drag at the wall", "wallDrag_N", n.wallDrag, "N",
+         "1.7 6 pi mu r_s^2 (4 u / H) (a fine on a wall, Goldman et al. 1967)"},
+        {"largest DLVO force", "maxDlvo_N", n.maxDlvo, "N", "two fines, cut-off to range"},
+        {"DLVO at its range", "dlvoAtRange_N", n.dlvoAtRange, "N", "two fines"},
+        {"Hele-Shaw lift", "heleShawLift_N", n.heleShawLift, "N", "eq (9), chi = 1190"},
+        {"retaining force F_N", "retainingForce_N", n.retainingForce, "N",
+         "DLVO attraction on a plate + weight - lift"},
+        {"Debye length", "debyeLength_m", n.debyeLength, "m", "1 / kappa"},
+        {"DLVO cut-off h_c", "dlvoCutoff_m", n.dlvoCutoff, "m", "force held below it"},
+        {"DLVO range", "dlvoRange_m", n.dlvoRange, "m", "force neglected beyond it"},
+        {"lattice spacing dx", "spacing_m", n.spacing, "m", ""},
+        {"tau", "tau", n.tau, "", "BGK relaxation time"},
+        {"lattice step dt", "latticeTimeStep_s", n.latticeTimeStep, "s", "eq (19)"},
+        {"lattice Mach", "mach", n.mach, "", "of u; limit fluid.maxMach"},
+        {"fluid.maxMach", "maxMach", n.maxMach, "", ""},
+        {"cells per diameter (fine)", "cellsPerDiameterFine", n.cellsPerDiameterFine, "", "2 r_s / dx"},
+        {"cells per diameter (bed)", "cellsPerDiameterBed", n.cellsPerDiameterBed, "", ""},
+        {"eq (14) bound", "contactBound_s", n.contactBound, "s", "lambda sqrt(min m / k_n)"},
+        {"lubrication bound", "lubricationBound_s", n.lubricationBound, "s",
+         "min m / sum c(h_min)"},
+        {"DEM step", "demStep_s", n.demStep, "s", "time.step, or dt / sub-steps"},
+        {"DEM sub-steps", "subSteps", n.subSteps, "", "per lattice step"},
+        {"lubrication h_min", "lubricationInnerCutoff_m", n.lubricationInnerCutoff, "m", ""},
+        {"lubrication h_N", "lubricationOuterRange_m", n.lubricationOuterRange, "m", ""},
+    };
+}
+
+nlohmann::json jsonNumber(double x)
+{
+    if (std::isnan(x)) return nullptr;
+    if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+    return x;
+}
+
+} // namespace
+
+namespace
+{
+
+//- Text for a Markdown table cell: a '|' would end the cell
+std::string cell(const std::string& text)
+{
+    std::string out;
+    for (const char c : text)
+    {
+        if (c == '|') out += '\\';
+        out += c;
+    }
+    return out;
+}
+
+} // namespace
+
+std::string markdown(const Report& report)
+{
+    const Numbers& n = report.numbers;
+    std::ostringstream s;
+    s << "# Scene check: `" << report.scene << "`\n\n";
+    if (!report.description.empty()) s << report.description << "\n\n";
+    s << "Fluid: " << (n.hasFluid ? "lattice (`fluid` section)" : "none (DEM only)")
+      << ". Flow: " << n.velocitySource << ". Temperature " << report.options.temperature
+      << " K.\n\n";
+    s << "| quantity | value | unit | meaning |\n| --- | --- | --- | --- |\n";
+    for (const Row& r : rows(n))
+        s << "| " << cell(r.name) << " | " << num(r.value) << " | " << r.unit << " | "
+          << cell(r.what) << " |\n";
+    s << "\n## Physics\n\n| physics | in the scene | advice | why |\n| --- | --- | --- | --- |\n";
+    for (const Verdict& v : report.verdicts)
+        s << "| " << v.physics << " | " << (v.active ? "on" : "off") << " | **" << v.advice
+          << "** | " << cell(v.reason) << " |\n";
+    if (!report.resolutions.empty())
+    {
+        s << "\n## Resolution for " << 100.0*report.options.accuracy << "% drag accuracy\n\n";
+        for (const Resolution& r : report.resolutions)
+        {
+            s << "- " << r.method << ": estimated error now " << num(100.0*r.errorNow, 2)
+              << "% at " << num(n.cellsPerDiameterFine) << " cells per diameter; needs "
+              << num(r.cellsPerDiameterNeeded) << " cells per diameter (row: " << r.row << "). "
+              << r.note << "Source: " << r.source << ".\n";
+        }
+    }
+    if (!report.warnings.empty())
+    {
+        s << "\n## Warnings\n\n";
+        for (const std::string& w : report.warnings) s << "- " << w << "\n";
+    }
+    return s.str();
+}
+
+nlohmann::json toJson(const Report& report)
+{
+    nlohmann::json j;
+    j["scene"] = report.scene;
+    j["description"] = report.description;
+    j["temperature_K"] = report.options.temperature;
+    j["accuracy"] = report.options.accuracy;
+    j["hasFluid"] = report.numbers.hasFluid;
+    j["hasFlow"] = report.numbers.hasFlow;
+    j["velocitySource"] = report.numbers.velocitySource;
+    j["particles"] = report.numbers.particles;
+    j["solidCollision"] = report.numbers.solidCollision;
+    for (const Row& r : rows(report.numbers)) j["numbers"][r.key] = jsonNumber(r.value);
+    for (const Verdict& v : report.verdicts)
+    {
+        j["physics"][v.physics] = {{"active", v.active}, {"matters", v.matters},
+                                   {"advice", v.advice}, {"reason", v.reason}};
+    }
+    j["resolution"] = nlohmann::json::array();
+    for (const Resolution& r : report.resolutions)
+    {
+        j["resolution"].push_back({{"method", r.method},
+                                   {"source", r.source},
+                                   {"row", r.row},
+                                   {"errorNow", jsonNumber(r.errorNow)},
+                                   {"cellsPerDiameterNeeded", jsonNumber(r.cellsPerDiameterNeeded)},
+                                   {"note", r.note}});
+    }
+    j["warnings"] = report.warnings;
+    return j;
+}
+
+} // namespace fines::sceneCheck

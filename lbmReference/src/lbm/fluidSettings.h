@@ -1,0 +1,72 @@
+// The "fluid" section of a scene file (src/dem/sceneFormat.md, section
+// `fluid`): what lbmDem runs, read and checked in one place so that lbmDem and
+// the scene check (applications/utilities/sceneCheck) see the same lattice,
+// units, drive and limits.
+#pragma once
+
+#include "dem/scene.h"
+#include "lbm/domain.h"
+#include "lbm/immersedBoundary.h"
+#include "lbm/units.h"
+
+#include <Eigen/Core>
+
+namespace fines::lbm
+{
+
+//- What the "fluid" section asks for
+struct FluidSettings
+{
+    LatticeUnits units;
+    Domain domain;
+    enum class Drive
+    {
+        none,
+        bodyForce,
+        pressureGradient
+    } drive = Drive::none;
+    //- bodyForce [m/s^2] or pressureGradient [Pa/m]
+    Eigen::Vector3d driveValue = Eigen::Vector3d::Zero();
+    SolidCollision collision = SolidCollision::bounceBackNonEquilibrium;
+    double maxMach = 0.1;
+    //- [s]; 0: no field output
+    double vtkInterval = 0.0;
+    //- 0: from eq (14)
+    int demSubSteps = 0;
+    //- The driving pressure gradient acts on the particles' volume too
+    bool driveOnParticles = true;
+
+    //- -grad p standing behind the drive [N/m^3]: rho g for a body force,
+    //  -dp/dx for a pressure gradient, zero without a drive. The force density
+    //  on the fluid, and (with driveOnParticles) the force per particle volume.
+    Eigen::Vector3d drivingForceDensity() const;
+};
+
+//- Whether the scene has a "fluid" section (lbmDem runs DEM only without one)
+bool hasFluid(const dem::Scene& scene);
+
+//- Reads and checks the fluid section. The scene's time step must be absent
+//  or equal the lattice's. Throws dem::SceneError ("file: fluid.key: ...")
+//  for bad input, a missing section included, and when the start-up estimate
+//  of the lattice Mach number (poiseuilleEstimate) exceeds fluid.maxMach.
+FluidSettings readFluid(const dem::Scene& scene);
+
+//- Start-up estimate of the peak velocity: plane Poiseuille flow between the
+//  closest pair of walls, u_max = g H^2 / (8 nu), g the driving acceleration
+//  along the periodic axes (an upper bound for a duct and for a channel with
+//  spheres). valid is false without walls, periodic axes or a drive along them.
+struct PeakVelocityEstimate
+{
+    bool valid = false;
+    //- u_max [m/s]
+    double velocity = 0.0;
+    //- g along the periodic axes [m/s^2]
+    double acceleration = 0.0;
+    //- Distance of the closest walls [m]
+    double gap = 0.0;
+    //- Lattice Mach number of u_max [-]
+    double mach = 0.0;
+};
+PeakVelocityEstimate poiseuilleEstimate(const dem::Scene& scene, const FluidSettings& settings);
+
+} // namespace fines::lbm
