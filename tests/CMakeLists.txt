@@ -38,7 +38,7 @@ if(FINES_OPENFOAM_TESTS)
     # solver, Python checks; parallel runs decomposePar and mpirun -np 2;
     # detectors provokes each run-time failure, restart continues a run
     foreach(name poiseuille zickHomsy settlingSphere spinningSphere parallel badInput
-                 detectors restart)
+                 detectors restart launchedSphere)
         add_test(NAME openfoam.resolvedDemFoam.${name}
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/resolvedDemFoam/runTest.sh
                     ${name} ${CMAKE_CURRENT_BINARY_DIR}/openfoam/resolvedDemFoam)

@@ -68,7 +68,20 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     }
     else if (size())
     {
-        system_.prepare();
+        // The first neighbour-list build checks the scene against the box
+        // (a periodic length shorter than the interaction reach): a user's
+        // input error, reported as such rather than as an uncaught exception
+        try
+        {
+            system_.prepare();
+        }
+        catch (const std::runtime_error& e)
+        {
+            FatalErrorInFunction
+                << "the DEM cannot start on this case (the mesh bounds and "
+                << "constant/demCloudProperties): " << e.what()
+                << exit(FatalError);
+        }
     }
 
     if (Pstream::master())

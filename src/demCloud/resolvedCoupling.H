@@ -168,6 +168,10 @@ public:
 
     const volScalarField& epsilonSolid() const { return epsilonSolid_; }
 
+    //- The particles' rigid-body velocity U_p + omega x r in the cells they
+    //  cover (zero elsewhere)
+    const volVectorField& Urigid() const { return Urigid_; }
+
     //- Whether the drag is implicit in the DEM step (coupling.implicitDrag)
     bool implicitDrag() const { return implicitDrag_; }
 

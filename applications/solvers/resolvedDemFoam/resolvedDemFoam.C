@@ -79,6 +79,21 @@ int main(int argc, char *argv[])
     Info<< "Solid volume " << coupling.solidVolume() << " m^3, "
         << coupling.solidVolume()/gSum(mesh.V()) << " of the box" << nl << endl;
 
+    // At the start (not a restart) the fluid inside the particles moves
+    // with them: the force on a particle (the momentum exchange plus the
+    // rigid internal fluid's inertia rho V_p dU_p/dt) assumes it does, and a
+    // particle launched with a velocity into fluid at rest inside it would
+    // otherwise pay for the internal fluid's acceleration as if it were
+    // drag (measured: the velocity reversed, -0.23 v0 at rho_p/rho_f = 1;
+    // benchmarks/stabilityMap, density sweep). The first pressure solve
+    // makes the flow divergence-free again.
+    if (!cloud.restarted())
+    {
+        U += coupling.epsilonSolid()*(coupling.Urigid() - U);
+        U.correctBoundaryConditions();
+        phi = fvc::flux(U);
+    }
+
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
 

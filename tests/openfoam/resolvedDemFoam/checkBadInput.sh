@@ -49,6 +49,8 @@ expectFailure gradedMesh "uniform box mesh" \
     system/blockMeshDict 's/simpleGrading (1 1 1)/simpleGrading (2 1 1)/'
 expectFailure missingDensity "rho" \
     constant/transportProperties 's/^rho .*//'
+expectFailure boxShorterThanReach "smaller than the interaction reach" \
+    constant/demCloudProperties 's/range               5e-7;/range               1e-4;/'
 
 [ "$failed" -eq 0 ] && echo "passed"
 exit "$failed"

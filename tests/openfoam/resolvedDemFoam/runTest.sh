@@ -19,6 +19,9 @@
 #   badInput        misspelt entries and unknown submodels: FatalIOError, exit 1
 #   detectors       each run-time failure detector provoked (checkDetectors.sh):
 #                   exit 1, the message, the last good state written
+#   launchedSphere  a free neutrally buoyant sphere launched into fluid at
+#                   rest (periodic box): it keeps moving forward, slowing to
+#                   the momentum share V_p / V_box, within 50%
 #   restart         the parallel case to T, and to T/2 then startFrom
 #                   latestTime to T (writeFormat binary): particles.csv the
 #                   same to round-off, continued without duplicates
@@ -104,6 +107,19 @@ restart)
         "$dir/log.resolvedDemFoam" \
         || { echo "FAILED: the second run did not continue from 5e-06"; exit 1; }
     "$python" "$here/checkRestart.py" "$work/restartFull" "$dir" 1e-9
+    ;;
+launchedSphere)
+    newCase launchedSphere launchedSphere
+    runIn "$work/launchedSphere" resolvedDemFoam
+    "$python" - "$work/launchedSphere/particles.csv" <<'CHECK'
+import csv, math, sys
+v0, share = 1e-3, (4.0 / 3.0 * math.pi * 4e-6**3) / (16e-6**3)
+v = [float(r["vx_m_s"]) for r in csv.DictReader(open(sys.argv[1])) if r["fixed"] == "0"]
+ok = len(v) > 5 and min(v) > 0 and abs(v[-1] / v0 - share) < 0.5 * share
+print("launched sphere: u/v0 from %.3g to %.3g (lowest %.3g); momentum share %.4f: %s"
+      % (v[0] / v0, v[-1] / v0, min(v) / v0, share, "ok" if ok else "FAILED"))
+sys.exit(0 if ok else 1)
+CHECK
     ;;
 *)
     echo "runTest.sh: unknown test '$name'" 1>&2
