@@ -18,6 +18,16 @@ double heleShawLift(double chi, double rho, double mu, double rs, double v,
     return chi*rs*rs*rs*std::sqrt(rho*mu*v*v*v/(H*H*H));
 }
 
+double stokesDragCoefficient(double mu, double rs)
+{
+    return 6.0*constants::pi*mu*rs;
+}
+
+double stokesRotationalDragCoefficient(double mu, double rs)
+{
+    return 8.0*constants::pi*mu*rs*rs*rs;
+}
+
 double buoyantWeight(double rs, double densityDifference, double g)
 {
     return 4.0/3.0*constants::pi*rs*rs*rs*densityDifference*g;

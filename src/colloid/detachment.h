@@ -17,6 +17,15 @@ double heleShawDrag(double omega, double mu, double rs, double v, double H);
 double heleShawLift(double chi, double rho, double mu, double rs, double v,
                     double H);
 
+//- Stokes drag coefficient of a sphere [kg/s]: 6 pi mu r_s, the drag per unit
+//  slip velocity in unbounded creeping flow; a particle's relaxation time is
+//  its mass over it
+double stokesDragCoefficient(double mu, double rs);
+
+//- Stokes (Kirchhoff) rotational drag coefficient of a sphere [kg m^2/s]:
+//  8 pi mu r_s^3, the torque per unit spin in creeping flow
+double stokesRotationalDragCoefficient(double mu, double rs);
+
 //- Gravity less buoyancy [N], eq (10): 4/3 pi r_s^3 (rho_p - rho_f) g
 double buoyantWeight(double rs, double densityDifference, double g);
 

@@ -1,6 +1,8 @@
 #include "failureDetectors.H"
 #include "demCloudDictionary.H"
 
+#include "colloid/detachment.h"
+
 #include "fvc.H"
 #include "mathematicalConstants.H"
 #include "OStringStream.H"
@@ -169,7 +171,7 @@ void Foam::failureDetectors::checkBeforeStep
         const scalar ratio = P.mass[i]
            /(4.0/3.0*constant::mathematical::pi*pow3(P.radius[i]))/rho_;
         const scalar tau =
-            P.mass[i]/(6*constant::mathematical::pi*mu*P.radius[i]);
+            P.mass[i]/fines::colloid::stokesDragCoefficient(mu, P.radius[i]);
 
         // An explicit drag (coupling.implicitDrag false) is the forward-Euler
         // update of a relaxation of time m/C, stable below dt = 2 m/C, C the

@@ -1,6 +1,8 @@
 #include "resolvedCoupling.H"
 #include "demCloudDictionary.H"
 
+#include "colloid/detachment.h"
+
 #include "IOdictionary.H"
 #include "fvm.H"
 #include "fvc.H"
@@ -200,8 +202,9 @@ Foam::resolvedCoupling::resolvedCoupling
     forAll(dragCoefficient_, p)
     {
         const scalar a = P.radius[p];
-        dragCoefficient_[p] = 6*constant::mathematical::pi*mu*a;
-        rotationalDragCoefficient_[p] = 8*constant::mathematical::pi*mu*a*a*a;
+        dragCoefficient_[p] = fines::colloid::stokesDragCoefficient(mu, a);
+        rotationalDragCoefficient_[p] =
+            fines::colloid::stokesRotationalDragCoefficient(mu, a);
     }
 
     if (cloud_.restarted())
@@ -355,8 +358,9 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
             torque[p] += 0.4*fluidMass*a*a*(omega[p] - lastOmega_[p])/dt;
 
             // Secant estimates of the drag coefficients, within bounds
-            const scalar stokes = 6*constant::mathematical::pi*mu*a;
-            const scalar kirchhoff = 8*constant::mathematical::pi*mu*a*a*a;
+            const scalar stokes = fines::colloid::stokesDragCoefficient(mu, a);
+            const scalar kirchhoff =
+                fines::colloid::stokesRotationalDragCoefficient(mu, a);
             auto secant = [](const vector& dF, const vector& dU, scalar old,
                              scalar lo, scalar hi, scalar speed)
             {

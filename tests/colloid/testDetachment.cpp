@@ -55,6 +55,14 @@ TEST(Detachment, BuoyantWeight)
     EXPECT_NEAR(buoyantWeight(2e-6, 1650.0, 9.81), 5.4237e-13, 1e-4*5.4237e-13);
 }
 
+TEST(Detachment, StokesDragCoefficients)
+{
+    // Water (mu = 1e-3 Pa s), a 2 um fine: 6 pi mu r = 3.7699e-8 kg/s and
+    // 8 pi mu r^3 = 2.0106e-19 kg m^2/s (by hand); a 1 mm/s slip gives 37.7 pN
+    EXPECT_NEAR(stokesDragCoefficient(1e-3, 2e-6), 3.7699e-8, 1e-4*3.7699e-8);
+    EXPECT_NEAR(stokesRotationalDragCoefficient(1e-3, 2e-6), 2.0106e-19, 1e-4*2.0106e-19);
+}
+
 TEST(Detachment, DislodgementNumber)
 {
     // Eq (27): mu r^2 u / (H F_N) = 1e-3 * 4e-12 * 1e-3 / (1e-5 * 1e-12) = 0.4

@@ -519,19 +519,20 @@ Report checkScene(const dem::Scene& scene, const Options& options)
 
     // ---- Dimensionless numbers of the flow
     const double mass = fineRho*sphereVolume(fineR);
-    const double responseTime = mu > 0.0 ? mass/(6.0*pi*mu*fineR) : nan;
+    const double responseTime = mu > 0.0 ? mass/colloid::stokesDragCoefficient(mu, fineR) : nan;
     n.densityRatio = n.fluidDensity > 0.0 ? fineRho/n.fluidDensity : nan;
     if (n.hasFlow && mu > 0.0)
     {
         n.reynolds = n.velocity*2.0*fineR/n.kinematicViscosity;
         n.stokes = responseTime*n.shearRate;
         n.peclet = colloid::pecletNumber(mu, n.shearRate, fineR, options.temperature);
-        n.stokesDrag = 6.0*pi*mu*fineR*n.velocity;
+        n.stokesDrag = colloid::stokesDragCoefficient(mu, fineR)*n.velocity;
         // A sphere touching a wall in a shear flow of rate gammaDot feels
         // 1.7005 times the Stokes drag of the velocity at its centre, gammaDot r
         // (Goldman, Cox and Brenner 1967); gammaDot is the Poiseuille wall
         // shear 4 u / H
-        n.wallDrag = goldmanCoxBrenner*6.0*pi*mu*fineR*fineR*4.0*n.velocity/n.channelHeight;
+        n.wallDrag = goldmanCoxBrenner*colloid::stokesDragCoefficient(mu, fineR)*fineR*4.0
+                    *n.velocity/n.channelHeight;
     }
     else
         n.reynolds = n.stokes = n.peclet = n.stokesDrag = n.wallDrag = nan;
