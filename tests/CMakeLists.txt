@@ -36,9 +36,10 @@ if(FINES_OPENFOAM_TESTS)
     # resolvedDemFoam validations (tests/openfoam/resolvedDemFoam/runTest.sh):
     # case folders copied to the build tree and run with blockMesh and the
     # solver, Python checks; parallel runs decomposePar and mpirun -np 2;
-    # detectors provokes each run-time failure, restart continues a run
+    # detectors provokes each run-time failure, restart continues a run (also
+    # decomposed, restartParallel)
     foreach(name poiseuille zickHomsy settlingSphere spinningSphere parallel badInput
-                 detectors restart launchedSphere)
+                 detectors restart restartParallel launchedSphere)
         add_test(NAME openfoam.resolvedDemFoam.${name}
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/resolvedDemFoam/runTest.sh
                     ${name} ${CMAKE_CURRENT_BINARY_DIR}/openfoam/resolvedDemFoam)

@@ -215,6 +215,7 @@ boundaryField
 STARTUP = [
     ("startup: Mach estimate", r"Poiseuille estimate"),
     ("startup: step bound", r"exceeds (the bound of eq \(14\)|the lubrication bound)|demSubSteps|time\.step"),
+    ("startup: light particle", r"lightParticleDensityRatio"),
     ("startup: input", r"."),
 ]
 RUNTIME = [

@@ -67,8 +67,12 @@ struct DemChecks
     //- Largest overlap of a contact as a fraction of the smaller radius
     //  (against a wall: of the radius). Above it the contact is too soft for
     //  the load or the step too large: particles pass through each other.
-    //  Zero or less switches the check off.
-    double maxOverlapFraction = 0.1;
+    //  5%: the tutorials' contacts stay below 0.03% (the liberation bed,
+    //  the densest), and a Hooke contact of a few per cent is already far
+    //  outside the small-overlap regime it models; the stability map's
+    //  DLVO cut-off sweep reached 9.2% in resolvedDemFoam, under a 10%
+    //  bound. Zero or less switches the check off.
+    double maxOverlapFraction = 0.05;
 };
 
 class DemSystem

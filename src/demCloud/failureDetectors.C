@@ -95,8 +95,183 @@ Foam::failureDetectors::failureDetectors
     goodCoupling_(coupling.state()),
     goodTime_(runTime.value()),
     goodIndex_(runTime.timeIndex()),
-    writtenIndex_(runTime.timeIndex())
-{}
+    writtenIndex_(runTime.timeIndex()),
+    energyLedger_(false),
+    energyTolerance_
+    (
+        runTime.controlDict().getOrDefault<scalar>
+        (
+            "fluidEnergyTolerance", fluidEnergyTolerance
+        )
+    ),
+    energyWindow_
+    (
+        max
+        (
+            label(1),
+            runTime.controlDict().getOrDefault<label>
+            (
+                "fluidEnergyWindow", fluidEnergyWindow
+            )
+        )
+    ),
+    windowEnergy_(0),
+    windowWork_(0),
+    windowWorkMagnitude_(0),
+    windowStart_(-1)
+{
+    // Particles much lighter than the fluid: not validated (stabilityMap's
+    // density sweep: launched into fluid at rest, a sphere of rho_p/rho_f
+    // 0.05 turns back by 0.028 of its launch speed, 0.02 by 0.053, 0.001 by
+    // 0.070); refused at the start unless the bound is lowered
+    const scalar lightRatio = runTime.controlDict().getOrDefault<scalar>
+    (
+        "lightParticleDensityRatio", lightParticleDensityRatio
+    );
+    {
+        const fines::dem::Particles& P = cloud.system().particles();
+        for (label i = 0; i < cloud.size(); ++i)
+        {
+            const scalar ratio = P.mass[i]
+               /(4.0/3.0*constant::mathematical::pi*pow3(P.radius[i]))/rho;
+            if (!P.fixed[i] && ratio < lightRatio)
+            {
+                FatalErrorInFunction
+                    << "particle id " << label(P.id[i]) << " at "
+                    << demCloudDictionary::toFoam(P.position[i])
+                    << " m is free and lighter than the fluid by rho_p/rho_f = "
+                    << ratio << ", below lightParticleDensityRatio "
+                    << lightRatio << " (system/controlDict): below it the"
+                    << " resolved coupling is not reliable (a sphere launched"
+                    << " into fluid at rest turns back by 5-7% of its speed,"
+                    << " benchmarks/stabilityMap, density sweep); make it"
+                    << " heavier, or set lightParticleDensityRatio 0 to run"
+                    << " anyway" << exit(FatalError);
+            }
+        }
+    }
+
+    // The ledger holds in a closed box: constraint sides (periodic, empty,
+    // symmetry, processor) and walls at rest
+    string open;
+    forAll(U.boundaryField(), patchi)
+    {
+        const fvPatchVectorField& Up = U.boundaryField()[patchi];
+        if (!polyPatch::constraintType(Up.patch().type()) && !Up.patch().coupled())
+        {
+            if (!Up.fixesValue() || gMax(mag(Up)) > 0)
+            {
+                open = Up.patch().name();
+                break;
+            }
+        }
+    }
+    // The same verdict on every processor (a patch may be empty on some)
+    open = firstOnAnyProcessor(open);
+    if (energyTolerance_ <= 0)
+    {
+        Info<< "failureDetectors: the fluid energy ledger is off"
+            << " (fluidEnergyTolerance " << energyTolerance_ << ")" << endl;
+    }
+    else if (!open.empty())
+    {
+        Info<< "failureDetectors: the fluid energy ledger is off: patch "
+            << open << " is open or moving (energy crosses it uncounted)"
+            << endl;
+    }
+    else
+    {
+        energyLedger_ = true;
+    }
+}
+
+
+void Foam::failureDetectors::checkFluidEnergy
+(
+    const volVectorField& sourceAcceleration
+)
+{
+    if (!energyLedger_)
+    {
+        return;
+    }
+    const scalarField& V = mesh_.V();
+    const vectorField& u = U_.primitiveField();
+    const scalar energy = 0.5*rho_*gSum(magSqr(u)*V);
+    const vectorField coupled
+    (
+        coupling_.deficitAcceleration().primitiveField()
+      - coupling_.chi().primitiveField()
+       *(u - coupling_.Urigid().primitiveField())
+    );
+    const scalar dt = runTime_.deltaTValue();
+    const scalar sourceWork =
+        rho_*dt*gSum((sourceAcceleration.primitiveField() & u)*V);
+    const scalar couplingWork = rho_*dt*gSum((coupled & u)*V);
+
+    const label index = runTime_.timeIndex();
+    if (windowStart_ < 0 || index - windowStart_ > energyWindow_)
+    {
+        // A new window starts from the previous step's energy
+        if (windowStart_ < 0)
+        {
+            windowEnergy_ = 0.5*rho_*gSum(magSqr(goodU_.primitiveField())*V);
+        }
+        else
+        {
+            windowEnergy_ = lastEnergy_;
+        }
+        windowWork_ = 0;
+        windowWorkMagnitude_ = 0;
+        windowStart_ = index - 1;
+    }
+    windowWork_ += sourceWork + couplingWork;
+    windowWorkMagnitude_ += mag(sourceWork) + mag(couplingWork);
+    lastEnergy_ = energy;
+
+    const scalar excess = energy - windowEnergy_ - windowWork_;
+    const scalar scale = windowEnergy_ + windowWorkMagnitude_;
+    if (scale > 0 && excess > energyTolerance_*scale)
+    {
+        // The cell whose kinetic energy is largest, for where
+        label fastest = -1;
+        scalar largest = -1;
+        forAll(u, celli)
+        {
+            if (magSqr(u[celli]) > largest)
+            {
+                largest = magSqr(u[celli]);
+                fastest = celli;
+            }
+        }
+        OStringStream where;
+        if (fastest >= 0)
+        {
+            where
+                << "|U| " << Foam::sqrt(largest) << " m/s in cell " << fastest
+                << " at " << mesh_.C()[fastest] << " m"
+                << (Pstream::parRun() ? " on processor " : "")
+                << (Pstream::parRun() ? name(Pstream::myProcNo()) : word());
+        }
+        const scalar globalLargest = returnReduce(largest, maxOp<scalar>());
+        const string at = firstOnAnyProcessor
+        (
+            largest == globalLargest ? where.str() : string()
+        );
+        fail
+        (
+            "the fluid's kinetic energy grew without a source: "
+          + name(energy) + " J against " + name(windowEnergy_)
+          + " J at time step " + name(windowStart_) + " plus the work of the"
+          + " sources and the particles since, " + name(windowWork_)
+          + " J; the excess is " + name(excess/scale) + " of the energy that"
+          + " flowed, above fluidEnergyTolerance " + name(energyTolerance_)
+          + " (system/controlDict); fastest " + at + ". The PISO loop does"
+          + " not hold this step: raise nCorrectors, or lower deltaT"
+          + " (maxCo)"
+        );
+    }
+}
 
 
 void Foam::failureDetectors::checkBeforeStep
@@ -148,18 +323,8 @@ void Foam::failureDetectors::checkBeforeStep
         }
     }
 
-    // The fluid step against the relaxation time of light particles: the
-    // coupling breaks at steps small against tau_p (the implicit drag damps
-    // the explicit inertia terms only at larger steps), measured by
-    // tests/openfoam/resolvedDemFoam/lightParticleSweep.py (README.md)
-    const scalar ratioLimit = runTime_.controlDict().getOrDefault<scalar>
-    (
-        "lightParticleDensityRatio", lightParticleDensityRatio
-    );
-    const scalar coeff = runTime_.controlDict().getOrDefault<scalar>
-    (
-        "lightParticleStepCoeff", lightParticleStepCoeff
-    );
+    // The fluid step against the particle relaxation time, for an explicit
+    // drag (the implicit one has no such bound: lightParticleSweep.py)
     const scalar explicitCoeff = runTime_.controlDict().getOrDefault<scalar>
     (
         "explicitDragStepCoeff", explicitDragStepCoeff
@@ -176,11 +341,14 @@ void Foam::failureDetectors::checkBeforeStep
         // An explicit drag (coupling.implicitDrag false) is the forward-Euler
         // update of a relaxation of time m/C, stable below dt = 2 m/C, C the
         // hindered drag (K 6 pi mu a, K = 2.81 in the sweep's array) with the
-        // fluid's inertia on top. Measured (lightParticleSweep.py
-        // --explicitDrag): rho_p/rho_f 2 and 10 stable at dt = 0.3 tau_p,
-        // diverging at 0.4 and 0.5; 0.5 stable at 0.1, diverging at 0.3: the
-        // limit is 0.3 min(1, rho_p/rho_f) tau_p
-        const scalar explicitLimit = explicitCoeff*min(scalar(1), ratio)*tau;
+        // fluid's inertia on top, and for a particle lighter than the fluid
+        // the added mass's explicit feedback as well. Measured
+        // (lightParticleSweep.py --explicitDrag): rho_p/rho_f 2 stable at dt
+        // = 0.3 tau_p, diverging at 0.4; 0.5 stable at 0.05, diverging at
+        // 0.07; 0.2 stable at 0.01, diverging at 0.03: the limit is
+        // 0.25 min(1, rho_p/rho_f)^2 tau_p
+        const scalar explicitLimit =
+            explicitCoeff*sqr(min(scalar(1), ratio))*tau;
         if
         (
             !P.fixed[i] && !coupling_.implicitDrag() && explicitCoeff > 0
@@ -193,37 +361,11 @@ void Foam::failureDetectors::checkBeforeStep
               + " times the relaxation time tau_p = m_p/(6 pi mu a) = "
               + name(tau) + " s of particle " + name(label(P.id[i]))
               + " at " + text(demCloudDictionary::toFoam(P.position[i]))
-              + " m, above explicitDragStepCoeff min(1, rho_p/rho_f) tau_p = "
+              + " m, above explicitDragStepCoeff min(1, rho_p/rho_f)^2 tau_p = "
               + name(explicitLimit) + " s (rho_p/rho_f = " + name(ratio)
               + "): the explicit drag (coupling { implicitDrag false; }) is"
               + " unstable there; lower deltaT/maxDeltaT or set implicitDrag"
               + " true"
-            );
-        }
-        if
-        (
-            coeff <= 0 || P.fixed[i] || ratio >= ratioLimit
-         || !coupling_.implicitDrag()
-        )
-        {
-            continue;
-        }
-        const scalar smallest = coeff/ratio*tau;
-        if (dt < smallest)
-        {
-            // Identical on all processors (the DEM is replicated)
-            fail
-            (
-                "the fluid step " + name(dt) + " s is " + name(dt/tau)
-              + " times the relaxation time tau_p = m_p/(6 pi mu a) = "
-              + name(tau) + " s of particle " + name(label(P.id[i]))
-              + " at " + text(demCloudDictionary::toFoam(P.position[i]))
-              + " m, below " + name(coeff) + " rho_f/rho_p tau_p = "
-              + name(smallest) + " s for a particle this light (rho_p/rho_f = "
-              + name(ratio) + " < " + name(ratioLimit) + "): the explicit"
-              + " coupling of a light particle is unstable at small steps"
-              + " (src/demCloud/README.md); raise deltaT, or make the"
-              + " particle heavier"
             );
         }
     }

@@ -11,25 +11,39 @@ Description
     FatalError names what failed, where (cell and position, or particle id
     and position) and when (time and time step).
 
+    At the start a free particle lighter than lightParticleDensityRatio
+    (0.05, controlDict; 0 off) times the fluid is refused: below it a
+    sphere launched into fluid at rest turns back by 5-7% of its speed
+    (benchmarks/stabilityMap, density sweep).
+
     The checks, in the order of a time step:
     - before the step (the step size known):
       - fixed-step Courant number (adjustTimeStep no): the largest cell
         Courant number above controlDict maxCo (default 1) fails; with an
         adjustable step maxCo holds the step instead;
-      - the fluid step against the particle relaxation time: a free
-        particle much lighter than the fluid (rho_p/rho_f below
-        lightParticleDensityRatio, 0.25) fails at a step dt below
-        lightParticleStepCoeff (0.018) rho_f/rho_p tau_p, tau_p =
-        m_p / (6 pi mu a) its Stokes relaxation time: there the explicit
-        coupling of a light particle diverges, as measured by
-        tests/openfoam/resolvedDemFoam/lightParticleSweep.py (the numbers
-        in src/demCloud/README.md); both are controlDict entries,
-        lightParticleStepCoeff 0 switches the check off; with an explicit
-        drag (coupling { implicitDrag false; }) a step above
-        explicitDragStepCoeff (0.3, controlDict, 0 off) min(1, rho_p/rho_f)
-        tau_p of any free particle fails;
+      - the fluid step against the particle relaxation time: with an
+        explicit drag (coupling { implicitDrag false; }) a step above
+        explicitDragStepCoeff (0.25, controlDict, 0 off) min(1,
+        rho_p/rho_f)^2 tau_p of any free particle fails, tau_p = m_p/(6 pi mu a) its Stokes
+        relaxation time. The implicit drag (the default) is stable at every
+        step and density ratio down to rho_p/rho_f = 0.01 that
+        tests/openfoam/resolvedDemFoam/lightParticleSweep.py tried
+        (src/demCloud/README.md), so it has no such bound;
     - after each solve of the PIMPLE loop: a non-finite U or p in any cell
       fails (before OpenFOAM's own bookkeeping of the solvers reads a NaN);
+    - after the PIMPLE loop: the fluid's energy ledger. In a closed box
+      (walls at rest, periodic, empty or symmetry sides) the kinetic energy
+      E = rho/2 sum |U|^2 V can only grow by the work of the fvOptions
+      sources, the particles' penalty and the coupling's returned momentum,
+      W = rho sum dt (a_sources + a_deficit - chi (U - U_rigid)) . U V
+      (Euler implicit: with the work at the new velocity the viscous and
+      time-stepping dissipation only lower E - W). Over windows of
+      fluidEnergyWindow (20) steps, E - E_0 - W above fluidEnergyTolerance
+      (0.1; controlDict, 0 off) times E_0 + sum |work| fails: a PISO loop
+      with too few correctors for its step (stabilityMap, courant sweep)
+      creates energy while the fields stay finite. Open boundaries (inlets,
+      outlets, moving walls) carry energy the ledger does not count: there
+      it is off, said once in the log;
     - in the DEM sub-steps: fines::dem::SimulationError from DemSystem (a
       particle state not finite, a centre through a wall, and whatever
       DemSystem's own detectors add) fails.
@@ -80,6 +94,18 @@ class failureDetectors
     //- The time index of the last time on disk (the start or a write)
     label writtenIndex_;
 
+    //- The fluid's energy ledger over the current window: whether it is on
+    //  (a closed box, fluidEnergyTolerance > 0), the energy at the window's
+    //  start, the work since and its absolute sum, the window's first step
+    bool energyLedger_;
+    scalar energyTolerance_;
+    label energyWindow_;
+    scalar windowEnergy_;
+    scalar windowWork_;
+    scalar windowWorkMagnitude_;
+    label windowStart_;
+    scalar lastEnergy_ = 0;
+
     //- The first non-empty of the processors' messages, on all processors
     static string firstOnAnyProcessor(const string& local);
 
@@ -88,19 +114,18 @@ public:
     //- Runtime type information
     ClassName("failureDetectors");
 
-    //- Light particles, rho_p/rho_f below this, are checked (measured:
-    //  0.2 broke, 0.3 did not; controlDict lightParticleDensityRatio)
-    static constexpr scalar lightParticleDensityRatio = 0.25;
+    //- A free particle lighter than this times the fluid is refused at the
+    //  start (controlDict lightParticleDensityRatio, 0 off)
+    static constexpr scalar lightParticleDensityRatio = 0.05;
 
-    //- Their step must be at least this times rho_f/rho_p tau_p (measured:
-    //  between the largest broken and the smallest stable step the
-    //  coefficient lies in 0.015-0.02 at every ratio; controlDict
-    //  lightParticleStepCoeff, 0 switches the check off)
-    static constexpr scalar lightParticleStepCoeff = 0.018;
+    //- The fluid energy ledger's tolerance and window (controlDict
+    //  fluidEnergyTolerance, fluidEnergyWindow)
+    static constexpr scalar fluidEnergyTolerance = 0.1;
+    static constexpr label fluidEnergyWindow = 20;
 
     //- With an explicit drag the step must stay below this times
-    //  min(1, rho_p/rho_f) tau_p (measured: 0.3 stable, 0.4 diverged)
-    static constexpr scalar explicitDragStepCoeff = 0.3;
+    //  min(1, rho_p/rho_f)^2 tau_p (measured: src/demCloud/README.md)
+    static constexpr scalar explicitDragStepCoeff = 0.25;
 
     failureDetectors
     (
@@ -114,14 +139,20 @@ public:
         scalar nu
     );
 
-    //- The step's Courant number (fixed step) and the step against the
-    //  light particles' relaxation time, before the step is taken (deltaT
+    //- The step's Courant number (fixed step) and, with an explicit drag,
+    //  the step against the particles' relaxation time, before the step is
+    //  taken (deltaT
     //  set, the time not yet advanced)
     void checkBeforeStep(bool adjustTimeStep, scalar maxCo);
 
     //- Non-finite U or p, after stage (a solve of the PIMPLE loop: the
     //  momentum predictor, each pressure solution, the velocity correction)
     void checkFluid(const char* stage);
+
+    //- The fluid's energy ledger after the PIMPLE loop (before the
+    //  particles move), sourceAcceleration the fvOptions' sources at the
+    //  solved U, fvOptions(U) & U [m/s^2]
+    void checkFluidEnergy(const volVectorField& sourceAcceleration);
 
     //- The DEM sub-steps of the fluid step, failing on a SimulationError
     void evolveCloud(scalar dt);

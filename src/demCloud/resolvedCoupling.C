@@ -147,14 +147,31 @@ Foam::resolvedCoupling::resolvedCoupling
         mesh,
         dimensionedVector(dimVelocity, Zero)
     ),
+    deficitAcceleration_
+    (
+        IOobject
+        (
+            "deficitAcceleration",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedVector(dimAcceleration, Zero)
+    ),
     covers_(),
     lastVelocity_(),
     lastOmega_(),
     lastForce_(),
     lastTorque_(),
+    lastInternalMomentum_(),
+    lastInternalAngularMomentum_(),
+    momentumDeficit_(),
     lastTime_(0),
     haveLast_(false),
     implicitDrag_(true),
+    internalFluid_(internalFluidInertia::integrated),
     dragCoefficient_(),
     rotationalDragCoefficient_()
 {
@@ -175,9 +192,25 @@ Foam::resolvedCoupling::resolvedCoupling
     const dictionary& controls = cloudProperties.subOrEmptyDict("coupling");
     demCloudDictionary::allowOnly
     (
-        controls, {"penalty", "penaltyCap", "implicitDrag"}
+        controls, {"penalty", "penaltyCap", "implicitDrag", "internalFluid"}
     );
     implicitDrag_ = controls.getOrDefault<bool>("implicitDrag", true);
+    const word internal
+    (
+        controls.getOrDefault<word>("internalFluid", "integrated")
+    );
+    if (internal == "rigid")
+    {
+        internalFluid_ = internalFluidInertia::rigid;
+    }
+    else if (internal != "integrated")
+    {
+        FatalIOErrorInFunction(controls)
+            << "coupling.internalFluid: unknown '" << internal
+            << "'; expected integrated (the fluid's momentum inside each"
+            << " particle, the default) or rigid (rho V_p dU_p/dt)"
+            << exit(FatalIOError);
+    }
     const scalar penalty = demCloudDictionary::positive
     (
         controls, "penalty", "penalty coefficient c of the rigid-body forcing [-]", 25
@@ -192,7 +225,8 @@ Foam::resolvedCoupling::resolvedCoupling
     Info<< "resolvedCoupling: uniform grid " << grid_.cells.x() << " x "
         << grid_.cells.y() << " x " << grid_.cells.z() << ", spacing "
         << demCloudDictionary::toFoam(grid_.spacing) << " m, penalty " << penalty
-        << ", implicit drag " << (implicitDrag_ ? "on" : "off") << nl << endl;
+        << ", implicit drag " << (implicitDrag_ ? "on" : "off")
+        << ", internal fluid " << internal << nl << endl;
 
     // Stokes' and Kirchhoff's coefficients to start with
     const fines::dem::Particles& P = cloud_.system().particles();
@@ -213,6 +247,25 @@ Foam::resolvedCoupling::resolvedCoupling
     }
 
     update();
+}
+
+
+Foam::vector Foam::resolvedCoupling::arm(const Cover& c) const
+{
+    const vector L(demCloudDictionary::toFoam(cloud_.scene().box.length()));
+    vector r
+    (
+        mesh_.C()[c.cell]
+      - demCloudDictionary::toFoam(cloud_.system().wrappedPosition(c.particle))
+    );
+    for (direction a = 0; a < 3; ++a)
+    {
+        if (grid_.periodic[a])
+        {
+            r[a] -= L[a]*std::round(r[a]/L[a]);
+        }
+    }
+    return r;
 }
 
 
@@ -247,18 +300,10 @@ void Foam::resolvedCoupling::update()
     }
 
     // Solid fraction (capped) and the fraction-weighted rigid velocity
-    const vector L(demCloudDictionary::toFoam(cloud_.scene().box.length()));
     for (const Cover& c : covers_)
     {
         const label p = c.particle;
-        vector r(mesh_.C()[c.cell] - demCloudDictionary::toFoam(system.wrappedPosition(p)));
-        for (direction a = 0; a < 3; ++a)
-        {
-            if (grid_.periodic[a])
-            {
-                r[a] -= L[a]*std::round(r[a]/L[a]);
-            }
-        }
+        const vector r(arm(c));
         const vector Up(demCloudDictionary::toFoam(P.velocity[p]));
         const vector wp(demCloudDictionary::toFoam(P.angularVelocity[p]));
         eps[c.cell] += c.fraction;
@@ -279,13 +324,26 @@ void Foam::resolvedCoupling::update()
     epsilonSolid_.correctBoundaryConditions();
     chi_.correctBoundaryConditions();
     Urigid_.correctBoundaryConditions();
+
+    // The momentum the implicit drag held back from the particles in the
+    // last step, given back to the whole fluid (uniformly: given where the
+    // particles are, the penalty hands it straight back to them, the
+    // explicit feedback the implicit drag is there to avoid)
+    vectorField& a = deficitAcceleration_.primitiveFieldRef();
+    vector deficit(Zero);
+    for (const vector& d : momentumDeficit_)
+    {
+        deficit += d;
+    }
+    a = deficit/(rho_*gSum(mesh_.V()));
+    deficitAcceleration_.correctBoundaryConditions();
 }
 
 
 Foam::tmp<Foam::fvVectorMatrix>
 Foam::resolvedCoupling::penalty(volVectorField& U) const
 {
-    return fvm::Sp(chi_, U) - chi_*Urigid_;
+    return fvm::Sp(chi_, U) - chi_*Urigid_ - deficitAcceleration_;
 }
 
 
@@ -294,7 +352,6 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
     const fines::dem::DemSystem& system = cloud_.system();
     const fines::dem::Particles& P = system.particles();
     const label np = cloud_.size();
-    const vector L(demCloudDictionary::toFoam(cloud_.scene().box.length()));
 
     // Total fraction of the particles in each cell, before the cap, for
     // sharing a cell's exchange among the particles that cover it
@@ -306,6 +363,11 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
 
     vectorList force(np, Zero);
     vectorList torque(np, Zero);
+    // The fluid's momentum and angular momentum inside each particle (its
+    // own covered share of each cell), for the integrated internal inertia
+    const bool integrated = internalFluid_ == internalFluidInertia::integrated;
+    vectorList internalMomentum(np, Zero);
+    vectorList internalAngularMomentum(np, Zero);
     for (const Cover& c : covers_)
     {
         const label celli = c.cell;
@@ -314,27 +376,31 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
             rho_*chi_[celli]*(U[celli] - Urigid_[celli])*mesh_.V()[celli]
            *c.fraction/fractionSum[celli]
         );
-        vector r
-        (
-            mesh_.C()[celli]
-          - demCloudDictionary::toFoam(system.wrappedPosition(c.particle))
-        );
-        for (direction a = 0; a < 3; ++a)
-        {
-            if (grid_.periodic[a])
-            {
-                r[a] -= L[a]*std::round(r[a]/L[a]);
-            }
-        }
+        const vector r(arm(c));
         force[c.particle] += dF;
         torque[c.particle] += r ^ dF;
+        if (integrated)
+        {
+            const vector m(rho_*c.fraction*mesh_.V()[celli]*U[celli]);
+            internalMomentum[c.particle] += m;
+            internalAngularMomentum[c.particle] += r ^ m;
+        }
     }
     Pstream::listCombineGather(force, plusEqOp<vector>());
     Pstream::listCombineScatter(force);
     Pstream::listCombineGather(torque, plusEqOp<vector>());
     Pstream::listCombineScatter(torque);
+    if (integrated)
+    {
+        Pstream::listCombineGather(internalMomentum, plusEqOp<vector>());
+        Pstream::listCombineScatter(internalMomentum);
+        Pstream::listCombineGather(internalAngularMomentum, plusEqOp<vector>());
+        Pstream::listCombineScatter(internalAngularMomentum);
+    }
 
-    // The rigid internal fluid's inertia, from the last step's acceleration
+    // The internal fluid's inertia over the last step: the change of the
+    // fluid's own momentum inside the particle (integrated, Kempe & Froehlich
+    // 2012), or the rigid body's rho V_p dU_p/dt (rigid, Uhlmann 2005)
     const scalar t = mesh_.time().value();
     vectorList velocity(np), omega(np);
     for (label p = 0; p < np; ++p)
@@ -352,10 +418,20 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
         for (label p = 0; p < np; ++p)
         {
             const scalar a = P.radius[p];
-            const scalar fluidMass =
-                rho_*4.0/3.0*constant::mathematical::pi*a*a*a;
-            force[p] += fluidMass*(velocity[p] - lastVelocity_[p])/dt;
-            torque[p] += 0.4*fluidMass*a*a*(omega[p] - lastOmega_[p])/dt;
+            if (integrated)
+            {
+                force[p] += (internalMomentum[p] - lastInternalMomentum_[p])/dt;
+                torque[p] +=
+                    (internalAngularMomentum[p] - lastInternalAngularMomentum_[p])
+                   /dt;
+            }
+            else
+            {
+                const scalar fluidMass =
+                    rho_*4.0/3.0*constant::mathematical::pi*a*a*a;
+                force[p] += fluidMass*(velocity[p] - lastVelocity_[p])/dt;
+                torque[p] += 0.4*fluidMass*a*a*(omega[p] - lastOmega_[p])/dt;
+            }
 
             // Secant estimates of the drag coefficients, within bounds
             const scalar stokes = fines::colloid::stokesDragCoefficient(mu, a);
@@ -389,10 +465,13 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
     lastOmega_ = omega;
     lastForce_ = exchangeForce;
     lastTorque_ = exchangeTorque;
+    lastInternalMomentum_ = internalMomentum;
+    lastInternalAngularMomentum_ = internalAngularMomentum;
     lastTime_ = t;
     haveLast_ = true;
 
     // Backward-Euler drag over the coming DEM step (free particles)
+    momentumDeficit_ = vectorList(np, Zero);
     if (implicitDrag_)
     {
         const scalar dt = mesh_.time().deltaTValue();
@@ -413,9 +492,22 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
             (
                 demCloudDictionary::toFoam(P.contactTorque[p])
             );
-            const scalar C = dragCoefficient_[p];
+            // At least Stokes' drag plus the added mass's response over the
+            // step, 0.5 rho V_p/dt (the fluid's reaction to a change of the
+            // particle's velocity within one step, which the force, computed
+            // at the old velocity, does not hold)
+            const scalar a = P.radius[p];
+            const scalar addedMass =
+                0.5*rho_*4.0/3.0*constant::mathematical::pi*a*a*a;
+            const scalar C = max
+            (
+                dragCoefficient_[p],
+                fines::colloid::stokesDragCoefficient(mu, a) + addedMass/dt
+            );
             const scalar Cr = rotationalDragCoefficient_[p];
-            force[p] -= C*dt*(force[p] + demForce)/(P.mass[p] + C*dt);
+            const vector held(C*dt*(force[p] + demForce)/(P.mass[p] + C*dt));
+            force[p] -= held;
+            momentumDeficit_[p] = held;
             torque[p] -= Cr*dt*(torque[p] + demTorque)/(P.inertia[p] + Cr*dt);
         }
     }
@@ -431,6 +523,9 @@ Foam::resolvedCoupling::State Foam::resolvedCoupling::state() const
     s.lastOmega = lastOmega_;
     s.lastForce = lastForce_;
     s.lastTorque = lastTorque_;
+    s.lastInternalMomentum = lastInternalMomentum_;
+    s.lastInternalAngularMomentum = lastInternalAngularMomentum_;
+    s.momentumDeficit = momentumDeficit_;
     s.lastTime = lastTime_;
     s.haveLast = haveLast_;
     s.dragCoefficient = dragCoefficient_;
@@ -445,6 +540,9 @@ void Foam::resolvedCoupling::setState(const State& s)
     lastOmega_ = s.lastOmega;
     lastForce_ = s.lastForce;
     lastTorque_ = s.lastTorque;
+    lastInternalMomentum_ = s.lastInternalMomentum;
+    lastInternalAngularMomentum_ = s.lastInternalAngularMomentum;
+    momentumDeficit_ = s.momentumDeficit;
     lastTime_ = s.lastTime;
     haveLast_ = s.haveLast;
     dragCoefficient_ = s.dragCoefficient;
@@ -464,8 +562,10 @@ void Foam::resolvedCoupling::writeState() const
     mkDir(path.path());
     // OpenFOAM's binary stream: the doubles exactly, whatever writeFormat
     OFstream os(path, IOstream::BINARY);
-    os  << word("resolvedCouplingState") << token::SPACE << label(1) << nl
+    os  << word("resolvedCouplingState") << token::SPACE << label(2) << nl
         << lastVelocity_ << lastOmega_ << lastForce_ << lastTorque_
+        << lastInternalMomentum_ << lastInternalAngularMomentum_
+        << momentumDeficit_
         << lastTime_ << token::SPACE << label(haveLast_) << nl
         << dragCoefficient_ << rotationalDragCoefficient_ << nl;
     if (!os.good())
@@ -490,15 +590,17 @@ void Foam::resolvedCoupling::readState()
     word header;
     label version = 0;
     is >> header >> version;
-    if (header != "resolvedCouplingState" || version != 1)
+    if (header != "resolvedCouplingState" || version != 2)
     {
         FatalIOErrorInFunction(is)
-            << "not a coupling state of version 1: '" << header << "' "
+            << "not a coupling state of version 2: '" << header << "' "
             << version << exit(FatalIOError);
     }
     State s;
     label haveLast = 0;
     is  >> s.lastVelocity >> s.lastOmega >> s.lastForce >> s.lastTorque
+        >> s.lastInternalMomentum >> s.lastInternalAngularMomentum
+        >> s.momentumDeficit
         >> s.lastTime >> haveLast
         >> s.dragCoefficient >> s.rotationalDragCoefficient;
     s.haveLast = haveLast;

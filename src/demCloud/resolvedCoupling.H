@@ -25,15 +25,24 @@ Description
       end of each step: at steps above the viscous time of a cell dx^2/nu
       the fluid leaks through the particle during the solve.
     - Hydrodynamic force on a particle, the momentum exchange of the
-      penalty plus the rigid internal fluid's inertia:
-          F = rho sum_cells chi (U - U_rigid) V_c + rho V_p dU_p/dt,
-          T = rho sum_cells r x chi (U - U_rigid) V_c + rho I_p/rho_p domega/dt,
+      penalty plus the inertia of the fluid inside the particle:
+          F = rho sum_cells chi (U - U_rigid) V_c + d/dt sum_cells rho f U V_c,
+          T = rho sum_cells r x chi (U - U_rigid) V_c + d/dt sum_cells r x rho f U V_c,
+      f the particle's covered fraction of the cell, the time derivative
+      over the last fluid step (coupling.internalFluid integrated, the
+      default: Kempe & Froehlich 2012, J. Comput. Phys. 231, 3663). With
+      internalFluid rigid the fluid inside is taken to move with the
+      particle, rho V_p dU_p/dt and rho I_p/rho_p domega/dt (Uhlmann 2005,
+      J. Comput. Phys. 209, 448): that term, from the particle's own last
+      acceleration, feeds back with gain rho_f/rho_p and turns a particle
+      lighter than the fluid launched into fluid at rest back
+      (benchmarks/stabilityMap, density sweep); the integrated one follows
+      the fluid, whose inside is held by the implicit penalty.
       r from the particle centre (minimum image) to the cell centre. The
       body force of the fluid (fvOptions, the mean pressure gradient) acts
       on the covered cells too, so F holds the particle's share of it, the
       buoyancy rho V_p g of the driving: a fixed sphere of a periodic array
       at steady state carries F = rho g V_box, as in Zick & Homsy (1982).
-      dU_p/dt is the particle's acceleration over the previous fluid step.
     - Parallel: each processor sums its own cells, then the sums are
       reduced, so every processor holds the same forces.
 
@@ -51,14 +60,26 @@ Description
       estimate of C is above C/2; the steady state is unchanged, F + F_dem =
       0 there). C is estimated per particle from the change of force with
       velocity over the last step (secant), between 1 and 100 times the
-      Stokes 6 pi mu a (rotation: 8 pi mu a^3). Fixed particles are not
-      affected; the written fHydro of a free particle is F_held. During a
-      transient F_held differs from the momentum given to the fluid, so a
-      fully periodic box picks up a uniform drift (walls take it up); steady
-      forces and relative velocities are not affected.
+      Stokes 6 pi mu a (rotation: 8 pi mu a^3), and held at least at Stokes'
+      plus the added mass's 0.5 rho V_p/dt: the force is computed at the
+      old velocity and so misses the fluid's reaction to the particle's
+      change of velocity within the step, which for a particle lighter than
+      the fluid launched into fluid at rest overshot and turned it back
+      (benchmarks/stabilityMap, density sweep). Fixed particles are not
+      affected; the written fHydro of a free particle is F_held.
+    - Momentum: F - F_held, the momentum the implicit drag held back from
+      the particles, is given to the fluid in the next step as a uniform
+      acceleration (in the covered cells the penalty would hand it straight
+      back to the particle, the explicit feedback again), so the particles
+      and the fluid outside them exchange momentum exactly and a periodic
+      box keeps its total.
 
     Controls, optional, in constant/demCloudProperties:
-        coupling { penalty 25; penaltyCap 1000; implicitDrag true; }
+        coupling
+        {
+            penalty 25; penaltyCap 1000; implicitDrag true;
+            internalFluid integrated;   // or rigid
+        }
 
 SourceFiles
     resolvedCoupling.C
@@ -107,6 +128,9 @@ class resolvedCoupling
     volScalarField epsilonSolid_;
     volScalarField chi_;
     volVectorField Urigid_;
+    //- The implicit drag's momentum deficit of the last step, as an
+    //  acceleration of the fluid in the covered cells [m/s^2]
+    volVectorField deficitAcceleration_;
 
     DynamicList<Cover> covers_;
 
@@ -116,17 +140,33 @@ class resolvedCoupling
     vectorList lastOmega_;
     vectorList lastForce_;
     vectorList lastTorque_;
+    //- The fluid's momentum and angular momentum inside each particle at the
+    //  last force evaluation (integrated internal inertia)
+    vectorList lastInternalMomentum_;
+    vectorList lastInternalAngularMomentum_;
+    //- Force the implicit drag held back from each particle in the last
+    //  step, F - F_held [N]
+    vectorList momentumDeficit_;
     scalar lastTime_;
     bool haveLast_;
 
     //- Treat the drag implicitly in the DEM step (coupling.implicitDrag)
     bool implicitDrag_;
 
+    //- How the inertia of the fluid inside a particle enters its force
+    //  (coupling.internalFluid)
+    enum class internalFluidInertia { integrated, rigid };
+    internalFluidInertia internalFluid_;
+
     //- Estimated drag coefficients -dF/dU_p [kg/s] and -dT/domega [kg m^2/s]
     scalarList dragCoefficient_;
     scalarList rotationalDragCoefficient_;
 
     void checkAndMapMesh();
+
+    //- From the particle's centre to the cell's (minimum image across the
+    //  periodic sides)
+    vector arm(const Cover& c) const;
 
     //- Read the memory written by writeState at the current time
     void readState();
@@ -143,6 +183,9 @@ public:
         vectorList lastOmega;
         vectorList lastForce;
         vectorList lastTorque;
+        vectorList lastInternalMomentum;
+        vectorList lastInternalAngularMomentum;
+        vectorList momentumDeficit;
         scalar lastTime = 0;
         bool haveLast = false;
         scalarList dragCoefficient;
@@ -167,6 +210,16 @@ public:
     void setForces(const volVectorField& U);
 
     const volScalarField& epsilonSolid() const { return epsilonSolid_; }
+
+    //- The penalty rate chi [1/s] of the covered cells
+    const volScalarField& chi() const { return chi_; }
+
+    //- The implicit drag's momentum deficit given back to the fluid in this
+    //  step, as an acceleration [m/s^2]
+    const volVectorField& deficitAcceleration() const
+    {
+        return deficitAcceleration_;
+    }
 
     //- The particles' rigid-body velocity U_p + omega x r in the cells they
     //  cover (zero elsewhere)

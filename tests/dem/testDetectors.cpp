@@ -97,7 +97,7 @@ TEST(Detectors, EnergyGrowingAboveTheStepBound)
     EXPECT_LT(unstable.system.stepCount(), 20) << "fourfold growth per step is caught early";
     const double overlap = 2.0*r - (unstable.system.particles().position[1]
                                     - unstable.system.particles().position[0]).norm();
-    EXPECT_LT(overlap, 0.1*r) << "caught before the overlap bound";
+    EXPECT_LT(overlap, 0.05*r) << "caught before the overlap bound";
 
     // At eq (14)'s lambda = 0.2 the same stack oscillates for ever (no
     // dashpot) without a word, and the ledger balances to the per cent
@@ -154,25 +154,25 @@ TEST(Detectors, EnergyGrowingAboveTheLubricationBound)
 
 // A soft contact under a load it cannot carry: the overlap at equilibrium
 // would be 30% of the radius. Stepped well inside eq (14) (lambda 0.02, with
-// a dashpot), the energy is fine; the overlap bound of 10% names the pair.
+// a dashpot), the energy is fine; the overlap bound of 5% names the pair.
 TEST(Detectors, OverlapAboveTheBound)
 {
     Stack soft(contactOnly(0.5), 0.3*r*kn);
     const std::string what = soft.run(10000, 0.02*soft.period());
     EXPECT_TRUE(has(what, "contact overlap above the bound at t = ")) << what;
     EXPECT_TRUE(has(what, "particles id 3 at (1e-05 1e-05 5e-06) m and id 7")) << what;
-    EXPECT_TRUE(has(what, "% of the smaller radius 1e-06 m, above the limit of 10%")) << what;
+    EXPECT_TRUE(has(what, "% of the smaller radius 1e-06 m, above the limit of 5%")) << what;
     EXPECT_TRUE(has(what, "k_n = 0.5 N/m")) << what;
     EXPECT_TRUE(has(what, "lambda = 0.02 ")) << what;
     const double overlap = 2.0*r - (soft.system.particles().position[1]
                                     - soft.system.particles().position[0]).norm();
-    EXPECT_GT(overlap, 0.1*r);
-    EXPECT_LT(overlap, 0.101*r) << "named at the step it passed the bound";
+    EXPECT_GT(overlap, 0.05*r);
+    EXPECT_LT(overlap, 0.0525*r) << "named at the step it passed the bound";
 
-    // At 5% of the radius the same stack is quiet, and the bound is settable
-    Stack carried(contactOnly(0.5), 0.05*r*kn);
+    // At 2.5% of the radius the same stack is quiet, and the bound is settable
+    Stack carried(contactOnly(0.5), 0.025*r*kn);
     EXPECT_EQ(carried.run(10000, 0.02*carried.period()), "");
-    Stack strict(contactOnly(0.5), 0.05*r*kn);
+    Stack strict(contactOnly(0.5), 0.025*r*kn);
     DemChecks checks;
     checks.maxOverlapFraction = 0.02;
     strict.system.setChecks(checks);
@@ -181,7 +181,7 @@ TEST(Detectors, OverlapAboveTheBound)
 
 TEST(Detectors, OverlapWithAWall)
 {
-    // Pushed into the lower z wall by ten times what k_n carries at 10% of r
+    // Pushed into the lower z wall by twenty times what k_n carries at 5% of r
     DemSystem system(wideBox(), contactOnly(0.5), false, 0.25*r);
     system.addParticle({12, r, 2650, Vector3(1e-5, 1e-5, r)});
     system.particles().externalForce[0] = Vector3(0, 0, -1.0*r*kn);
@@ -197,7 +197,7 @@ TEST(Detectors, OverlapWithAWall)
     }
     EXPECT_TRUE(has(what, "particle id 12 at (")) << what;
     EXPECT_TRUE(has(what, "overlaps the lower z wall (z = 0 m) by ")) << what;
-    EXPECT_TRUE(has(what, "% of the radius 1e-06 m, above the limit of 10%")) << what;
+    EXPECT_TRUE(has(what, "% of the radius 1e-06 m, above the limit of 5%")) << what;
 }
 
 // Work supplied from outside is no alarm: a particle accelerated from rest by

@@ -206,6 +206,9 @@ TEST(System, TinyParticlesInALargeBox)
     contact.tangentialStiffness = 1.0;
     laws.contact = contact;
     DemSystem system(box, laws, false, 1e-13);
+    DemChecks checks;   // the pair starts 10% of r into each other: the bound is raised
+    checks.maxOverlapFraction = 0.2;
+    system.setChecks(checks);
     system.addParticle({0, 1e-12, 2650, {5e-6, 5e-6, 5e-6}});
     system.addParticle({1, 1e-12, 2650, {5e-6 + 1.9e-12, 5e-6, 5e-6}});
     system.prepare();

@@ -70,11 +70,11 @@ expectFailure energy $? "energy grew without a source at t = [0-9.e-]* s (step [
 
 # The DEM's overlap bound: a very soft contact (k_n = 1e-3 N/m) under a
 # strong body force (gravity 1e5 m/s^2 along x) presses a free sphere into
-# the fixed one by more than 10% of its radius
+# the fixed one by more than 5% of its radius
 sed 's/"material": {"density": 2650}/"material": {"density": 2650, "normalStiffness": 1e-3}/; s/"forces": {"contact": false}/"forces": {"contact": true, "gravity": {"acceleration": [1e5, 0, 0]}}/; s/"fixed": true}/"fixed": true},\n    {"id": 9, "radius": 1e-6, "position": [0.9e-6, 4e-6, 4e-6]}/; s/"results"/"overlap"/' \
     good.json > overlap.json
 "$lbmDem" overlap.json > overlap.log 2>&1
-expectFailure overlap $? "contact overlap above the bound at t = [0-9.e-]* s (step [0-9]*): particles id 1 at (4e-06 4e-06 4e-06) m and id 9 at (.*) m (positions in the box) overlap by [0-9.e-]* m, 1[0-9.]*% of the smaller radius 1e-06 m, above the limit of 10%" 2
+expectFailure overlap $? "contact overlap above the bound at t = [0-9.e-]* s (step [0-9]*): particles id 1 at (4e-06 4e-06 4e-06) m and id 9 at (.*) m (positions in the box) overlap by [0-9.e-]* m, [0-9.]*% of the smaller radius 1e-06 m, above the limit of 5%" 2
 
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

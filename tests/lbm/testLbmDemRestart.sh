@@ -121,5 +121,9 @@ check "the dry run split at 1.1e-5 s and restarted exits 0" "[ $? -eq 0 ] && gre
 check "and ends with the uninterrupted dry run's particles.csv and checkpoint.bin" \
     "cmp dryWhole/particles.csv drySplit/particles.csv && cmp dryWhole/checkpoint.bin drySplit/checkpoint.bin"
 
+"$demRun" dryRest.json -restart > dryDemRunRestart.log 2>&1
+check "demRun -restart: exit 1, pointing to lbmDem -restart" \
+    "[ $? -eq 1 ] && grep -q 'demRun: -restart: demRun writes no checkpoint; run the scene with lbmDem' dryDemRunRestart.log"
+
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -4,6 +4,11 @@
 // time series) at the output interval, summary.json at the end, and, if the run
 // goes unstable, lastGoodState.csv with the last state that passed the checks.
 // Exit status: 0 done, 1 bad input, 2 the run failed.
+//
+// demRun writes no checkpoint: lbmDem runs a scene without a fluid section
+// through the same DEM, particles.csv identical byte for byte, and writes and
+// restarts from checkpoint.bin (lbmDem scene.json -restart); demRun -restart
+// says so rather than keeping a second copy of that bookkeeping.
 #include "dem/particleTimeSeries.h"
 #include "dem/progress.h"
 #include "dem/scene.h"
@@ -35,11 +40,24 @@ void progressLine(const DemSystem& system, double endTime, double wall)
 
 int main(int argc, char* argv[])
 {
+    for (int i = 1; i < argc; ++i)
+    {
+        if (std::string(argv[i]) == "-restart")
+        {
+            std::cerr << "demRun: -restart: demRun writes no checkpoint; run the scene with "
+                         "lbmDem, which runs a scene without a fluid section through the same "
+                         "DEM (the same particles.csv, byte for byte), writes checkpoint.bin "
+                         "(output.checkpointInterval, the end, a failure) and continues from "
+                         "it with: lbmDem <scene.json> -restart\n";
+            return 1;
+        }
+    }
     if (argc != 2 || std::string(argv[1]) == "-help" || std::string(argv[1]) == "--help")
     {
         std::cout << "Usage: demRun <scene.json>\n"
                      "Runs a DEM scene without fluid; the scene format, every key with its\n"
-                     "unit, is documented in src/dem/sceneFormat.md.\n";
+                     "unit, is documented in src/dem/sceneFormat.md. To checkpoint and\n"
+                     "restart, run the same scene with lbmDem (-restart).\n";
         return argc == 2 ? 0 : 1;
     }
 

@@ -28,8 +28,8 @@ Description
     and continues particles.csv (src/demCloud/README.md, Restart).
 
     Failures are detected at run time (failureDetectors, libdemCloud): a
-    fixed step's Courant number above maxCo, the step against a light
-    particle's relaxation time, a non-finite U or p, and the DEM's errors
+    fixed step's Courant number above maxCo, with an explicit drag the step
+    against a particle's relaxation time, a non-finite U or p, and the DEM's errors
     (a particle's state not finite, a centre through a wall, DemSystem's
     own detectors). The run then writes the last good state at its time and
     stops with a FatalError naming what failed, where and when.
@@ -148,6 +148,8 @@ int main(int argc, char *argv[])
                 #include "pEqn.H"
             }
         }
+
+        detectors.checkFluidEnergy(fvOptions(U) & U);
 
         // --- The particles: forces from the flow, DEM sub-steps, new cover
         coupling.setForces(U);

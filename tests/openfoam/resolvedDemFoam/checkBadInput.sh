@@ -51,6 +51,8 @@ expectFailure missingDensity "rho" \
     constant/transportProperties 's/^rho .*//'
 expectFailure boxShorterThanReach "smaller than the interaction reach" \
     constant/demCloudProperties 's/range               5e-7;/range               1e-4;/'
+expectFailure lightParticle "lighter than the fluid by rho_p/rho_f = 0.01, below lightParticleDensityRatio 0.05 (system/controlDict)" \
+    constant/demCloudProperties 's/id          (1 2);/id (1 2); density (10 10);/'
 
 [ "$failed" -eq 0 ] && echo "passed"
 exit "$failed"

@@ -12,9 +12,10 @@
 #                  from the last good state with the limit raised
 #   nonFiniteFluid a body force of 1e120 m/s^2 overflows U in the second step
 #   leftDomain     a heavy particle without contact law flies through a wall
-#   lightParticle  rho_p/rho_f = 0.01 at a step far below its relaxation time
-#                  (and the same step at rho_p/rho_f = 0.5 must run)
 #   explicitDrag   implicitDrag false at a step of 0.85 tau_p
+#   fluidEnergy    2 PISO correctors at a fixed step of diffusion number 80
+# and one that must not stop: lightParticle, rho_p/rho_f = 0.01 at a step of
+# 0.45 tau_p, which diverged before the implicit drag's added-mass bound
 #------------------------------------------------------------------------------
 set -o pipefail
 here="$(cd "${0%/*}" && pwd)"
@@ -118,29 +119,37 @@ expectRunFailure leftDomain parallel \
     constant/demCloudProperties \
     's/^contactModel .*/contactModel none;/; s/^colloidModel .*/colloidModel none;/; s/^lubricationModel .*/lubricationModel none;/; s/id          (1 2);/id (1 2); velocity ((0 1 0) (0 0 0)); density (1e5 2650);/'
 
-# rho_p/rho_f = 0.01: tau_p = 2.2e-9 s; a step of 1e-9 s is below 0.02 x 100
-# tau_p = 4.4e-9 s, where the light-particle sweep diverged
-expectRunFailure lightParticle parallel \
-    "fluid step 1e-09 s is 0.45.* times the relaxation time tau_p = .* of particle 1 at \(.*rho_p/rho_f = 0.01 < 0.25" \
-    constant/demCloudProperties 's/id          (1 2);/id (1 2); density (10 10);/' \
-    system/controlDict 's/^deltaT .*/deltaT 1e-9;/; s/^maxDeltaT .*/maxDeltaT 1e-9;/'
-
-# The same step for particles half as dense as the fluid: no failure (two steps)
-dir="$work/lightParticleHalfDensity"
+# rho_p/rho_f = 0.01 (below the start-up bound lightParticleDensityRatio,
+# switched off here; checkBadInput.sh tests the refusal) at a step of 0.45
+# tau_p (1e-9 s): the implicit drag with the added-mass bound holds it
+# (lightParticleSweep.py: stable at every step tried); before that bound such
+# steps diverged, and a detector stopped them
+dir="$work/lightParticle"
 rm -rf "$dir"
 cp -r "$here/parallel" "$dir"
-sed -i 's/id          (1 2);/id (1 2); density (500 500);/' "$dir/constant/demCloudProperties"
-sed -i 's/^deltaT .*/deltaT 1e-9;/; s/^maxDeltaT .*/maxDeltaT 1e-9;/; s/^endTime .*/endTime 2e-9;/' \
+sed -i 's/id          (1 2);/id (1 2); density (10 10);/' "$dir/constant/demCloudProperties"
+sed -i 's/^deltaT .*/deltaT 1e-9;/; s/^maxDeltaT .*/maxDeltaT 1e-9;/; s/^endTime .*/endTime 2e-8;/' \
     "$dir/system/controlDict"
+echo "lightParticleDensityRatio 0;" >> "$dir/system/controlDict"
 blockMesh -case "$dir" > "$dir/log.blockMesh" 2>&1
 if resolvedDemFoam -case "$dir" > "$dir/log.resolvedDemFoam" 2>&1
 then
-    echo "lightParticleHalfDensity: runs (rho_p/rho_f = 0.5 is not checked)"
+    echo "lightParticle: rho_p/rho_f = 0.01 at dt = 0.45 tau_p runs (20 steps)"
 else
-    echo "FAILED: lightParticleHalfDensity: rho_p/rho_f = 0.5 at the same step stopped"
+    echo "FAILED: lightParticle: rho_p/rho_f = 0.01 at dt = 0.45 tau_p stopped"
     tail -12 "$dir/log.resolvedDemFoam"
     failed=1
 fi
+
+# The fluid energy ledger: the Zick & Homsy cell (a fixed sphere, periodic)
+# at a fixed step of 2e-5 s (diffusion number 80) with 2 PISO correctors and
+# the Courant check off; its drag flips sign between steps at 3e5 times the
+# right value (3 correctors hold it, and stay 1000 times below the ledger's
+# tolerance)
+expectRunFailure fluidEnergy zickHomsy \
+    "the fluid's kinetic energy grew without a source: .* above fluidEnergyTolerance 0.1 \(system/controlDict\); fastest \|U\| .* in cell [0-9]+ at \(.*raise nCorrectors" \
+    system/controlDict 's/^adjustTimeStep .*/adjustTimeStep no;/; s/^maxCo .*/maxCo 1e6;/; s/^deltaT .*/deltaT 2e-5;/' \
+    system/fvSolution 's/nCorrectors         4;/nCorrectors 2;/'
 
 # Explicit drag: tau_p = 5.9e-7 s at 2650 kg/m^3, a fixed step of 5e-7 s is
 # 0.85 tau_p, above 0.3 tau_p (diverged at 0.4 in the sweep)

@@ -10,8 +10,9 @@ value is not finite, or the particle's speed exceeds 10 times the larger of V0
 and its terminal velocity (a bounded run decays from V0 towards the terminal
 velocity, which is about V0 / 10 here). With the run-time detectors of
 resolvedDemFoam on, the detector that stopped the run is recorded too
-(FatalError text); `--noDetector` switches the light-particle detector off
-(controlDict lightParticleStepCoeff 0, explicitDragStepCoeff 0) to see the raw behaviour;
+(FatalError text); `--noDetector` switches the light-particle bound and the
+explicit-drag detector off (controlDict lightParticleDensityRatio 0,
+explicitDragStepCoeff 0) to see the raw behaviour;
 `--explicitDrag` sets coupling { implicitDrag false; }.
 
 Usage: lightParticleSweep.py WORKDIR [--ratios 2,1,0.5,0.1,0.01]
@@ -68,7 +69,7 @@ def run_one(workdir, ratio, dt_over_tau, steps, detector, cpd=CELLS_PER_DIAMETER
         set_entry(case, "system/controlDict", key, value)
     if not detector:
         with open(os.path.join(case, "system/controlDict"), "a") as f:
-            f.write("\nlightParticleStepCoeff 0;\nexplicitDragStepCoeff 0;\n")
+            f.write("\nlightParticleDensityRatio 0;\nexplicitDragStepCoeff 0;\n")
     set_entry(case, "system/fvSolution", "nCorrectors", "8")
     coupling = (f"penaltyCap {penalty_cap:g}; " if penalty_cap else "") \
         + ("implicitDrag false; " if explicit_drag else "")

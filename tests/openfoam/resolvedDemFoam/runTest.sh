@@ -19,9 +19,11 @@
 #   badInput        misspelt entries and unknown submodels: FatalIOError, exit 1
 #   detectors       each run-time failure detector provoked (checkDetectors.sh):
 #                   exit 1, the message, the last good state written
-#   launchedSphere  a free neutrally buoyant sphere launched into fluid at
-#                   rest (periodic box): it keeps moving forward, slowing to
-#                   the momentum share V_p / V_box, within 50%
+#   restartParallel the same on 2 processors (decomposePar, mpirun -np 2)
+#   launchedSphere  a free sphere launched into fluid at rest (periodic box),
+#                   rho_p/rho_f 1 and 0.2: it keeps moving forward, slowing
+#                   towards the momentum share of the particle and the fluid
+#                   outside it
 #   restart         the parallel case to T, and to T/2 then startFrom
 #                   latestTime to T (writeFormat binary): particles.csv the
 #                   same to round-off, continued without duplicates
@@ -108,18 +110,61 @@ restart)
         || { echo "FAILED: the second run did not continue from 5e-06"; exit 1; }
     "$python" "$here/checkRestart.py" "$work/restartFull" "$dir" 1e-9
     ;;
+restartParallel)
+    # The restart on 2 processors (decomposePar, mpirun): to T in one run,
+    # and to T/2 then startFrom latestTime to T from the processors' own
+    # time directories (each holds the replicated DEM and coupling states)
+    for run in restartParallelFull restartParallelHalf
+    do
+        newCase parallel $run
+        sed -i 's/^writeFormat .*/writeFormat binary;/' "$work/$run/system/controlDict"
+        runIn "$work/$run" decomposePar -force
+    done
+    runParallel()
+    {
+        mpirun --allow-run-as-root --oversubscribe -np 2 \
+            resolvedDemFoam -parallel -case "$1" > "$1/log.resolvedDemFoam" 2>&1 \
+            || { tail -30 "$1/log.resolvedDemFoam"; echo "FAILED: mpirun in $1"; exit 1; }
+    }
+    runParallel "$work/restartParallelFull"
+    dir="$work/restartParallelHalf"
+    sed -i 's/^endTime .*/endTime 5e-6;/' "$dir/system/controlDict"
+    runParallel "$dir"
+    mv "$dir/log.resolvedDemFoam" "$dir/log.resolvedDemFoam.first"
+    [ -f "$dir/processor1/5e-06/uniform/demCloudState" ] \
+        || { echo "FAILED: no DEM state in processor1/5e-06/uniform"; exit 1; }
+    sed -i 's/^endTime .*/endTime 1e-5;/; s/^startFrom .*/startFrom latestTime;/' \
+        "$dir/system/controlDict"
+    runParallel "$dir"
+    grep -q "demCloud: continuing from the DEM state .*5e-06/uniform/demCloudState" \
+        "$dir/log.resolvedDemFoam" \
+        || { echo "FAILED: the second parallel run did not continue from 5e-06"; exit 1; }
+    "$python" "$here/checkRestart.py" "$work/restartParallelFull" "$dir" 1e-9
+    ;;
 launchedSphere)
-    newCase launchedSphere launchedSphere
-    runIn "$work/launchedSphere" resolvedDemFoam
-    "$python" - "$work/launchedSphere/particles.csv" <<'CHECK'
+    # rho_p/rho_f = 1, then 0.2 (lighter than the fluid: before the added-mass
+    # bound of the implicit drag and the returned momentum deficit it turned
+    # back to -0.74 v0)
+    for ratio in 1 0.2; do
+        newCase launchedSphere "launchedSphere$ratio"
+        sed -i "s/^density (1000);/density ($(awk "BEGIN{print $ratio*1000}"));/" \
+            "$work/launchedSphere$ratio/constant/demParticles"
+        runIn "$work/launchedSphere$ratio" resolvedDemFoam
+        "$python" - "$work/launchedSphere$ratio/particles.csv" "$ratio" <<'CHECK'
 import csv, math, sys
-v0, share = 1e-3, (4.0 / 3.0 * math.pi * 4e-6**3) / (16e-6**3)
+# Momentum of the particle and the fluid outside it is conserved in the periodic box: all
+# ends at m_p v0 / (m_p + rho_f (V_box - V_p)); after 20 us (1.2 viscous times a^2/nu of the
+# box) the sphere is still on its way down to it, so within a factor 1.5 above, 0.8 below
+v0, ratio = 1e-3, float(sys.argv[2])
+Vp, Vbox = 4.0 / 3.0 * math.pi * 4e-6**3, 16e-6**3
+share = ratio * Vp / (ratio * Vp + Vbox - Vp)
 v = [float(r["vx_m_s"]) for r in csv.DictReader(open(sys.argv[1])) if r["fixed"] == "0"]
-ok = len(v) > 5 and min(v) > 0 and abs(v[-1] / v0 - share) < 0.5 * share
-print("launched sphere: u/v0 from %.3g to %.3g (lowest %.3g); momentum share %.4f: %s"
-      % (v[0] / v0, v[-1] / v0, min(v) / v0, share, "ok" if ok else "FAILED"))
+ok = len(v) > 5 and min(v) > 0 and 0.8 * share < v[-1] / v0 < 1.5 * share
+print("launched sphere, rho_p/rho_f = %g: u/v0 from %.3g to %.3g (lowest %.3g); momentum share"
+      " %.4f: %s" % (ratio, v[0] / v0, v[-1] / v0, min(v) / v0, share, "ok" if ok else "FAILED"))
 sys.exit(0 if ok else 1)
 CHECK
+    done
     ;;
 *)
     echo "runTest.sh: unknown test '$name'" 1>&2
