@@ -81,7 +81,8 @@ int main(int argc, char *argv[])
 
     // At the start (not a restart) the fluid inside the particles moves
     // with them: the force on a particle (the momentum exchange plus the
-    // rigid internal fluid's inertia rho V_p dU_p/dt) assumes it does, and a
+    // internal fluid's inertia, the change of its momentum) takes the fluid
+    // inside as part of the particle, and a
     // particle launched with a velocity into fluid at rest inside it would
     // otherwise pay for the internal fluid's acceleration as if it were
     // drag (measured: the velocity reversed, -0.23 v0 at rho_p/rho_f = 1;
