@@ -17,7 +17,10 @@ import os
 TARGETS = [0.10, 0.03, 0.01, 0.003]
 PANELS = [("zickHomsy", "K", "Zick & Homsy array, phi = 0.125: K against the published 4.292"),
           ("dislodgement", "drag", "Dislodgement top particle, 1 Pa: drag against Richardson"),
-          ("dislodgement", "lift", "Dislodgement top particle, 1 Pa: lift against Richardson")]
+          ("dislodgement", "lift", "Dislodgement top particle, 1 Pa: lift against Richardson"),
+          ("dislodgementFree", "displacement",
+           "Dislodgement top particle free, 1 Pa: displacement in 6e-5 s against the DEM-step"
+           " extrapolation")]
 FAMILIES = [("lbmDem", "bounceBackNonEquilibrium", "o", "lbmDem, bounce-back non-equilibrium"),
             ("lbmDem", "superposition", "^", "lbmDem, superposition"),
             ("resolvedDemFoam", "", "s", "resolvedDemFoam")]
@@ -39,8 +42,9 @@ def setting(row):
         return f"lbmDem {op}, {c} cells/d, tau {row['tau']:g}"
     text = (f"resolvedDemFoam, {c} cells/d, nu dt/dx^2 {row['diffusionNumber']:.3g},"
             f" {int(row['nCorrectors'])} correctors")
-    if row["lambda"] not in ("", 0.1):
-        text += f", lambda {row['lambda']:g} ({int(row['demSubSteps'])} DEM sub-steps)"
+    if row["lambda"] not in ("", 0.1) or row["case"] == "dislodgementFree":
+        subs = f" ({int(row['demSubSteps'])} DEM sub-steps)" if row["demSubSteps"] != "" else ""
+        text += f", lambda {row['lambda']:g}{subs}"
     return text
 
 
@@ -49,7 +53,10 @@ def short(row):
     if row["method"] == "lbmDem":
         op = "" if row["solidCollision"] == "bounceBackNonEquilibrium" else " sup"
         return f"L{op} {c}/{row['tau']:g}"
-    return f"F {c}/D{row['diffusionNumber']:.3g}/n{int(row['nCorrectors'])}"
+    text = f"F {c}/D{row['diffusionNumber']:.3g}/n{int(row['nCorrectors'])}"
+    if row["lambda"] not in ("", 0.1) or row["case"] == "dislodgementFree":
+        text += f"/l{row['lambda']:g}"
+    return text
 
 
 def ok_rows(rows, case, quantity):
@@ -106,7 +113,7 @@ def make(rows, notes, out):
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
 
-    fig, axes = plt.subplots(2, 2, figsize=(15, 11))
+    fig, axes = plt.subplots(2, 3, figsize=(21, 11))
     for ax, (case, quantity, title) in zip(axes.flat, PANELS):
         ok = ok_rows(rows, case, quantity)
         bad = [r for r in rows if r["case"] == case and r["quantity"] == quantity
@@ -116,7 +123,7 @@ def make(rows, notes, out):
             continue
         for r in ok:
             marker, _ = family(r)
-            ax.scatter(r["cpu_s"], max(abs(r["error"]), 1e-6), marker=marker, s=38,
+            ax.scatter(r["cpu_s"], max(abs(r["error"]), 1e-12), marker=marker, s=38,
                        color=CPD_COLOURS.get(int(r["cellsPerDiameter"]), "grey"),
                        edgecolor="k", linewidth=0.4, zorder=3)
         front = pareto(ok)
@@ -149,12 +156,12 @@ def make(rows, notes, out):
         for t in TARGETS:
             ax.axhline(t, color="grey", lw=0.5, ls=":")
         u = notes.get("richardson", {}).get(quantity, {}).get("uncertainty") \
-            if case == "dislodgement" else None
+            if case in ("dislodgement", "dislodgementFree") else None
         if u:
-            ax.axhspan(1e-6, u, color="grey", alpha=0.15, zorder=0)
+            ax.axhspan(1e-12, u, color="grey", alpha=0.15, zorder=0)
             ax.text(0.99, 0.02, f"shaded: below the reference's uncertainty ({100 * u:.2g}%)",
                     transform=ax.transAxes, ha="right", va="bottom", fontsize=7, color="0.3")
-        ax.set_ylim(bottom=max(min(abs(r["error"]) for r in ok) / 3, 1e-5))
+        ax.set_ylim(bottom=max(min(abs(r["error"]) for r in ok) / 3, 1e-12))
         ax.set_ylim(top=top * 1.6)
         ax.set_xlabel("CPU time of the solver, one thread [s]")
         ax.set_ylabel("|relative error|")
@@ -173,14 +180,17 @@ def make(rows, notes, out):
 
     text = axes[1, 1]
     text.axis("off")
+    axes[1, 2].axis("off")
     lines = ["Which to pick for a target error (cheapest run that reaches it;",
              "L c/tau = lbmDem, F c/Dd/nN = resolvedDemFoam with c cells/d,",
-             "step nu dt/dx^2 = d, N PISO correctors; times: CPU s, one thread)", ""]
+             "step nu dt/dx^2 = d, N PISO correctors, /lL lambda of eq (14) for the",
+             "DEM sub-steps; times: CPU s, one thread)", ""]
     lines += recommendations(rows)
     text.text(0.0, 1.0, "\n".join(lines), va="top", ha="left", family="monospace",
               fontsize=8, transform=text.transAxes)
     fig.suptitle("Speed against accuracy: lbmDem (lattice Boltzmann reference) and "
-                 "resolvedDemFoam (OpenFOAM), fixed particles", fontsize=12)
+                 "resolvedDemFoam (OpenFOAM); fixed particles, and one free (DEM sub-steps)",
+                 fontsize=12)
     fig.tight_layout(rect=(0, 0, 1, 0.97))
     fig.savefig(os.path.join(out, "speedAccuracy.png"), dpi=110)
     plt.close(fig)

@@ -3,7 +3,8 @@
 
 Runs the lattice Boltzmann reference (lbmDem) and the resolved CFD-DEM solver
 (resolvedDemFoam) on two fixed-particle cases, each over its settings, and
-writes the error and the cost of every run:
+resolvedDemFoam on a free particle for its DEM sub-steps, and writes the error
+and the cost of every run:
 
   zickHomsy     one fixed sphere in a periodic cube, the simple cubic array at
                 solid fraction phi = 0.125, driven by a uniform acceleration g:
@@ -17,6 +18,10 @@ writes the error and the cost of every run:
                 against the Richardson extrapolation of the reference's finest
                 runs (lbmDem, tau = 0.6, bounce-back non-equilibrium, 8/12/16
                 cells per diameter; the observed order from the three).
+  dislodgementFree  the same with the top particle free (resolvedDemFoam, 8
+                cells per diameter): its displacement over 6e-5 s against the
+                Richardson extrapolation in the DEM step (lambda of eq (14)
+                0.3, 0.1, 0.03, 0.01), the DEM sub-steps' own error.
 
 Settings swept:
   lbmDem           cells per diameter 4, 6, 8, 12, 16 (6 not for dislodgement:
@@ -73,6 +78,8 @@ DIAMETER = 4e-6       # nominal particle diameter [m]: dx = DIAMETER / cells per
 ZH_VELOCITY = 1e-4    # target superficial velocity [m/s]: Re = 2 a U / nu = 4e-4
 DISLODGEMENT_DP = 1.0  # Pa, the OpenFOAM template's drive (and the tutorials' grid check)
 TOP_ID = 0
+# DEM sub-step sweep with the top particle free: lambda of eq (14)
+FREE_LAMBDAS = (0.3, 0.1, 0.03, 0.01)
 PAPER = {"method": "lbmDem", "solidCollision": "bounceBackNonEquilibrium",
          "cellsPerDiameter": 8, "tau": 1.0}
 RUN_TIMEOUT = 1200  # s of wall time per run
@@ -100,6 +107,8 @@ def foam(case, cpd, diffusion=None, correctors=4, lam=0.1):
     if diffusion is None:
         if case == "zickHomsy":
             diffusion = piso_bound(correctors)
+        elif case == "dislodgementFree":
+            diffusion = NU * 1e-6 / (DIAMETER / cpd)**2  # the template's dt = 1e-6 s
         else:
             diffusion = NU * 1e-6 / (DIAMETER / cpd)**2
     return {"case": case, "method": "resolvedDemFoam", "solidCollision": "", "cellsPerDiameter":
@@ -117,6 +126,7 @@ def run_set(mode):
             runs.append(foam("zickHomsy", cpd))
         runs += [lbm("dislodgement", cpd, 1.0) for cpd in (4, 8)]
         runs.append(foam("dislodgement", 4))
+        runs += [foam("dislodgementFree", 4, lam=lam) for lam in (0.3, 0.1)]
         return runs
     for cpd in (4, 6, 8, 12, 16):
         runs.append(foam("zickHomsy", cpd))
@@ -138,6 +148,10 @@ def run_set(mode):
     # DEM sub-steps: lambda of eq (14) 100 times smaller (with every particle
     # fixed the DEM has no step bound: one sub-step whatever lambda)
     runs.append(foam("dislodgement", 8, lam=0.001))
+    # ... and with the top particle free, in contact with its pocket (the DEM
+    # sub-steps follow eq (14): 8-240 of them per fluid step of 1e-6 s)
+    for lam in FREE_LAMBDAS:
+        runs.append(foam("dislodgementFree", 8, lam=lam))
     # The lattice last: its dislodgement runs at 16 cells per diameter are
     # the longest of the set
     for op in ops:
@@ -428,7 +442,43 @@ def run_foam_dislodgement(r, folder, env):
     return out
 
 
+def run_foam_dislodgement_free(r, folder, env):
+    """The dislodgement case with the top particle free: it slides and rolls in
+    its pocket, in contact (Hooke, k_n 0.5 N/m) at the DLVO cut-off; the value
+    is its displacement over the template's 6e-5 s."""
+    particles = os.path.join(folder, "constant/demParticles")
+    r_fixed = dict(r, case="dislodgement")
+    out = None
+    # The same case and mesh as run_foam_dislodgement, the top particle freed
+    # (fixed flags: bed ids 1-6, then the top particle, id 0) before the run
+    h, dt, control = foam_case(r_fixed, folder, "dislodgement")
+    with open(particles) as f:
+        text = f.read()
+    if "fixed   (1 1 1 1 1 1 1);" not in text:
+        raise RuntimeError(f"{particles}: the fixed flags are not the template's")
+    with open(particles, "w") as f:
+        f.write(text.replace("fixed   (1 1 1 1 1 1 1);", "fixed   (1 1 1 1 1 1 0);"))
+    block = os.path.join(folder, "system/blockMeshDict")
+    for entry, length in (("nx", dislodgement.LENGTH), ("ny", dislodgement.HEIGHT),
+                          ("nz", dislodgement.DEPTH)):
+        set_entry(block, entry, str(round(length / h)))
+    set_entry(control, "writeInterval", f"{dislodgement.STEADY_TIME / 12:.12g}")
+    out = run_foam(r, folder, env, h, dt)
+    out["timeStep_s"] = out.get("timeStep_s") or dt
+    out["cells"] = round(dislodgement.LENGTH / h) * round(dislodgement.HEIGHT / h) * round(
+        dislodgement.DEPTH / h)
+    if out["status"] == "ok":
+        with open(os.path.join(folder, "particles.csv")) as f:
+            rows = [row for row in csv.DictReader(f) if int(float(row["id"])) == TOP_ID]
+        start, end = rows[0], rows[-1]
+        d = [float(end[k]) - float(start[k]) for k in ("x_m", "y_m", "z_m")]
+        out["values"] = {"displacement": math.sqrt(sum(x * x for x in d))}
+        out["lastChange"] = ""
+    return out
+
+
 RUNNERS = {("zickHomsy", "lbmDem"): run_lbm_zick_homsy,
+           ("dislodgementFree", "resolvedDemFoam"): run_foam_dislodgement_free,
            ("dislodgement", "lbmDem"): run_lbm_dislodgement,
            ("zickHomsy", "resolvedDemFoam"): run_foam_zick_homsy,
            ("dislodgement", "resolvedDemFoam"): run_foam_dislodgement}
@@ -508,6 +558,25 @@ def references(rows):
         note += f"; the extrapolation moves the finest lattice value by {100 * step:.2f}%"
         refs[("dislodgement", q)] = (f0, note)
         notes[q] = {"lbm": f0, "p": p, "foam": g0, "pFoam": pg, "uncertainty": step}
+    # The free top particle: the DEM step's own convergence, Richardson in
+    # lambda (velocity Verlet: second order) over the finest three
+    free = {}
+    for r in rows:
+        if (r["case"] == "dislodgementFree" and r["quantity"] == "displacement"
+                and r["runStatus"] == "ok"):
+            free.setdefault(int(r["cellsPerDiameter"]), {})[1.0 / r["lambda"]] = r["value"]
+    if free:
+        cpd = max(free, key=lambda c: len(free[c]))
+        f0, p, how = richardson(list(free[cpd].items()))
+        if f0 is not None:
+            finest = free[cpd][max(free[cpd])]
+            step = abs(f0 / finest - 1)
+            refs[("dislodgementFree", "displacement")] = (
+                f0, f"Richardson extrapolation of resolvedDemFoam ({cpd} cells per diameter) in"
+                    f" the DEM step, lambda = {', '.join(f'{1 / x:g}' for x in sorted(free[cpd])[-3:])}:"
+                    f" {f0:.6e} m, order p = {p:.2f} ({how}); it moves the finest run by"
+                    f" {100 * step:.2g}%")
+            notes["displacement"] = {"foam": f0, "p": p, "uncertainty": step}
     return refs, notes
 
 
@@ -523,7 +592,8 @@ def table_rows(runs):
     (with_errors)."""
     out = []
     for r in runs:
-        for q in (["drag"] if r["case"] == "zickHomsy" else ["drag", "lift"]):
+        quantities = {"zickHomsy": ["drag"], "dislodgementFree": ["displacement"]}
+        for q in quantities.get(r["case"], ["drag", "lift"]):
             row = {k: r.get(k, "") for k in COLUMNS}
             row["quantity"] = "K" if r["case"] == "zickHomsy" else q
             row["runStatus"] = r["status"]
@@ -543,7 +613,7 @@ def with_errors(rows):
         if row["runStatus"] == "ok" and ref:
             row["reference"] = ref[0]
             row["error"] = row["value"] / ref[0] - 1
-            if row["quantity"] in ("K", "drag"):
+            if row["quantity"] in ("K", "drag", "displacement"):
                 drag_error[row["run"]] = row["error"]
     for row in rows:
         e = drag_error.get(row["run"])
