@@ -24,11 +24,12 @@ Description
       - the fluid step against the particle relaxation time: with an
         explicit drag (coupling { implicitDrag false; }) a step above
         explicitDragStepCoeff (0.25, controlDict, 0 off) min(1,
-        rho_p/rho_f)^2 tau_p of any free particle fails, tau_p = m_p/(6 pi mu a) its Stokes
-        relaxation time. The implicit drag (the default) is stable at every
-        step and density ratio down to rho_p/rho_f = 0.01 that
-        tests/openfoam/resolvedDemFoam/lightParticleSweep.py tried
-        (src/demCloud/README.md), so it has no such bound;
+        rho_p/rho_f)^2 tau_p of any free particle fails, tau_p =
+        m_p/(6 pi mu a) its Stokes relaxation time. The implicit drag (the
+        default) was stable at every step and density ratio, down to
+        rho_p/rho_f = 0.01, that tests/openfoam/resolvedDemFoam/
+        lightParticleSweep.py tried (src/demCloud/README.md), so it has no
+        such bound;
     - after each solve of the PIMPLE loop: a non-finite U or p in any cell
       fails (before OpenFOAM's own bookkeeping of the solvers reads a NaN);
     - after the PIMPLE loop: the fluid's energy ledger. In a closed box
