@@ -28,9 +28,14 @@ double stokesRotationalDragCoefficient(double mu, double rs)
     return 8.0*constants::pi*mu*rs*rs*rs;
 }
 
+double sphereVolume(double rs)
+{
+    return 4.0/3.0*constants::pi*rs*rs*rs;
+}
+
 double buoyantWeight(double rs, double densityDifference, double g)
 {
-    return 4.0/3.0*constants::pi*rs*rs*rs*densityDifference*g;
+    return sphereVolume(rs)*densityDifference*g;
 }
 
 double bondNumber(double electrostaticForce, double gravityForce)

@@ -26,6 +26,9 @@ double stokesDragCoefficient(double mu, double rs);
 //  8 pi mu r_s^3, the torque per unit spin in creeping flow
 double stokesRotationalDragCoefficient(double mu, double rs);
 
+//- Volume of a sphere of radius r_s [m^3]: 4/3 pi r_s^3
+double sphereVolume(double rs);
+
 //- Gravity less buoyancy [N], eq (10): 4/3 pi r_s^3 (rho_p - rho_f) g
 double buoyantWeight(double rs, double densityDifference, double g);
 

@@ -47,6 +47,17 @@ FieldType keptCopy(const FieldType& field)
     );
 }
 
+// The particle's density over the fluid's
+Foam::scalar densityRatio
+(
+    const fines::dem::Particles& P,
+    const Foam::label i,
+    const Foam::scalar rhoFluid
+)
+{
+    return P.mass[i]/(fines::colloid::sphereVolume(P.radius[i])*rhoFluid);
+}
+
 } // End anonymous namespace
 
 
@@ -132,8 +143,7 @@ Foam::failureDetectors::failureDetectors
         const fines::dem::Particles& P = cloud.system().particles();
         for (label i = 0; i < cloud.size(); ++i)
         {
-            const scalar ratio = P.mass[i]
-               /(4.0/3.0*constant::mathematical::pi*pow3(P.radius[i]))/rho;
+            const scalar ratio = densityRatio(P, i, rho);
             if (!P.fixed[i] && ratio < lightRatio)
             {
                 FatalErrorInFunction
@@ -333,8 +343,7 @@ void Foam::failureDetectors::checkBeforeStep
     const scalar mu = rho_*nu_;
     for (label i = 0; i < cloud_.size(); ++i)
     {
-        const scalar ratio = P.mass[i]
-           /(4.0/3.0*constant::mathematical::pi*pow3(P.radius[i]))/rho_;
+        const scalar ratio = densityRatio(P, i, rho_);
         const scalar tau =
             P.mass[i]/fines::colloid::stokesDragCoefficient(mu, P.radius[i]);
 

@@ -161,19 +161,9 @@ Foam::resolvedCoupling::resolvedCoupling
         dimensionedVector(dimAcceleration, Zero)
     ),
     covers_(),
-    lastVelocity_(),
-    lastOmega_(),
-    lastForce_(),
-    lastTorque_(),
-    lastInternalMomentum_(),
-    lastInternalAngularMomentum_(),
-    momentumDeficit_(),
-    lastTime_(0),
-    haveLast_(false),
+    memory_(),
     implicitDrag_(true),
-    internalFluid_(internalFluidInertia::integrated),
-    dragCoefficient_(),
-    rotationalDragCoefficient_()
+    internalFluid_(internalFluidInertia::integrated)
 {
     checkAndMapMesh();
 
@@ -231,13 +221,13 @@ Foam::resolvedCoupling::resolvedCoupling
     // Stokes' and Kirchhoff's coefficients to start with
     const fines::dem::Particles& P = cloud_.system().particles();
     const scalar mu = rho_*nu_;
-    dragCoefficient_.setSize(cloud_.size());
-    rotationalDragCoefficient_.setSize(cloud_.size());
-    forAll(dragCoefficient_, p)
+    memory_.dragCoefficient.setSize(cloud_.size());
+    memory_.rotationalDragCoefficient.setSize(cloud_.size());
+    forAll(memory_.dragCoefficient, p)
     {
         const scalar a = P.radius[p];
-        dragCoefficient_[p] = fines::colloid::stokesDragCoefficient(mu, a);
-        rotationalDragCoefficient_[p] =
+        memory_.dragCoefficient[p] = fines::colloid::stokesDragCoefficient(mu, a);
+        memory_.rotationalDragCoefficient[p] =
             fines::colloid::stokesRotationalDragCoefficient(mu, a);
     }
 
@@ -331,7 +321,7 @@ void Foam::resolvedCoupling::update()
     // explicit feedback the implicit drag is there to avoid)
     vectorField& a = deficitAcceleration_.primitiveFieldRef();
     vector deficit(Zero);
-    for (const vector& d : momentumDeficit_)
+    for (const vector& d : memory_.momentumDeficit)
     {
         deficit += d;
     }
@@ -412,25 +402,27 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
     const vectorList exchangeForce(force), exchangeTorque(torque);
 
     const scalar mu = rho_*nu_;
-    if (haveLast_ && t > lastTime_)
+    if (memory_.haveLast && t > memory_.lastTime)
     {
-        const scalar dt = t - lastTime_;
+        const scalar dt = t - memory_.lastTime;
         for (label p = 0; p < np; ++p)
         {
             const scalar a = P.radius[p];
             if (integrated)
             {
-                force[p] += (internalMomentum[p] - lastInternalMomentum_[p])/dt;
+                force[p] +=
+                    (internalMomentum[p] - memory_.lastInternalMomentum[p])/dt;
                 torque[p] +=
-                    (internalAngularMomentum[p] - lastInternalAngularMomentum_[p])
-                   /dt;
+                    (
+                        internalAngularMomentum[p]
+                      - memory_.lastInternalAngularMomentum[p]
+                    )/dt;
             }
             else
             {
-                const scalar fluidMass =
-                    rho_*4.0/3.0*constant::mathematical::pi*a*a*a;
-                force[p] += fluidMass*(velocity[p] - lastVelocity_[p])/dt;
-                torque[p] += 0.4*fluidMass*a*a*(omega[p] - lastOmega_[p])/dt;
+                const scalar fluidMass = rho_*fines::colloid::sphereVolume(a);
+                force[p] += fluidMass*(velocity[p] - memory_.lastVelocity[p])/dt;
+                torque[p] += 0.4*fluidMass*a*a*(omega[p] - memory_.lastOmega[p])/dt;
             }
 
             // Secant estimates of the drag coefficients, within bounds
@@ -447,31 +439,31 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
                 }
                 return min(max(-(dF & dU)/dU2, lo), hi);
             };
-            dragCoefficient_[p] = secant
+            memory_.dragCoefficient[p] = secant
             (
-                exchangeForce[p] - lastForce_[p], velocity[p] - lastVelocity_[p],
-                dragCoefficient_[p], stokes, 100*stokes,
-                mag(velocity[p]) + mag(lastVelocity_[p])
+                exchangeForce[p] - memory_.lastForce[p], velocity[p] - memory_.lastVelocity[p],
+                memory_.dragCoefficient[p], stokes, 100*stokes,
+                mag(velocity[p]) + mag(memory_.lastVelocity[p])
             );
-            rotationalDragCoefficient_[p] = secant
+            memory_.rotationalDragCoefficient[p] = secant
             (
-                exchangeTorque[p] - lastTorque_[p], omega[p] - lastOmega_[p],
-                rotationalDragCoefficient_[p], kirchhoff, 100*kirchhoff,
-                mag(omega[p]) + mag(lastOmega_[p])
+                exchangeTorque[p] - memory_.lastTorque[p], omega[p] - memory_.lastOmega[p],
+                memory_.rotationalDragCoefficient[p], kirchhoff, 100*kirchhoff,
+                mag(omega[p]) + mag(memory_.lastOmega[p])
             );
         }
     }
-    lastVelocity_ = velocity;
-    lastOmega_ = omega;
-    lastForce_ = exchangeForce;
-    lastTorque_ = exchangeTorque;
-    lastInternalMomentum_ = internalMomentum;
-    lastInternalAngularMomentum_ = internalAngularMomentum;
-    lastTime_ = t;
-    haveLast_ = true;
+    memory_.lastVelocity = velocity;
+    memory_.lastOmega = omega;
+    memory_.lastForce = exchangeForce;
+    memory_.lastTorque = exchangeTorque;
+    memory_.lastInternalMomentum = internalMomentum;
+    memory_.lastInternalAngularMomentum = internalAngularMomentum;
+    memory_.lastTime = t;
+    memory_.haveLast = true;
 
     // Backward-Euler drag over the coming DEM step (free particles)
-    momentumDeficit_ = vectorList(np, Zero);
+    memory_.momentumDeficit = vectorList(np, Zero);
     if (implicitDrag_)
     {
         const scalar dt = mesh_.time().deltaTValue();
@@ -497,17 +489,16 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
             // particle's velocity within one step, which the force, computed
             // at the old velocity, does not hold)
             const scalar a = P.radius[p];
-            const scalar addedMass =
-                0.5*rho_*4.0/3.0*constant::mathematical::pi*a*a*a;
+            const scalar addedMass = 0.5*rho_*fines::colloid::sphereVolume(a);
             const scalar C = max
             (
-                dragCoefficient_[p],
+                memory_.dragCoefficient[p],
                 fines::colloid::stokesDragCoefficient(mu, a) + addedMass/dt
             );
-            const scalar Cr = rotationalDragCoefficient_[p];
+            const scalar Cr = memory_.rotationalDragCoefficient[p];
             const vector held(C*dt*(force[p] + demForce)/(P.mass[p] + C*dt));
             force[p] -= held;
-            momentumDeficit_[p] = held;
+            memory_.momentumDeficit[p] = held;
             torque[p] -= Cr*dt*(torque[p] + demTorque)/(P.inertia[p] + Cr*dt);
         }
     }
@@ -518,35 +509,13 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
 
 Foam::resolvedCoupling::State Foam::resolvedCoupling::state() const
 {
-    State s;
-    s.lastVelocity = lastVelocity_;
-    s.lastOmega = lastOmega_;
-    s.lastForce = lastForce_;
-    s.lastTorque = lastTorque_;
-    s.lastInternalMomentum = lastInternalMomentum_;
-    s.lastInternalAngularMomentum = lastInternalAngularMomentum_;
-    s.momentumDeficit = momentumDeficit_;
-    s.lastTime = lastTime_;
-    s.haveLast = haveLast_;
-    s.dragCoefficient = dragCoefficient_;
-    s.rotationalDragCoefficient = rotationalDragCoefficient_;
-    return s;
+    return memory_;
 }
 
 
 void Foam::resolvedCoupling::setState(const State& s)
 {
-    lastVelocity_ = s.lastVelocity;
-    lastOmega_ = s.lastOmega;
-    lastForce_ = s.lastForce;
-    lastTorque_ = s.lastTorque;
-    lastInternalMomentum_ = s.lastInternalMomentum;
-    lastInternalAngularMomentum_ = s.lastInternalAngularMomentum;
-    momentumDeficit_ = s.momentumDeficit;
-    lastTime_ = s.lastTime;
-    haveLast_ = s.haveLast;
-    dragCoefficient_ = s.dragCoefficient;
-    rotationalDragCoefficient_ = s.rotationalDragCoefficient;
+    memory_ = s;
 }
 
 
@@ -563,11 +532,11 @@ void Foam::resolvedCoupling::writeState() const
     // OpenFOAM's binary stream: the doubles exactly, whatever writeFormat
     OFstream os(path, IOstream::BINARY);
     os  << word("resolvedCouplingState") << token::SPACE << label(2) << nl
-        << lastVelocity_ << lastOmega_ << lastForce_ << lastTorque_
-        << lastInternalMomentum_ << lastInternalAngularMomentum_
-        << momentumDeficit_
-        << lastTime_ << token::SPACE << label(haveLast_) << nl
-        << dragCoefficient_ << rotationalDragCoefficient_ << nl;
+        << memory_.lastVelocity << memory_.lastOmega << memory_.lastForce << memory_.lastTorque
+        << memory_.lastInternalMomentum << memory_.lastInternalAngularMomentum
+        << memory_.momentumDeficit
+        << memory_.lastTime << token::SPACE << label(memory_.haveLast) << nl
+        << memory_.dragCoefficient << memory_.rotationalDragCoefficient << nl;
     if (!os.good())
     {
         FatalErrorInFunction

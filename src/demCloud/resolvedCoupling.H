@@ -100,6 +100,36 @@ namespace Foam
 
 class resolvedCoupling
 {
+public:
+
+    //- The coupling's memory between steps; with the DEM state and the
+    //  fluid fields it makes the state a run continues from
+    struct State
+    {
+        //- Particle velocities and momentum-exchange forces at the last
+        //  force evaluation (the rigid internal-fluid term, the secant drag
+        //  coefficients)
+        vectorList lastVelocity;
+        vectorList lastOmega;
+        vectorList lastForce;
+        vectorList lastTorque;
+        //- The fluid's momentum and angular momentum inside each particle
+        //  then (the integrated internal-fluid term)
+        vectorList lastInternalMomentum;
+        vectorList lastInternalAngularMomentum;
+        //- Force the implicit drag held back from each particle in the last
+        //  step, F - F_held [N], given back to the fluid in the next
+        vectorList momentumDeficit;
+        scalar lastTime = 0;
+        bool haveLast = false;
+        //- Estimated drag coefficients -dF/dU_p [kg/s], -dT/domega [kg m^2/s]
+        scalarList dragCoefficient;
+        scalarList rotationalDragCoefficient;
+    };
+
+
+private:
+
     //- A cell covered (partly) by a particle
     struct Cover
     {
@@ -134,21 +164,9 @@ class resolvedCoupling
 
     DynamicList<Cover> covers_;
 
-    //- Particle velocities and hydrodynamic forces at the last force
-    //  evaluation, for dU_p/dt and the drag coefficients
-    vectorList lastVelocity_;
-    vectorList lastOmega_;
-    vectorList lastForce_;
-    vectorList lastTorque_;
-    //- The fluid's momentum and angular momentum inside each particle at the
-    //  last force evaluation (integrated internal inertia)
-    vectorList lastInternalMomentum_;
-    vectorList lastInternalAngularMomentum_;
-    //- Force the implicit drag held back from each particle in the last
-    //  step, F - F_held [N]
-    vectorList momentumDeficit_;
-    scalar lastTime_;
-    bool haveLast_;
+    //- The memory between steps (velocities, forces, internal momenta,
+    //  momentum deficit and drag coefficients of the last force evaluation)
+    State memory_;
 
     //- Treat the drag implicitly in the DEM step (coupling.implicitDrag)
     bool implicitDrag_;
@@ -157,10 +175,6 @@ class resolvedCoupling
     //  (coupling.internalFluid)
     enum class internalFluidInertia { integrated, rigid };
     internalFluidInertia internalFluid_;
-
-    //- Estimated drag coefficients -dF/dU_p [kg/s] and -dT/domega [kg m^2/s]
-    scalarList dragCoefficient_;
-    scalarList rotationalDragCoefficient_;
 
     void checkAndMapMesh();
 
@@ -172,25 +186,6 @@ class resolvedCoupling
     void readState();
 
 public:
-
-    //- The coupling's memory between steps: the particles' velocities and
-    //  forces at the last force evaluation (for dU_p/dt and the secant drag
-    //  coefficients) and the drag coefficients; with the DEM state and the
-    //  fluid fields it makes the state a run continues from
-    struct State
-    {
-        vectorList lastVelocity;
-        vectorList lastOmega;
-        vectorList lastForce;
-        vectorList lastTorque;
-        vectorList lastInternalMomentum;
-        vectorList lastInternalAngularMomentum;
-        vectorList momentumDeficit;
-        scalar lastTime = 0;
-        bool haveLast = false;
-        scalarList dragCoefficient;
-        scalarList rotationalDragCoefficient;
-    };
 
     //- Runtime type information
     ClassName("resolvedCoupling");

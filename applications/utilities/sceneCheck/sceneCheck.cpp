@@ -57,7 +57,6 @@ std::string num(double x, int digits = 3)
     return s.str();
 }
 
-double sphereVolume(double r) { return 4.0/3.0*pi*r*r*r; }
 
 //- Largest |F| and largest attraction -F over log-spaced separations from the
 //  cut-off to the range; f(h) returns the signed force (positive repulsive)
@@ -418,7 +417,7 @@ Report checkScene(const dem::Scene& scene, const Options& options)
     double smallestRho = 0.0;
     for (const dem::ParticleSpec& p : scene.particles)
     {
-        solid += sphereVolume(p.radius);
+        solid += colloid::sphereVolume(p.radius);
         if (p.radius < smallestR)
         {
             smallestR = p.radius;
@@ -518,7 +517,7 @@ Report checkScene(const dem::Scene& scene, const Options& options)
     else if (fluid) n.mach = nan;
 
     // ---- Dimensionless numbers of the flow
-    const double mass = fineRho*sphereVolume(fineR);
+    const double mass = fineRho*colloid::sphereVolume(fineR);
     const double responseTime = mu > 0.0 ? mass/colloid::stokesDragCoefficient(mu, fineR) : nan;
     n.densityRatio = n.fluidDensity > 0.0 ? fineRho/n.fluidDensity : nan;
     if (n.hasFlow && mu > 0.0)

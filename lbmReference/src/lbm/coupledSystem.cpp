@@ -1,5 +1,6 @@
 #include "lbm/coupledSystem.h"
 
+#include "colloid/detachment.h"
 #include "dem/demSystem.h"
 
 #include <cmath>
@@ -59,11 +60,9 @@ void CoupledSystem::step()
     ib_.step();
     const auto& F = ib_.forces();
     const auto& T = ib_.torques();
-    constexpr double fourThirdsPi = 4.0/3.0*3.14159265358979323846;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        const double r = p.radius[i];
-        p.externalForce[i] = F[i] + fourThirdsPi*r*r*r*options_.drivingForceDensity;
+        p.externalForce[i] = F[i] + colloid::sphereVolume(p.radius[i])*options_.drivingForceDensity;
         p.externalTorque[i] = T[i];
     }
     const int n = subStepsFor();
