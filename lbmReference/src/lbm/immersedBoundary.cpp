@@ -104,9 +104,7 @@ void ImmersedBoundary::update(const std::vector<ImmersedSphere>& spheres)
     for (std::size_t p = 0; p < nSpheres; ++p)
     {
         const CoveredCells& c = covered_[p];
-        const ImmersedSphere& s = spheres[p];
-        if (!(c.centre == s.centre && c.radius == s.radius && c.velocity == s.velocity
-              && c.angularVelocity == s.angularVelocity))
+        if (!c.coveredFor(spheres[p]))
         {
             moved.push_back(p);
             changed_[p] = 1;
@@ -272,11 +270,7 @@ void ImmersedBoundary::rebuild(const std::vector<ImmersedSphere>& spheres)
     moved.clear();
     for (std::size_t p = 0; p < nSpheres; ++p)
     {
-        const CoveredCells& c = covered_[p];
-        const ImmersedSphere& s = spheres[p];
-        if (!(c.centre == s.centre && c.radius == s.radius && c.velocity == s.velocity
-              && c.angularVelocity == s.angularVelocity))
-            moved.push_back(p);
+        if (!covered_[p].coveredFor(spheres[p])) moved.push_back(p);
     }
     coverMoved(spheres);
 

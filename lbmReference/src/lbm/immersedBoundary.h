@@ -256,6 +256,13 @@ private:
         Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
         Eigen::Vector3d angularVelocity = Eigen::Vector3d::Zero();
         std::vector<std::pair<std::int64_t, double>> cells;
+
+        //- Whether these cells were covered for sphere s as it is now
+        bool coveredFor(const ImmersedSphere& s) const
+        {
+            return centre == s.centre && radius == s.radius && velocity == s.velocity
+                && angularVelocity == s.angularVelocity;
+        }
     };
     std::vector<CoveredCells> covered_;
 
