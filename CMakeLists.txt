@@ -66,6 +66,7 @@ set(FINES_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and matplotl
 
 enable_testing()
 
+add_subdirectory(src/cli)
 add_subdirectory(src/colloid)
 add_subdirectory(src/geometry)
 add_subdirectory(src/dem)

@@ -10,6 +10,7 @@ add_library(finesDem SHARED
     scene.cpp
     sceneFile.cpp
     sceneWriter.cpp
+    subSteps.cpp
 )
 target_include_directories(finesDem PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)

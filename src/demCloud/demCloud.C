@@ -2,6 +2,8 @@
 #include "demCloudScene.H"
 #include "demCloudDictionary.H"
 
+#include "dem/subSteps.h"
+
 #include "passiveParticleCloud.H"
 #include "IOField.H"
 #include "Time.H"
@@ -151,9 +153,8 @@ void Foam::demCloud::evolve(const scalar dt)
         lastSubSteps_ = 0;
         return;
     }
-    const scalar bound = system_.timeStepBound(scene_.run.lambda);
     lastSubSteps_ =
-        std::isfinite(bound) ? max(label(1), label(std::ceil(dt/bound))) : 1;
+        fines::dem::demSubSteps(dt, system_.timeStepBound(scene_.run.lambda));
     const scalar subDt = dt/lastSubSteps_;
     for (label i = 0; i < lastSubSteps_; ++i)
     {

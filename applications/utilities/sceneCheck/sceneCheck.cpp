@@ -4,6 +4,7 @@
 #include "colloid/detachment.h"
 #include "colloid/dlvo.h"
 #include "dem/demSystem.h"
+#include "dem/subSteps.h"
 #include "lbm/fluidSettings.h"
 
 #include <algorithm>
@@ -596,9 +597,7 @@ Report checkScene(const dem::Scene& scene, const Options& options)
     if (fluid)
     {
         const int given = fluid->demSubSteps;
-        n.subSteps = given > 0 ? given
-                   : std::isfinite(bound) ? std::max(1.0, std::ceil(n.latticeTimeStep/bound))
-                                          : 1.0;
+        n.subSteps = given > 0 ? given : dem::demSubStepCount(n.latticeTimeStep, bound);
         n.demStep = n.latticeTimeStep/n.subSteps;
     }
     else

@@ -2,6 +2,7 @@
 
 #include "colloid/detachment.h"
 #include "dem/demSystem.h"
+#include "dem/subSteps.h"
 
 #include <cmath>
 #include <limits>
@@ -39,18 +40,7 @@ CoupledSystem::CoupledSystem(FluidLattice& lattice, ImmersedBoundary& ib,
 int CoupledSystem::subStepsFor() const
 {
     if (options_.subSteps > 0) return options_.subSteps;
-    const double bound = dem_.timeStepBound(options_.lambda);
-    if (!std::isfinite(bound) || units_.dt <= bound) return 1;
-    const double n = std::ceil(units_.dt / bound);
-    if (n > double(std::numeric_limits<int>::max()))
-    {
-        throw std::runtime_error(
-            "CoupledSystem: eq (14) asks for more than 2^31 DEM sub-steps");
-    }
-    // ceil may leave dt/n a rounding above the bound
-    int k = int(n);
-    if (units_.dt / k > bound) ++k;
-    return k;
+    return dem::demSubSteps(units_.dt, dem_.timeStepBound(options_.lambda));
 }
 
 void CoupledSystem::step()
