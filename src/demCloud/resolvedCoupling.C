@@ -337,10 +337,9 @@ Foam::resolvedCoupling::penalty(volVectorField& U) const
 }
 
 
-void Foam::resolvedCoupling::setForces(const volVectorField& U)
+Foam::resolvedCoupling::Exchange
+Foam::resolvedCoupling::momentumExchange(const volVectorField& U) const
 {
-    const fines::dem::DemSystem& system = cloud_.system();
-    const fines::dem::Particles& P = system.particles();
     const label np = cloud_.size();
 
     // Total fraction of the particles in each cell, before the cap, for
@@ -351,13 +350,14 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
         fractionSum[c.cell] += c.fraction;
     }
 
-    vectorList force(np, Zero);
-    vectorList torque(np, Zero);
+    Exchange e;
+    e.force = vectorList(np, Zero);
+    e.torque = vectorList(np, Zero);
     // The fluid's momentum and angular momentum inside each particle (its
     // own covered share of each cell), for the integrated internal inertia
     const bool integrated = internalFluid_ == internalFluidInertia::integrated;
-    vectorList internalMomentum(np, Zero);
-    vectorList internalAngularMomentum(np, Zero);
+    e.internalMomentum = vectorList(np, Zero);
+    e.internalAngularMomentum = vectorList(np, Zero);
     for (const Cover& c : covers_)
     {
         const label celli = c.cell;
@@ -367,98 +367,199 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
            *c.fraction/fractionSum[celli]
         );
         const vector r(arm(c));
-        force[c.particle] += dF;
-        torque[c.particle] += r ^ dF;
+        e.force[c.particle] += dF;
+        e.torque[c.particle] += r ^ dF;
         if (integrated)
         {
             const vector m(rho_*c.fraction*mesh_.V()[celli]*U[celli]);
-            internalMomentum[c.particle] += m;
-            internalAngularMomentum[c.particle] += r ^ m;
+            e.internalMomentum[c.particle] += m;
+            e.internalAngularMomentum[c.particle] += r ^ m;
         }
     }
-    Pstream::listCombineGather(force, plusEqOp<vector>());
-    Pstream::listCombineScatter(force);
-    Pstream::listCombineGather(torque, plusEqOp<vector>());
-    Pstream::listCombineScatter(torque);
-    if (integrated)
-    {
-        Pstream::listCombineGather(internalMomentum, plusEqOp<vector>());
-        Pstream::listCombineScatter(internalMomentum);
-        Pstream::listCombineGather(internalAngularMomentum, plusEqOp<vector>());
-        Pstream::listCombineScatter(internalAngularMomentum);
-    }
+    return e;
+}
 
-    // The internal fluid's inertia over the last step: the change of the
-    // fluid's own momentum inside the particle (integrated, Kempe & Froehlich
-    // 2012), or the rigid body's rho V_p dU_p/dt (rigid, Uhlmann 2005)
-    const scalar t = mesh_.time().value();
+
+void Foam::resolvedCoupling::sumOverProcessors(Exchange& e) const
+{
+    Pstream::listCombineGather(e.force, plusEqOp<vector>());
+    Pstream::listCombineScatter(e.force);
+    Pstream::listCombineGather(e.torque, plusEqOp<vector>());
+    Pstream::listCombineScatter(e.torque);
+    if (internalFluid_ == internalFluidInertia::integrated)
+    {
+        Pstream::listCombineGather(e.internalMomentum, plusEqOp<vector>());
+        Pstream::listCombineScatter(e.internalMomentum);
+        Pstream::listCombineGather(e.internalAngularMomentum, plusEqOp<vector>());
+        Pstream::listCombineScatter(e.internalAngularMomentum);
+    }
+}
+
+
+void Foam::resolvedCoupling::addInternalFluidInertia
+(
+    const Exchange& e,
+    const vectorList& velocity,
+    const vectorList& omega,
+    const scalar dt,
+    vectorList& force,
+    vectorList& torque
+) const
+{
+    const fines::dem::Particles& P = cloud_.system().particles();
+    for (label p = 0; p < cloud_.size(); ++p)
+    {
+        if (internalFluid_ == internalFluidInertia::integrated)
+        {
+            force[p] += (e.internalMomentum[p] - memory_.lastInternalMomentum[p])/dt;
+            torque[p] +=
+                (
+                    e.internalAngularMomentum[p]
+                  - memory_.lastInternalAngularMomentum[p]
+                )/dt;
+        }
+        else
+        {
+            const scalar a = P.radius[p];
+            const scalar fluidMass = rho_*fines::colloid::sphereVolume(a);
+            force[p] += fluidMass*(velocity[p] - memory_.lastVelocity[p])/dt;
+            torque[p] += 0.4*fluidMass*a*a*(omega[p] - memory_.lastOmega[p])/dt;
+        }
+    }
+}
+
+
+namespace
+{
+
+//- The secant estimate -dF.dU/|dU|^2 of a drag coefficient, within [lo, hi];
+//  the old one where the velocity barely changed (below 1e-3 of speed)
+Foam::scalar secantCoefficient
+(
+    const Foam::vector& dF,
+    const Foam::vector& dU,
+    const Foam::scalar old,
+    const Foam::scalar lo,
+    const Foam::scalar hi,
+    const Foam::scalar speed
+)
+{
+    const Foam::scalar dU2 = Foam::magSqr(dU);
+    if (dU2 <= Foam::sqr(1e-3*speed) || dU2 <= Foam::VSMALL)
+    {
+        return old;
+    }
+    return Foam::min(Foam::max(-(dF & dU)/dU2, lo), hi);
+}
+
+} // End anonymous namespace
+
+
+void Foam::resolvedCoupling::updateDragCoefficients
+(
+    const Exchange& e,
+    const vectorList& velocity,
+    const vectorList& omega
+)
+{
+    const fines::dem::Particles& P = cloud_.system().particles();
+    const scalar mu = rho_*nu_;
+    for (label p = 0; p < cloud_.size(); ++p)
+    {
+        const scalar a = P.radius[p];
+        const scalar stokes = fines::colloid::stokesDragCoefficient(mu, a);
+        const scalar kirchhoff =
+            fines::colloid::stokesRotationalDragCoefficient(mu, a);
+        memory_.dragCoefficient[p] = secantCoefficient
+        (
+            e.force[p] - memory_.lastForce[p], velocity[p] - memory_.lastVelocity[p],
+            memory_.dragCoefficient[p], stokes, 100*stokes,
+            mag(velocity[p]) + mag(memory_.lastVelocity[p])
+        );
+        memory_.rotationalDragCoefficient[p] = secantCoefficient
+        (
+            e.torque[p] - memory_.lastTorque[p], omega[p] - memory_.lastOmega[p],
+            memory_.rotationalDragCoefficient[p], kirchhoff, 100*kirchhoff,
+            mag(omega[p]) + mag(memory_.lastOmega[p])
+        );
+    }
+}
+
+
+void Foam::resolvedCoupling::holdImplicitDrag
+(
+    vectorList& force,
+    vectorList& torque
+)
+{
+    const fines::dem::DemSystem& system = cloud_.system();
+    const fines::dem::Particles& P = system.particles();
+    const scalar mu = rho_*nu_;
+    const scalar dt = mesh_.time().deltaTValue();
+    for (label p = 0; p < cloud_.size(); ++p)
+    {
+        if (P.fixed[p])
+        {
+            continue;
+        }
+        const vector demForce
+        (
+            demCloudDictionary::toFoam(system.totalForce(p) - P.externalForce[p])
+        );
+        const vector demTorque(demCloudDictionary::toFoam(P.contactTorque[p]));
+        // At least Stokes' drag plus the added mass's response over the
+        // step, 0.5 rho V_p/dt (the fluid's reaction to a change of the
+        // particle's velocity within one step, which the force, computed
+        // at the old velocity, does not hold)
+        const scalar a = P.radius[p];
+        const scalar addedMass = 0.5*rho_*fines::colloid::sphereVolume(a);
+        const scalar C = max
+        (
+            memory_.dragCoefficient[p],
+            fines::colloid::stokesDragCoefficient(mu, a) + addedMass/dt
+        );
+        const scalar Cr = memory_.rotationalDragCoefficient[p];
+        const vector held(C*dt*(force[p] + demForce)/(P.mass[p] + C*dt));
+        force[p] -= held;
+        memory_.momentumDeficit[p] = held;
+        torque[p] -= Cr*dt*(torque[p] + demTorque)/(P.inertia[p] + Cr*dt);
+    }
+}
+
+
+void Foam::resolvedCoupling::setForces(const volVectorField& U)
+{
+    const fines::dem::Particles& P = cloud_.system().particles();
+    const label np = cloud_.size();
+
+    Exchange e(momentumExchange(U));
+    sumOverProcessors(e);
+
     vectorList velocity(np), omega(np);
     for (label p = 0; p < np; ++p)
     {
         velocity[p] = demCloudDictionary::toFoam(P.velocity[p]);
         omega[p] = demCloudDictionary::toFoam(P.angularVelocity[p]);
     }
-    // The momentum exchange alone, for the drag coefficients
-    const vectorList exchangeForce(force), exchangeTorque(torque);
 
-    const scalar mu = rho_*nu_;
+    // The internal fluid's inertia over the last step: the change of the
+    // fluid's own momentum inside the particle (integrated, Kempe & Froehlich
+    // 2012), or the rigid body's rho V_p dU_p/dt (rigid, Uhlmann 2005); the
+    // drag coefficients from the momentum exchange alone
+    vectorList force(e.force), torque(e.torque);
+    const scalar t = mesh_.time().value();
     if (memory_.haveLast && t > memory_.lastTime)
     {
         const scalar dt = t - memory_.lastTime;
-        for (label p = 0; p < np; ++p)
-        {
-            const scalar a = P.radius[p];
-            if (integrated)
-            {
-                force[p] +=
-                    (internalMomentum[p] - memory_.lastInternalMomentum[p])/dt;
-                torque[p] +=
-                    (
-                        internalAngularMomentum[p]
-                      - memory_.lastInternalAngularMomentum[p]
-                    )/dt;
-            }
-            else
-            {
-                const scalar fluidMass = rho_*fines::colloid::sphereVolume(a);
-                force[p] += fluidMass*(velocity[p] - memory_.lastVelocity[p])/dt;
-                torque[p] += 0.4*fluidMass*a*a*(omega[p] - memory_.lastOmega[p])/dt;
-            }
-
-            // Secant estimates of the drag coefficients, within bounds
-            const scalar stokes = fines::colloid::stokesDragCoefficient(mu, a);
-            const scalar kirchhoff =
-                fines::colloid::stokesRotationalDragCoefficient(mu, a);
-            auto secant = [](const vector& dF, const vector& dU, scalar old,
-                             scalar lo, scalar hi, scalar speed)
-            {
-                const scalar dU2 = magSqr(dU);
-                if (dU2 <= sqr(1e-3*speed) || dU2 <= VSMALL)
-                {
-                    return old;
-                }
-                return min(max(-(dF & dU)/dU2, lo), hi);
-            };
-            memory_.dragCoefficient[p] = secant
-            (
-                exchangeForce[p] - memory_.lastForce[p], velocity[p] - memory_.lastVelocity[p],
-                memory_.dragCoefficient[p], stokes, 100*stokes,
-                mag(velocity[p]) + mag(memory_.lastVelocity[p])
-            );
-            memory_.rotationalDragCoefficient[p] = secant
-            (
-                exchangeTorque[p] - memory_.lastTorque[p], omega[p] - memory_.lastOmega[p],
-                memory_.rotationalDragCoefficient[p], kirchhoff, 100*kirchhoff,
-                mag(omega[p]) + mag(memory_.lastOmega[p])
-            );
-        }
+        addInternalFluidInertia(e, velocity, omega, dt, force, torque);
+        updateDragCoefficients(e, velocity, omega);
     }
     memory_.lastVelocity = velocity;
     memory_.lastOmega = omega;
-    memory_.lastForce = exchangeForce;
-    memory_.lastTorque = exchangeTorque;
-    memory_.lastInternalMomentum = internalMomentum;
-    memory_.lastInternalAngularMomentum = internalAngularMomentum;
+    memory_.lastForce = e.force;
+    memory_.lastTorque = e.torque;
+    memory_.lastInternalMomentum = e.internalMomentum;
+    memory_.lastInternalAngularMomentum = e.internalAngularMomentum;
     memory_.lastTime = t;
     memory_.haveLast = true;
 
@@ -466,41 +567,7 @@ void Foam::resolvedCoupling::setForces(const volVectorField& U)
     memory_.momentumDeficit = vectorList(np, Zero);
     if (implicitDrag_)
     {
-        const scalar dt = mesh_.time().deltaTValue();
-        for (label p = 0; p < np; ++p)
-        {
-            if (P.fixed[p])
-            {
-                continue;
-            }
-            const vector demForce
-            (
-                demCloudDictionary::toFoam
-                (
-                    system.totalForce(p) - P.externalForce[p]
-                )
-            );
-            const vector demTorque
-            (
-                demCloudDictionary::toFoam(P.contactTorque[p])
-            );
-            // At least Stokes' drag plus the added mass's response over the
-            // step, 0.5 rho V_p/dt (the fluid's reaction to a change of the
-            // particle's velocity within one step, which the force, computed
-            // at the old velocity, does not hold)
-            const scalar a = P.radius[p];
-            const scalar addedMass = 0.5*rho_*fines::colloid::sphereVolume(a);
-            const scalar C = max
-            (
-                memory_.dragCoefficient[p],
-                fines::colloid::stokesDragCoefficient(mu, a) + addedMass/dt
-            );
-            const scalar Cr = memory_.rotationalDragCoefficient[p];
-            const vector held(C*dt*(force[p] + demForce)/(P.mass[p] + C*dt));
-            force[p] -= held;
-            memory_.momentumDeficit[p] = held;
-            torque[p] -= Cr*dt*(torque[p] + demTorque)/(P.inertia[p] + Cr*dt);
-        }
+        holdImplicitDrag(force, torque);
     }
 
     cloud_.setHydrodynamicForces(force, torque);

@@ -185,6 +185,48 @@ private:
     //- Read the memory written by writeState at the current time
     void readState();
 
+    //- Per particle: the momentum exchange of the penalty (force, torque)
+    //  and the fluid's momentum and angular momentum inside it
+    struct Exchange
+    {
+        vectorList force;
+        vectorList torque;
+        vectorList internalMomentum;
+        vectorList internalAngularMomentum;
+    };
+
+    //- The exchange summed over this processor's covered cells
+    Exchange momentumExchange(const volVectorField& U) const;
+
+    //- The exchange summed over all processors, on every processor
+    void sumOverProcessors(Exchange& e) const;
+
+    //- Add the inertia of the fluid inside each particle over the last
+    //  step dt (coupling.internalFluid) to force and torque
+    void addInternalFluidInertia
+    (
+        const Exchange& e,
+        const vectorList& velocity,
+        const vectorList& omega,
+        scalar dt,
+        vectorList& force,
+        vectorList& torque
+    ) const;
+
+    //- The secant estimates of the drag coefficients from the change of the
+    //  exchange with the particle velocities since the last step
+    void updateDragCoefficients
+    (
+        const Exchange& e,
+        const vectorList& velocity,
+        const vectorList& omega
+    );
+
+    //- Backward-Euler drag over the coming DEM step: holds back from force
+    //  and torque of each free particle what the implicit drag does not
+    //  pass, and keeps the force held back as the momentum deficit
+    void holdImplicitDrag(vectorList& force, vectorList& torque);
+
 public:
 
     //- Runtime type information
