@@ -59,38 +59,55 @@ ContactLaw readContact(const SceneSection& material)
     return c;
 }
 
-DlvoLaw readDlvo(const SceneSection& s, double smallestRadius)
+//- A JSON object read through the section interface: SceneSection's checks
+//  and messages ("file: path.key: message")
+class JsonLookup : public SectionLookup
 {
-    s.allowOnly({"hamaker", "debyeLength", "salinity", "valence", "relativePermittivity",
-                 "edlModel", "particlePotential", "wallPotential", "cutoff", "range"});
-    DlvoLaw d;
-    d.parameters.hamaker = s.positive("hamaker", "Hamaker constant A132 [J]");
-    if (s.oneOf({"debyeLength", "salinity"}) == "debyeLength")
+public:
+    explicit JsonLookup(const SceneSection& s) : s_(s) {}
+
+    void allowOnly(std::initializer_list<const char*> keys) const override { s_.allowOnly(keys); }
+    bool has(const std::string& key) const override { return s_.has(key); }
+    double number(const std::string& key, const std::string& what) const override
     {
-        d.parameters.inverseDebyeLength = 1.0/s.positive("debyeLength", "Debye length [m]");
+        return s_.number(key, what);
     }
-    else
+    double number(const std::string& key, const std::string& what,
+                  double fallback) const override
     {
-        d.parameters.inverseDebyeLength = colloid::inverseDebyeLengthSymmetricSalt(
-            s.positive("salinity", "salt concentration [mol/m^3]"),
-            s.positive("valence", "valence of the symmetric salt [-]", 1.0));
+        return s_.number(key, what, fallback);
     }
-    d.parameters.permittivity =
-        colloid::constants::vacuumPermittivity
-        *s.positive("relativePermittivity", "relative permittivity [-]",
-                    colloid::constants::waterRelativePermittivity);
-    d.parameters.edlModel = s.has("edlModel") && s.word("edlModel", {"zhang", "hhf"}) == "hhf"
-        ? colloid::EdlModel::hhf : colloid::EdlModel::zhang;
-    d.particlePotential = s.number("particlePotential", "particle surface potential [V]");
-    d.wallPotential = s.number("wallPotential", "wall surface potential [V]",
-                               d.particlePotential);
-    d.parameters.cutoff =
-        s.nonNegative("cutoff", "DLVO cut-off separation [m]",
-                      defaults::dlvoCutoff(smallestRadius));
-    d.range = s.positive("range", "separation beyond which DLVO is neglected [m]",
-                         defaults::dlvoRange(smallestRadius));
-    return d;
-}
+    double positive(const std::string& key, const std::string& what) const override
+    {
+        return s_.positive(key, what);
+    }
+    double positive(const std::string& key, const std::string& what,
+                    double fallback) const override
+    {
+        return s_.positive(key, what, fallback);
+    }
+    double nonNegative(const std::string& key, const std::string& what,
+                       double fallback) const override
+    {
+        return s_.nonNegative(key, what, fallback);
+    }
+    std::string oneOf(std::initializer_list<const char*> keys) const override
+    {
+        return s_.oneOf(keys);
+    }
+    std::string word(const std::string& key,
+                     std::initializer_list<const char*> allowed) const override
+    {
+        return s_.word(key, allowed);
+    }
+    void fail(const std::string& key, const std::string& message) const override
+    {
+        s_.fail(key, message);
+    }
+
+private:
+    const SceneSection& s_;
+};
 
 LubricationLaw readLubrication(const SceneSection& s, double smallestRadius)
 {
@@ -197,6 +214,48 @@ std::string particleName(const Scene& scene, std::size_t k)
 
 } // namespace
 
+DlvoLaw readDlvoLaw(const SectionLookup& s, double smallestRadius)
+{
+    s.allowOnly({"hamaker", "debyeLength", "salinity", "valence", "relativePermittivity",
+                 "edlModel", "particlePotential", "wallPotential", "cutoff", "range"});
+    DlvoLaw d;
+    d.parameters.hamaker = s.positive("hamaker", "Hamaker constant A132 [J]");
+    if (s.oneOf({"debyeLength", "salinity"}) == "debyeLength")
+    {
+        d.parameters.inverseDebyeLength = 1.0/s.positive("debyeLength", "Debye length [m]");
+    }
+    else
+    {
+        d.parameters.inverseDebyeLength = colloid::inverseDebyeLengthSymmetricSalt(
+            s.positive("salinity", "salt concentration [mol/m^3]"),
+            s.positive("valence", "valence of the symmetric salt [-]", 1.0));
+    }
+    d.parameters.permittivity =
+        colloid::constants::vacuumPermittivity
+        *s.positive("relativePermittivity", "relative permittivity [-]",
+                    colloid::constants::waterRelativePermittivity);
+    d.parameters.edlModel = s.has("edlModel") && s.word("edlModel", {"zhang", "hhf"}) == "hhf"
+        ? colloid::EdlModel::hhf : colloid::EdlModel::zhang;
+    d.particlePotential = s.number("particlePotential", "particle surface potential [V]");
+    d.wallPotential = s.number("wallPotential", "wall surface potential [V]",
+                               d.particlePotential);
+    d.parameters.cutoff =
+        s.nonNegative("cutoff", "DLVO cut-off separation [m]",
+                      defaults::dlvoCutoff(smallestRadius));
+    d.range = s.positive("range", "separation beyond which DLVO is neglected [m]",
+                         defaults::dlvoRange(smallestRadius));
+    // At or beyond the range the law is cut off everywhere it would act
+    if (!(d.parameters.cutoff < d.range))
+    {
+        std::ostringstream msg;
+        msg << "the DLVO cut-off separation (" << d.parameters.cutoff
+            << " m) must be below the range (" << d.range << " m)";
+        s.fail(s.has("cutoff") ? "cutoff" : "range", msg.str());
+    }
+    return d;
+}
+
+
 Scene readScene(const std::string& file)
 {
     Scene scene;
@@ -230,7 +289,7 @@ Scene readScene(const std::string& file)
     }
     if (const auto dlvo = forces.optionalSection("dlvo"))
     {
-        scene.laws.dlvo = readDlvo(*dlvo, smallest);
+        scene.laws.dlvo = readDlvoLaw(JsonLookup(*dlvo), smallest);
     }
     if (const auto lub = forces.optionalSection("lubrication"))
     {

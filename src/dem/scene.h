@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,43 @@ struct Scene
     //- The parsed file, for readers of sections beyond the DEM (e.g. "fluid")
     nlohmann::json document;
 };
+
+//- The keys of one section of a scene's input, as the reader of its format
+//  looks them up: a JSON scene's object (SceneSection) or an OpenFOAM case
+//  dictionary (src/demCloud). Each lookup checks the value (a finite number,
+//  positive, ...) and otherwise fails with a message naming the file and the
+//  key, the way of that format, so that a section reader written once serves
+//  both.
+class SectionLookup
+{
+public:
+    virtual ~SectionLookup() = default;
+
+    //- Rejects keys that are not in the list (misspellings)
+    virtual void allowOnly(std::initializer_list<const char*> keys) const = 0;
+    virtual bool has(const std::string& key) const = 0;
+    //- A number; "what" says what it is and its unit, for the message
+    virtual double number(const std::string& key, const std::string& what) const = 0;
+    virtual double number(const std::string& key, const std::string& what,
+                          double fallback) const = 0;
+    virtual double positive(const std::string& key, const std::string& what) const = 0;
+    virtual double positive(const std::string& key, const std::string& what,
+                            double fallback) const = 0;
+    virtual double nonNegative(const std::string& key, const std::string& what,
+                               double fallback) const = 0;
+    //- Exactly one of the keys must be present; returns it
+    virtual std::string oneOf(std::initializer_list<const char*> keys) const = 0;
+    //- A word from the allowed list
+    virtual std::string word(const std::string& key,
+                             std::initializer_list<const char*> allowed) const = 0;
+    //- Stops with the message for the key (does not return)
+    virtual void fail(const std::string& key, const std::string& message) const = 0;
+};
+
+//- The DLVO law of a section (forces.dlvo of a JSON scene, dlvoCoeffs of a
+//  case's demCloudProperties): keys, units and defaults in sceneFormat.md;
+//  the default cut-off and range are fractions of the smallest radius
+DlvoLaw readDlvoLaw(const SectionLookup& section, double smallestRadius);
 
 //- Read and check a scene file; throws SceneError naming the key or particle
 Scene readScene(const std::string& file);

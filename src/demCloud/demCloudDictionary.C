@@ -1,7 +1,57 @@
 #include "demCloudDictionary.H"
 #include "error.H"
 
+#include <cmath>
+#include <cstdlib>
 #include <string>
+
+namespace
+{
+
+using Foam::dictionary;
+using Foam::scalar;
+using Foam::word;
+
+[[noreturn]] void refuse
+(
+    const dictionary& dict,
+    const word& key,
+    const char* what,
+    const std::string& expected,
+    scalar value
+)
+{
+    FatalIOErrorInFunction(dict)
+        << "entry '" << key << "' (" << what << ") in " << dict.name()
+        << " must be " << expected.c_str() << ", got " << value
+        << Foam::exit(Foam::FatalIOError);
+    std::abort();  // FatalIOError exits; the compiler does not know it
+}
+
+
+//- The entry's value when present: a finite number (the parser caps a
+//  literal at 1e300, so this also holds for a value set in code)
+bool finiteEntry
+(
+    const dictionary& dict,
+    const word& key,
+    const char* what,
+    scalar& value
+)
+{
+    if (!dict.readIfPresent(key, value, Foam::keyType::LITERAL))
+    {
+        return false;
+    }
+    if (!std::isfinite(value))
+    {
+        refuse(dict, key, what, "a finite number", value);
+    }
+    return true;
+}
+
+} // End anonymous namespace
+
 
 Foam::scalar Foam::demCloudDictionary::number
 (
@@ -10,13 +60,28 @@ Foam::scalar Foam::demCloudDictionary::number
     const char* what
 )
 {
-    if (!dict.found(key, keyType::LITERAL))
+    scalar value = 0;
+    if (!finiteEntry(dict, key, what, value))
     {
         FatalIOErrorInFunction(dict)
             << "missing entry '" << key << "' (" << what << ") in "
             << dict.name() << exit(FatalIOError);
     }
-    return dict.get<scalar>(key, keyType::LITERAL);
+    return value;
+}
+
+
+Foam::scalar Foam::demCloudDictionary::number
+(
+    const dictionary& dict,
+    const word& key,
+    const char* what,
+    scalar deflt
+)
+{
+    scalar value = deflt;
+    finiteEntry(dict, key, what, value);
+    return value;
 }
 
 
@@ -30,9 +95,7 @@ Foam::scalar Foam::demCloudDictionary::positive
     const scalar value = number(dict, key, what);
     if (!(value > 0))
     {
-        FatalIOErrorInFunction(dict)
-            << "entry '" << key << "' (" << what << ") in " << dict.name()
-            << " must be positive, got " << value << exit(FatalIOError);
+        refuse(dict, key, what, "positive", value);
     }
     return value;
 }
@@ -58,18 +121,54 @@ Foam::scalar Foam::demCloudDictionary::nonNegative
     scalar deflt
 )
 {
-    if (!dict.found(key, keyType::LITERAL))
+    scalar value = deflt;
+    if (finiteEntry(dict, key, what, value) && !(value >= 0))
     {
-        return deflt;
-    }
-    const scalar value = dict.get<scalar>(key, keyType::LITERAL);
-    if (!(value >= 0))
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry '" << key << "' (" << what << ") in " << dict.name()
-            << " must not be negative, got " << value << exit(FatalIOError);
+        refuse(dict, key, what, "not negative", value);
     }
     return value;
+}
+
+
+Foam::scalar Foam::demCloudDictionary::above
+(
+    const dictionary& dict,
+    const word& key,
+    const char* what,
+    scalar lower,
+    scalar deflt
+)
+{
+    scalar value = deflt;
+    if (finiteEntry(dict, key, what, value) && !(value > lower))
+    {
+        refuse(dict, key, what, "above " + std::string(Foam::name(lower)), value);
+    }
+    return value;
+}
+
+
+void Foam::demCloudDictionary::allowOnly
+(
+    const dictionary& dict,
+    const wordList& keys
+)
+{
+    for (const word& key : dict.toc())
+    {
+        if (key != "FoamFile" && !keys.found(key))
+        {
+            std::string list;
+            for (const word& allowed : keys)
+            {
+                list += (list.empty() ? "" : " ") + allowed;
+            }
+            FatalIOErrorInFunction(dict)
+                << "unknown entry '" << key << "' in " << dict.name()
+                << "; valid entries: (" << list.c_str() << ")"
+                << exit(FatalIOError);
+        }
+    }
 }
 
 
@@ -79,24 +178,149 @@ void Foam::demCloudDictionary::allowOnly
     std::initializer_list<const char*> keys
 )
 {
-    for (const word& key : dict.toc())
+    wordList list;
+    for (const char* key : keys)
     {
-        bool known = (key == "FoamFile");
-        for (const char* allowed : keys)
+        list.append(key);
+    }
+    allowOnly(dict, list);
+}
+
+
+// * * * * * * * * * * * * * * * dictionaryLookup  * * * * * * * * * * * * * //
+
+void Foam::demCloudDictionary::dictionaryLookup::allowOnly
+(
+    std::initializer_list<const char*> keys
+) const
+{
+    demCloudDictionary::allowOnly(dict_, keys);
+}
+
+
+bool Foam::demCloudDictionary::dictionaryLookup::has
+(
+    const std::string& key
+) const
+{
+    return dict_.found(key, keyType::LITERAL);
+}
+
+
+double Foam::demCloudDictionary::dictionaryLookup::number
+(
+    const std::string& key,
+    const std::string& what
+) const
+{
+    return demCloudDictionary::number(dict_, key, what.c_str());
+}
+
+
+double Foam::demCloudDictionary::dictionaryLookup::number
+(
+    const std::string& key,
+    const std::string& what,
+    double fallback
+) const
+{
+    return demCloudDictionary::number(dict_, key, what.c_str(), fallback);
+}
+
+
+double Foam::demCloudDictionary::dictionaryLookup::positive
+(
+    const std::string& key,
+    const std::string& what
+) const
+{
+    return demCloudDictionary::positive(dict_, key, what.c_str());
+}
+
+
+double Foam::demCloudDictionary::dictionaryLookup::positive
+(
+    const std::string& key,
+    const std::string& what,
+    double fallback
+) const
+{
+    return demCloudDictionary::positive(dict_, key, what.c_str(), fallback);
+}
+
+
+double Foam::demCloudDictionary::dictionaryLookup::nonNegative
+(
+    const std::string& key,
+    const std::string& what,
+    double fallback
+) const
+{
+    return demCloudDictionary::nonNegative(dict_, key, what.c_str(), fallback);
+}
+
+
+std::string Foam::demCloudDictionary::dictionaryLookup::oneOf
+(
+    std::initializer_list<const char*> keys
+) const
+{
+    std::string found, list;
+    label count = 0;
+    for (const char* key : keys)
+    {
+        list += std::string(list.empty() ? "'" : " and '") + key + "'";
+        if (dict_.found(key, keyType::LITERAL))
         {
-            known = known || key == allowed;
-        }
-        if (!known)
-        {
-            std::string list;
-            for (const char* allowed : keys)
-            {
-                list += std::string(list.empty() ? "" : " ") + allowed;
-            }
-            FatalIOErrorInFunction(dict)
-                << "unknown entry '" << key << "' in " << dict.name()
-                << "; valid entries: (" << list.c_str() << ")"
-                << exit(FatalIOError);
+            found = key;
+            ++count;
         }
     }
+    if (count != 1)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "give exactly one of " << list.c_str() << " in " << dict_.name()
+            << exit(FatalIOError);
+    }
+    return found;
+}
+
+
+std::string Foam::demCloudDictionary::dictionaryLookup::word
+(
+    const std::string& key,
+    std::initializer_list<const char*> allowed
+) const
+{
+    const Foam::word value(dict_.get<Foam::word>(key, keyType::LITERAL));
+    wordList list;
+    for (const char* name : allowed)
+    {
+        list.append(name);
+    }
+    if (!list.found(value))
+    {
+        std::string valid;
+        for (const Foam::word& name : list)
+        {
+            valid += (valid.empty() ? "" : " ") + name;
+        }
+        FatalIOErrorInFunction(dict_)
+            << "entry '" << key.c_str() << "' in " << dict_.name()
+            << ": unknown '" << value << "'; valid: (" << valid.c_str() << ")"
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+void Foam::demCloudDictionary::dictionaryLookup::fail
+(
+    const std::string& key,
+    const std::string& message
+) const
+{
+    FatalIOErrorInFunction(dict_)
+        << "entry '" << key.c_str() << "' in " << dict_.name() << ": "
+        << message.c_str() << exit(FatalIOError);
 }

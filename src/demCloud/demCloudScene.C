@@ -15,6 +15,8 @@
 #include "vectorList.H"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 namespace
 {
@@ -33,6 +35,250 @@ Foam::IOdictionary readConstantDict(const Foam::fvMesh& mesh, const char* name)
             false
         )
     );
+}
+
+//- The fluid's kinematic viscosity [m^2/s] and density [kg/m^3], from
+//  constant/transportProperties
+struct fluidProperties
+{
+    Foam::scalar nu;
+    Foam::scalar rho;
+};
+
+fluidProperties readFluid(const Foam::fvMesh& mesh)
+{
+    using namespace Foam;
+    const IOdictionary transport(readConstantDict(mesh, "transportProperties"));
+    const fluidProperties fluid
+    {
+        dimensionedScalar("nu", dimViscosity, transport).value(),
+        dimensionedScalar("rho", dimDensity, transport).value()
+    };
+    if
+    (
+        !(fluid.nu > 0) || !(fluid.rho > 0)
+     || !std::isfinite(fluid.nu) || !std::isfinite(fluid.rho)
+    )
+    {
+        FatalIOErrorInFunction(transport)
+            << "entries 'nu' [m^2/s] and 'rho' [kg/m^3] in "
+            << transport.name() << " must be positive finite numbers, got nu "
+            << fluid.nu << ", rho " << fluid.rho << exit(FatalIOError);
+    }
+    return fluid;
+}
+
+
+//- The entries of demCloudProperties: the fixed ones and the coefficients
+//  <model>Coeffs of every model of the three submodel families
+Foam::wordList cloudEntries()
+{
+    using namespace Foam;
+    wordList keys
+    {
+        "solution", "material", "contactModel", "colloidModel",
+        "lubricationModel", "gravity", "damping", "particles", "coupling"
+    };
+    keys.append(contactModel::coeffsNames());
+    keys.append(colloidModel::coeffsNames());
+    keys.append(lubricationModel::coeffsNames());
+    return keys;
+}
+
+
+//- The particles of the dictionary 'particles': parallel lists, one entry
+//  per particle (radius and position required); the density defaults to
+//  defaultDensity (material.density)
+std::vector<fines::dem::ParticleSpec> readParticles
+(
+    const Foam::dictionary& particles,
+    const Foam::scalar defaultDensity
+)
+{
+    using namespace Foam;
+    demCloudDictionary::allowOnly
+    (
+        particles,
+        {"radius", "position", "fixed", "id", "velocity", "angularVelocity",
+         "density"}
+    );
+    const scalarList radius(particles.get<scalarList>("radius"));
+    const label n = radius.size();
+    // An empty cloud (radius ();) is allowed: flow without particles.
+    // An optional list must have one entry per particle
+    auto sized = [&](const word& key, const auto& list)
+    {
+        if (list.size() != n)
+        {
+            FatalIOErrorInFunction(particles)
+                << "entry '" << key << "' in " << particles.name()
+                << " has " << list.size() << " entries, expected one per"
+                << " particle (" << n << ", as 'radius')" << exit(FatalIOError);
+        }
+        return list;
+    };
+    const vectorList position
+    (
+        sized("position", particles.get<vectorList>("position"))
+    );
+    const List<bool> fixed
+    (
+        sized
+        (
+            "fixed",
+            particles.getOrDefault<List<bool>>("fixed", List<bool>(n, false))
+        )
+    );
+    labelList id(n);
+    forAll(id, i)
+    {
+        id[i] = i + 1;
+    }
+    particles.readIfPresent("id", id);
+    sized("id", id);
+    const vectorList velocity
+    (
+        sized
+        (
+            "velocity",
+            particles.getOrDefault<vectorList>("velocity", vectorList(n, Zero))
+        )
+    );
+    const vectorList angularVelocity
+    (
+        sized
+        (
+            "angularVelocity",
+            particles.getOrDefault<vectorList>
+            (
+                "angularVelocity", vectorList(n, Zero)
+            )
+        )
+    );
+    const scalarList density
+    (
+        sized
+        (
+            "density",
+            particles.getOrDefault<scalarList>
+            (
+                "density", scalarList(n, defaultDensity)
+            )
+        )
+    );
+
+    std::vector<fines::dem::ParticleSpec> specs;
+    specs.reserve(n);
+    for (label i = 0; i < n; ++i)
+    {
+        if (!(radius[i] > 0) || !(density[i] > 0))
+        {
+            FatalIOErrorInFunction(particles)
+                << "particle " << i << " (id " << id[i] << ") in "
+                << particles.name() << ": radius " << radius[i]
+                << " m and density " << density[i] << " kg/m^3 must be"
+                << " positive (the density from 'density' here or"
+                << " material.density)" << exit(FatalIOError);
+        }
+        fines::dem::ParticleSpec spec;
+        spec.id = id[i];
+        spec.radius = radius[i];
+        spec.density = density[i];
+        spec.position = demCloudDictionary::toEigen(position[i]);
+        spec.velocity = demCloudDictionary::toEigen(velocity[i]);
+        spec.angularVelocity = demCloudDictionary::toEigen(angularVelocity[i]);
+        spec.fixed = fixed[i];
+        specs.push_back(spec);
+    }
+    return specs;
+}
+
+
+//- The force laws: the run-time selected submodels set theirs; gravity
+//  (buoyant in the fluid of density rho) and damping, optional
+void readForceLaws
+(
+    const Foam::dictionary& cloud,
+    const Foam::demCloudModelInputs& inputs,
+    const Foam::scalar rho,
+    fines::dem::ForceLaws& laws
+)
+{
+    using namespace Foam;
+    using namespace demCloudDictionary;
+    contactModel::New(cloud, inputs)->configure(laws);
+    colloidModel::New(cloud, inputs)->configure(laws);
+    lubricationModel::New(cloud, inputs)->configure(laws);
+
+    if (const dictionary* g = cloud.findDict("gravity"))
+    {
+        allowOnly(*g, {"acceleration"});
+        fines::dem::GravityLaw gravity;
+        gravity.acceleration = toEigen(g->get<vector>("acceleration"));
+        gravity.fluidDensity = rho;
+        laws.gravity = gravity;
+    }
+    if (const dictionary* d = cloud.findDict("damping"))
+    {
+        allowOnly(*d, {"translational", "rotational"});
+        laws.translationalDamping =
+            nonNegative(*d, "translational", "c_t of eq (11) [kg/s]", 0);
+        laws.rotationalDamping =
+            nonNegative(*d, "rotational", "c_r of eq (12) [N m s]", 0);
+    }
+}
+
+
+//- The solution controls (dictionary 'solution', optional) and the run:
+//  the end time is the case's, the DEM step is left to the fluid
+void readSolution
+(
+    const Foam::dictionary& cloud,
+    const Foam::fvMesh& mesh,
+    const Foam::scalar smallestRadius,
+    fines::dem::Scene& scene
+)
+{
+    using namespace Foam;
+    using namespace demCloudDictionary;
+    const dictionary& solution = cloud.subOrEmptyDict("solution");
+    allowOnly(solution, {"lambda", "lockRotation", "neighbourSkin"});
+    scene.lockRotation = solution.getOrDefault<bool>("lockRotation", false);
+    scene.neighbourSkin = positive
+    (
+        solution, "neighbourSkin", "Verlet skin [m]",
+        fines::dem::defaults::neighbourSkin(smallestRadius)
+    );
+    scene.run.lambda = positive
+    (
+        solution, "lambda", "lambda of eq (14) [-]",
+        fines::dem::defaults::lambda
+    );
+    scene.run.timeStep = 0;
+    scene.run.endTime = mesh.time().endTime().value();
+    scene.run.outputInterval = scene.run.endTime/100;
+}
+
+
+//- The patch's face areas summed per axis, in magnitude (this processor's)
+Foam::vector faceAreaMagnitudes(const Foam::polyPatch& pp)
+{
+    Foam::vector areas(Foam::Zero);
+    for (const Foam::vector& s : pp.faceAreas())
+    {
+        areas += Foam::cmptMag(s);
+    }
+    return areas;
+}
+
+
+//- The axis of the largest component
+Foam::direction dominantAxis(const Foam::vector& areas)
+{
+    return
+        areas.x() >= areas.y()
+      ? (areas.x() >= areas.z() ? 0 : 2)
+      : (areas.y() >= areas.z() ? 1 : 2);
 }
 
 } // End anonymous namespace
@@ -59,16 +305,7 @@ fines::dem::Box Foam::demCloudBox(const fvMesh& mesh)
         // processors only: marked here, reduced after the loop)
         if (isA<processorCyclicPolyPatch>(pp))
         {
-            vector areas(Zero);
-            for (const vector& s : pp.faceAreas())
-            {
-                areas += cmptMag(s);
-            }
-            const direction axis =
-                areas.x() >= areas.y()
-              ? (areas.x() >= areas.z() ? 0 : 2)
-              : (areas.y() >= areas.z() ? 1 : 2);
-            splitCyclic[axis] = 1;
+            splitCyclic[dominantAxis(faceAreaMagnitudes(pp))] = 1;
             continue;
         }
         if (isA<processorPolyPatch>(pp))
@@ -76,21 +313,14 @@ fines::dem::Box Foam::demCloudBox(const fvMesh& mesh)
             continue;
         }
         // The patch's axis from its face normals, over all processors
-        vector areas(Zero);
-        for (const vector& s : pp.faceAreas())
-        {
-            areas += cmptMag(s);
-        }
+        vector areas(faceAreaMagnitudes(pp));
         reduce(areas, sumOp<vector>());
         const scalar total = areas.x() + areas.y() + areas.z();
         if (total <= 0)
         {
             continue;
         }
-        const direction axis =
-            areas.x() >= areas.y()
-          ? (areas.x() >= areas.z() ? 0 : 2)
-          : (areas.y() >= areas.z() ? 1 : 2);
+        const direction axis = dominantAxis(areas);
         if (areas[axis] < (1 - 1e-6)*total)
         {
             FatalErrorInFunction
@@ -169,174 +399,39 @@ fines::dem::Scene Foam::demCloudScene(const fvMesh& mesh)
 
     fines::dem::Scene scene;
     scene.box = demCloudBox(mesh);
-
-    // Fluid properties: kinematic viscosity and density
-    const IOdictionary transport(readConstantDict(mesh, "transportProperties"));
-    const scalar nu =
-        dimensionedScalar("nu", dimViscosity, transport).value();
-    const scalar rho =
-        dimensionedScalar("rho", dimDensity, transport).value();
-    if (!(nu > 0) || !(rho > 0))
-    {
-        FatalIOErrorInFunction(transport)
-            << "entries 'nu' [m^2/s] and 'rho' [kg/m^3] in "
-            << transport.name() << " must be positive, got nu " << nu
-            << ", rho " << rho << exit(FatalIOError);
-    }
+    const fluidProperties fluid(readFluid(mesh));
 
     const IOdictionary cloud(readConstantDict(mesh, "demCloudProperties"));
     scene.file = cloud.objectPath();
-    allowOnly
-    (
-        cloud,
-        {"solution", "material", "contactModel", "colloidModel",
-         "lubricationModel", "dlvoCoeffs", "normalCoeffs", "gravity",
-         "damping", "particles", "coupling"}
-    );
+    allowOnly(cloud, cloudEntries());
 
     // Material: the default density of the particles
     const dictionary& material = cloud.subDict("material");
-    allowOnly
-    (
-        material,
-        {"density", "normalStiffness", "tangentialStiffness", "friction",
-         "restitution"}
-    );
+    allowOnly(material, {"density"});
     const scalar defaultDensity =
         positive(material, "density", "particle density [kg/m^3]", 0);
 
-    // Particles: parallel lists, one entry per particle
     const dictionary& particles = cloud.subDict("particles");
-    allowOnly
-    (
-        particles,
-        {"radius", "position", "fixed", "id", "velocity", "angularVelocity",
-         "density"}
-    );
-    const scalarList radius(particles.get<scalarList>("radius"));
-    const vectorList position(particles.get<vectorList>("position"));
-    const label n = radius.size();
-    // An empty cloud (radius ();) is allowed: flow without particles
-    // An optional list must have one entry per particle
-    auto sized = [&](const word& key, label size)
+    scene.particles = readParticles(particles, defaultDensity);
+    scalar smallest =
+        scene.particles.empty() ? 0 : scene.particles.front().radius;
+    for (const fines::dem::ParticleSpec& p : scene.particles)
     {
-        if (size != n)
-        {
-            FatalIOErrorInFunction(particles)
-                << "entry '" << key << "' in " << particles.name()
-                << " has " << size << " entries, expected one per particle ("
-                << n << ", as 'radius')" << exit(FatalIOError);
-        }
-    };
-    sized("position", position.size());
-
-    const List<bool> fixed
-    (
-        particles.getOrDefault<List<bool>>("fixed", List<bool>(n, false))
-    );
-    sized("fixed", fixed.size());
-    labelList id(n);
-    forAll(id, i)
-    {
-        id[i] = i + 1;
+        smallest = min(smallest, p.radius);
     }
-    particles.readIfPresent("id", id);
-    sized("id", id.size());
-    const vectorList velocity
-    (
-        particles.getOrDefault<vectorList>("velocity", vectorList(n, Zero))
-    );
-    sized("velocity", velocity.size());
-    const vectorList angularVelocity
-    (
-        particles.getOrDefault<vectorList>
-        (
-            "angularVelocity", vectorList(n, Zero)
-        )
-    );
-    sized("angularVelocity", angularVelocity.size());
-    const scalarList density
-    (
-        particles.getOrDefault<scalarList>
-        (
-            "density", scalarList(n, defaultDensity)
-        )
-    );
-    sized("density", density.size());
 
-    scene.particles.reserve(n);
-    for (label i = 0; i < n; ++i)
-    {
-        if (!(radius[i] > 0) || !(density[i] > 0))
-        {
-            FatalIOErrorInFunction(particles)
-                << "particle " << i << " (id " << id[i] << ") in "
-                << particles.name() << ": radius " << radius[i]
-                << " m and density " << density[i] << " kg/m^3 must be"
-                << " positive (the density from 'density' here or"
-                << " material.density)" << exit(FatalIOError);
-        }
-        fines::dem::ParticleSpec spec;
-        spec.id = id[i];
-        spec.radius = radius[i];
-        spec.density = density[i];
-        spec.position = toEigen(position[i]);
-        spec.velocity = toEigen(velocity[i]);
-        spec.angularVelocity = toEigen(angularVelocity[i]);
-        spec.fixed = fixed[i];
-        scene.particles.push_back(spec);
-    }
-    const scalar smallest = n ? min(radius) : 0;
-
-    // Force laws: the run-time selected submodels set theirs
     demCloudModelInputs inputs;
     inputs.smallestRadius = smallest;
-    inputs.viscosity = rho*nu;
-    contactModel::New(cloud, inputs)->configure(scene.laws);
-    colloidModel::New(cloud, inputs)->configure(scene.laws);
-    lubricationModel::New(cloud, inputs)->configure(scene.laws);
-
-    if (const dictionary* g = cloud.findDict("gravity"))
-    {
-        allowOnly(*g, {"acceleration"});
-        fines::dem::GravityLaw gravity;
-        gravity.acceleration = toEigen(g->get<vector>("acceleration"));
-        gravity.fluidDensity = rho;
-        scene.laws.gravity = gravity;
-    }
-    if (const dictionary* d = cloud.findDict("damping"))
-    {
-        allowOnly(*d, {"translational", "rotational"});
-        scene.laws.translationalDamping =
-            nonNegative(*d, "translational", "c_t of eq (11) [kg/s]", 0);
-        scene.laws.rotationalDamping =
-            nonNegative(*d, "rotational", "c_r of eq (12) [N m s]", 0);
-    }
-
-    // Solution controls
-    const dictionary& solution = cloud.subOrEmptyDict("solution");
-    allowOnly(solution, {"lambda", "lockRotation", "neighbourSkin"});
-    scene.lockRotation = solution.getOrDefault<bool>("lockRotation", false);
-    scene.neighbourSkin = positive
-    (
-        solution, "neighbourSkin", "Verlet skin [m]",
-        fines::dem::defaults::neighbourSkin(smallest)
-    );
-    scene.run.lambda =
-        positive
-        (
-            solution, "lambda", "lambda of eq (14) [-]", fines::dem::defaults::lambda
-        );
-    scene.run.timeStep = 0;
-    scene.run.endTime = mesh.time().endTime().value();
-    scene.run.outputInterval = scene.run.endTime/100;
+    inputs.viscosity = fluid.rho*fluid.nu;
+    readForceLaws(cloud, inputs, fluid.rho, scene.laws);
+    readSolution(cloud, mesh, smallest, scene);
 
     // Particles inside the box and not overlapping: buildSystem's checks
     try
     {
-        if (n) (void)fines::dem::buildSystem(scene);
+        if (!scene.particles.empty()) (void)fines::dem::buildSystem(scene);
     }
-    catch (const fines::dem::SceneError& e)
+    catch (const std::exception& e)
     {
         FatalIOErrorInFunction(particles)
             << e.what() << exit(FatalIOError);

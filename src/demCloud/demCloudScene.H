@@ -10,9 +10,10 @@ Description
       both, or a patch of any other type, is an error naming the patch);
     - constant/transportProperties: nu [m^2/s] and rho [kg/m^3] (the
       lubrication viscosity rho nu, the buoyancy of gravity);
-    - constant/demCloudProperties: solution, material, the submodels
-      contactModel, colloidModel, lubricationModel (run-time selected, each
-      setting its law in Scene::laws), gravity, damping, particles (an empty
+    - constant/demCloudProperties: solution, material (the particles'
+      default density), the submodels contactModel, colloidModel,
+      lubricationModel (run-time selected, each reading its <model>Coeffs
+      and setting its law in Scene::laws), gravity, damping, particles (an empty
       list is allowed: flow without particles); 'coupling' is the solver's
       (resolvedCoupling) and not part of the scene.
     - In a decomposed case the box and boundaries are those of the whole

@@ -80,8 +80,9 @@ same("neighbourSkin", scene["neighbourSkin"],
 
 # Force laws and material
 cloud = "constant/demCloudProperties"
-for key in ["density", "normalStiffness", "tangentialStiffness", "friction", "restitution"]:
-    same("material." + key, scene["material"][key], num(cloud, "material/" + key))
+same("material.density", scene["material"]["density"], num(cloud, "material/density"))
+for key in ["normalStiffness", "tangentialStiffness", "friction", "restitution"]:
+    same("material." + key, scene["material"][key], num(cloud, "hookeCoulombCoeffs/" + key))
 dlvo = scene["forces"]["dlvo"]
 for key in ["hamaker", "debyeLength", "particlePotential", "wallPotential", "cutoff", "range"]:
     same("forces.dlvo." + key, dlvo[key], num(cloud, "dlvoCoeffs/" + key), 1e-15)

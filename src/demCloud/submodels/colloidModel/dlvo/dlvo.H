@@ -5,9 +5,10 @@ Class
 Description
     DLVO attraction and repulsion between particles and with the walls
     (src/colloid: van der Waals eqs (1)-(4), double layer eq (8) or (7a)),
-    from the dictionary 'dlvoCoeffs' of constant/demCloudProperties. Keys,
-    units and defaults as in the JSON scene (src/dem/sceneFormat.md,
-    forces.dlvo):
+    from the dictionary 'dlvoCoeffs' of constant/demCloudProperties, read by
+    the JSON scene's reader of forces.dlvo (fines::dem::readDlvoLaw): keys,
+    units and defaults as in src/dem/sceneFormat.md; the cut-off must be
+    below the range:
 
         hamaker              2.02e-21;  // A132 [J], required
         debyeLength          6.05e-10;  // [m], or instead

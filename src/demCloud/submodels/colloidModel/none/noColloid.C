@@ -11,7 +11,13 @@ namespace colloidModels
 }
 
 
-Foam::colloidModels::none::none(const dictionary&, const demCloudModelInputs&)
+Foam::colloidModels::none::none
+(
+    const dictionary& cloudProperties,
+    const demCloudModelInputs&
+)
+:
+    colloidModel(cloudProperties, typeName, false)
 {}
 
 

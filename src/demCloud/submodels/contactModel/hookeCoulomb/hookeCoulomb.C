@@ -19,27 +19,34 @@ Foam::contactModels::hookeCoulomb::hookeCoulomb
     const dictionary& cloudProperties,
     const demCloudModelInputs&
 )
+:
+    contactModel(cloudProperties, typeName)
 {
     using namespace demCloudDictionary;
-    const dictionary& material = cloudProperties.subDict("material");
+    const dictionary& coeffs = coeffDict();
+    allowOnly
+    (
+        coeffs,
+        {"normalStiffness", "tangentialStiffness", "friction", "restitution"}
+    );
 
     law_.normalStiffness =
-        positive(material, "normalStiffness", "normal stiffness k_n [N/m]");
+        positive(coeffs, "normalStiffness", "normal stiffness k_n [N/m]");
     law_.tangentialStiffness = nonNegative
     (
-        material, "tangentialStiffness", "tangential stiffness k_t [N/m]",
+        coeffs, "tangentialStiffness", "tangential stiffness k_t [N/m]",
         fines::dem::defaults::tangentialStiffness(law_.normalStiffness)
     );
     law_.friction = nonNegative
     (
-        material, "friction", "Coulomb friction coefficient [-]", 0
+        coeffs, "friction", "Coulomb friction coefficient [-]", 0
     );
     law_.restitution =
-        material.getOrDefault<scalar>("restitution", 1, keyType::LITERAL);
+        number(coeffs, "restitution", "coefficient of restitution [-]", 1);
     if (!(law_.restitution > 0 && law_.restitution <= 1))
     {
-        FatalIOErrorInFunction(material)
-            << "entry 'restitution' in " << material.name()
+        FatalIOErrorInFunction(coeffs)
+            << "entry 'restitution' in " << coeffs.name()
             << ": expected a number in (0, 1], got " << law_.restitution
             << exit(FatalIOError);
     }

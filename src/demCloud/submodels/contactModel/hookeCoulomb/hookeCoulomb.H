@@ -5,8 +5,8 @@ Class
 Description
     Hooke normal spring, eq (13), with a Cundall-Strack tangential spring
     capped by Coulomb friction and dashpots from a restitution coefficient
-    (fines::dem::ContactLaw). Its coefficients are in the 'material'
-    dictionary of constant/demCloudProperties:
+    (fines::dem::ContactLaw). Coefficients in 'hookeCoulombCoeffs' of
+    constant/demCloudProperties (the JSON scene's material keys):
 
         normalStiffness      0.5;    // k_n [N/m], required
         tangentialStiffness  0.14;   // k_t [N/m], default 2/7 k_n

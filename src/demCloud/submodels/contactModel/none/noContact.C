@@ -11,7 +11,13 @@ namespace contactModels
 }
 
 
-Foam::contactModels::none::none(const dictionary&, const demCloudModelInputs&)
+Foam::contactModels::none::none
+(
+    const dictionary& cloudProperties,
+    const demCloudModelInputs&
+)
+:
+    contactModel(cloudProperties, typeName, false)
 {}
 
 

@@ -11,7 +11,13 @@ namespace lubricationModels
 }
 
 
-Foam::lubricationModels::none::none(const dictionary&, const demCloudModelInputs&)
+Foam::lubricationModels::none::none
+(
+    const dictionary& cloudProperties,
+    const demCloudModelInputs&
+)
+:
+    lubricationModel(cloudProperties, typeName, false)
 {}
 
 

@@ -19,14 +19,17 @@ Foam::lubricationModels::normal::normal
     const dictionary& cloudProperties,
     const demCloudModelInputs& inputs
 )
+:
+    lubricationModel(cloudProperties, typeName)
 {
     using namespace demCloudDictionary;
-    const dictionary& coeffs = cloudProperties.subDict("normalCoeffs");
+    const dictionary& coeffs = coeffDict();
     allowOnly(coeffs, {"innerCutoff", "outerRange"});
 
     fines::colloid::LubricationParameters& p = law_.parameters;
     p.viscosity = inputs.viscosity;
-    p.innerCutoff = nonNegative
+    // Positive: eq (23) divides by the separation, held at h_min
+    p.innerCutoff = positive
     (
         coeffs, "innerCutoff", "inner cut-off h_min [m]",
         fines::dem::defaults::lubricationInnerCutoff(inputs.smallestRadius)

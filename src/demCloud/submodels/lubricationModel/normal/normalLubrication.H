@@ -8,7 +8,7 @@ Description
     resolved flow misses below h_N. The viscosity is the fluid's,
     rho nu from constant/transportProperties. Coefficients in 'normalCoeffs':
 
-        innerCutoff   2e-8;   // h_min [m], default 1% smallest radius
+        innerCutoff   2e-8;   // h_min [m] > 0, default 1% smallest radius
         outerRange    5e-7;   // h_N [m], required
 
 SourceFiles
