@@ -10,6 +10,7 @@
 #include "OSspecific.H"
 
 #include <cmath>
+#include <stdexcept>
 #include <fstream>
 
 namespace Foam
@@ -153,8 +154,17 @@ void Foam::demCloud::evolve(const scalar dt)
         lastSubSteps_ = 0;
         return;
     }
-    lastSubSteps_ =
-        fines::dem::demSubSteps(dt, system_.timeStepBound(scene_.run.lambda));
+    try
+    {
+        lastSubSteps_ =
+            fines::dem::demSubSteps(dt, system_.timeStepBound(scene_.run.lambda));
+    }
+    catch (const std::range_error& e)
+    {
+        // A DEM step bound too small for this coupling step (a stiff law, a
+        // tiny lubrication cut-off): a failure of the run, for the detectors
+        throw fines::dem::SimulationError(e.what());
+    }
     const scalar subDt = dt/lastSubSteps_;
     for (label i = 0; i < lastSubSteps_; ++i)
     {

@@ -110,9 +110,10 @@ Foam::failureDetectors::failureDetectors
     energyLedger_(false),
     energyTolerance_
     (
-        runTime.controlDict().getOrDefault<scalar>
+        demCloudDictionary::nonNegative
         (
-            "fluidEnergyTolerance", fluidEnergyTolerance
+            runTime.controlDict(), "fluidEnergyTolerance",
+            "fluid energy ledger tolerance, 0 off [-]", fluidEnergyTolerance
         )
     ),
     energyWindow_
@@ -135,9 +136,11 @@ Foam::failureDetectors::failureDetectors
     // density sweep: launched into fluid at rest, a sphere of rho_p/rho_f
     // 0.05 turns back by 0.028 of its launch speed, 0.02 by 0.053, 0.001 by
     // 0.070); refused at the start unless the bound is lowered
-    const scalar lightRatio = runTime.controlDict().getOrDefault<scalar>
+    const scalar lightRatio = demCloudDictionary::nonNegative
     (
-        "lightParticleDensityRatio", lightParticleDensityRatio
+        runTime.controlDict(), "lightParticleDensityRatio",
+        "lowest density ratio rho_p/rho_f of a free particle, 0 off [-]",
+        lightParticleDensityRatio
     );
     {
         const fines::dem::Particles& P = cloud.system().particles();
@@ -335,9 +338,11 @@ void Foam::failureDetectors::checkBeforeStep
 
     // The fluid step against the particle relaxation time, for an explicit
     // drag (the implicit one has no such bound: lightParticleSweep.py)
-    const scalar explicitCoeff = runTime_.controlDict().getOrDefault<scalar>
+    const scalar explicitCoeff = demCloudDictionary::nonNegative
     (
-        "explicitDragStepCoeff", explicitDragStepCoeff
+        runTime_.controlDict(), "explicitDragStepCoeff",
+        "explicit-drag step bound in particle relaxation times, 0 off [-]",
+        explicitDragStepCoeff
     );
     const fines::dem::Particles& P = cloud_.system().particles();
     const scalar mu = rho_*nu_;

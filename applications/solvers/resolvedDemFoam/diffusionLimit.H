@@ -8,9 +8,10 @@
 // it; with a fixed step a step above it is a warning, once.
 {
     const label nCorr = pimple.dict().getOrDefault<label>("nCorrectors", 1);
-    const scalar dMax = runTime.controlDict().getOrDefault<scalar>
+    const scalar dMax = demCloudDictionary::positive
     (
-        "maxDiffusionNumber",
+        runTime.controlDict(), "maxDiffusionNumber",
+        "largest diffusion number nu dt / h^2 [-]",
         min(scalar(nCorr*nCorr), scalar(5*nCorr))
     );
     const scalar dtMax = dMax*sqr(smallestCellEdge)/nu.value();

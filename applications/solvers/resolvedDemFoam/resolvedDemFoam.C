@@ -43,6 +43,7 @@ Description
 #include "demCloud.H"
 #include "resolvedCoupling.H"
 #include "failureDetectors.H"
+#include "demCloudDictionary.H"
 
 #include "dem/progress.h"
 

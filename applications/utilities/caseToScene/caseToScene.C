@@ -40,6 +40,8 @@ Description
 #include "Switch.H"
 
 #include "demCloudScene.H"
+#include "demCloudDictionary.H"
+#include "sigFpe.H"
 #include "dem/sceneWriter.h"
 
 #include <nlohmann/json.hpp>
@@ -205,6 +207,82 @@ vector bodyForce(const fvMesh& mesh, const scalar endTime)
     return g;
 }
 
+//- The "fluid" section: rho and nu of transportProperties, the uniform cell
+//  size, the fvOptions body force, and the lattice's own settings of the
+//  optional system/lbmDict (each number checked before it is written);
+//  sets the output directory of the run
+nlohmann::json fluidSection
+(
+    const fvMesh& mesh,
+    const scalar endTime,
+    fines::dem::RunControl& run
+)
+{
+    using namespace demCloudDictionary;
+    const Time& runTime = mesh.time();
+    const IOdictionary transport
+    (
+        readCaseDict(mesh, "transportProperties", runTime.constant(), true)
+    );
+    const scalar nu = dimensionedScalar("nu", dimViscosity, transport).value();
+    const scalar rho = dimensionedScalar("rho", dimDensity, transport).value();
+
+    const IOdictionary lbmDict
+    (
+        readCaseDict(mesh, "lbmDict", runTime.system(), false)
+    );
+    allowOnly
+    (
+        lbmDict,
+        {"tau", "vtkInterval", "maxMach", "solidCollision", "demSubSteps",
+         "driveOnParticles", "outputDirectory"}
+    );
+    run.outputDirectory =
+        lbmDict.getOrDefault<fileName>("outputDirectory", "lbmDem");
+
+    // tau above 1/2: eq (19), nu = (tau - 1/2) dx^2/(3 dt), for a positive
+    // viscosity
+    nlohmann::json fluid =
+    {
+        {"density", rho},
+        {"viscosity", nu},
+        {"spacing", uniformSpacing(mesh)},
+        {"tau", above(lbmDict, "tau", "BGK relaxation time tau [-]", 0.5, 1.0)},
+        {"bodyForce", toJson(bodyForce(mesh, endTime))}
+    };
+    if (lbmDict.found("vtkInterval"))
+    {
+        fluid["vtkInterval"] =
+            positive(lbmDict, "vtkInterval", "VTK interval [s]");
+    }
+    if (lbmDict.found("maxMach"))
+    {
+        fluid["maxMach"] =
+            positive(lbmDict, "maxMach", "largest lattice Mach number [-]");
+    }
+    if (lbmDict.found("solidCollision"))
+    {
+        fluid["solidCollision"] = lbmDict.get<word>("solidCollision");
+    }
+    if (lbmDict.found("demSubSteps"))
+    {
+        const label n = lbmDict.get<label>("demSubSteps");
+        if (n < 1 || n > 1000000000)
+        {
+            FatalIOErrorInFunction(lbmDict)
+                << "entry 'demSubSteps' (DEM sub-steps per fluid step) in "
+                << lbmDict.name() << " must be a whole number from 1 to 1e9,"
+                << " got " << n << exit(FatalIOError);
+        }
+        fluid["demSubSteps"] = n;
+    }
+    if (lbmDict.found("driveOnParticles"))
+    {
+        fluid["driveOnParticles"] = bool(lbmDict.get<Switch>("driveOnParticles"));
+    }
+    return fluid;
+}
+
 } // namespace
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -219,6 +297,11 @@ int main(int argc, char *argv[])
     argList::noParallel();
     argList::addOption("output", "file", "the scene file to write");
     #include "setRootCase.H"
+    // OpenFOAM's floating-point trap would end the reading of a number that
+    // overflows ("1e999") inside the parser with a bare SIGFPE; untrapped,
+    // the parser refuses it as an ill-defined entry naming the keyword, and
+    // the readers check every number before any arithmetic on it
+    sigFpe::unset(false);
     #include "createTime.H"
     #include "createMesh.H"
 
@@ -228,14 +311,6 @@ int main(int argc, char *argv[])
     (
         "output", runTime.path()/"scene.json"
     );
-
-    // Fluid properties
-    const IOdictionary transport
-    (
-        readCaseDict(mesh, "transportProperties", runTime.constant(), true)
-    );
-    const scalar nu = dimensionedScalar("nu", dimViscosity, transport).value();
-    const scalar rho = dimensionedScalar("rho", dimDensity, transport).value();
 
     // Run control: the lattice takes its own step (eq (19)); end and output
     // times are the case's
@@ -251,54 +326,12 @@ int main(int argc, char *argv[])
     }
     scene.run.timeStep = 0;
     scene.run.endTime = endTime;
-    scene.run.outputInterval = control.get<scalar>("writeInterval");
-
-    // lbmDict: tau and the lattice's own options
-    const IOdictionary lbmDict
+    scene.run.outputInterval = demCloudDictionary::positive
     (
-        readCaseDict(mesh, "lbmDict", runTime.system(), false)
+        control, "writeInterval", "output interval [s]"
     );
-    const wordList lbmKeys
-    {
-        "tau", "vtkInterval", "maxMach", "solidCollision", "demSubSteps",
-        "driveOnParticles", "outputDirectory"
-    };
-    for (const entry& e : lbmDict)
-    {
-        if (!lbmKeys.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(lbmDict)
-                << "unknown keyword " << e.keyword() << "; valid keywords: "
-                << lbmKeys << exit(FatalIOError);
-        }
-    }
-    scene.run.outputDirectory =
-        lbmDict.getOrDefault<fileName>("outputDirectory", "lbmDem");
 
-    nlohmann::json fluid =
-    {
-        {"density", rho},
-        {"viscosity", nu},
-        {"spacing", uniformSpacing(mesh)},
-        {"tau", lbmDict.getOrDefault<scalar>("tau", 1.0)},
-        {"bodyForce", toJson(bodyForce(mesh, endTime))}
-    };
-    for (const word key : {"vtkInterval", "maxMach"})
-    {
-        if (lbmDict.found(key)) fluid[key] = lbmDict.get<scalar>(key);
-    }
-    if (lbmDict.found("solidCollision"))
-    {
-        fluid["solidCollision"] = lbmDict.get<word>("solidCollision");
-    }
-    if (lbmDict.found("demSubSteps"))
-    {
-        fluid["demSubSteps"] = lbmDict.get<label>("demSubSteps");
-    }
-    if (lbmDict.found("driveOnParticles"))
-    {
-        fluid["driveOnParticles"] = bool(lbmDict.get<Switch>("driveOnParticles"));
-    }
+    const nlohmann::json fluid(fluidSection(mesh, endTime, scene.run));
 
     scene.document = {{"description", "from the OpenFOAM case " + runTime.path()}};
     try

@@ -44,7 +44,8 @@ bad() {  # name, file, sed expression, text the message must hold
     if [ "$2" = system/blockMeshDict ]; then blockMesh -case "$b" > "$b/log.blockMesh" 2>&1; fi
     caseToScene -case "$b" > "$b/log.caseToScene" 2>&1
     local rc=$?
-    check "bad $1: exit non-zero ($rc) naming '$4'" "[ $rc -ne 0 ] && grep -q -- '$4' '$b/log.caseToScene'"
+    # Exit status 1: a FatalIOError, never a signal (SIGFPE is 136)
+    check "bad $1: exit 1 ($rc) naming '$4'" "[ $rc -eq 1 ] && grep -q -- '$4' '$b/log.caseToScene'"
 }
 bad gradedMesh system/blockMeshDict 's/simpleGrading (1 1 1)/simpleGrading (2 1 1)/' "uniform cubic cells"
 bad flatCells system/blockMeshDict 's/(16 12 8)/(16 12 4)/' "uniform cubic cells"
@@ -56,6 +57,20 @@ bad pointSelection constant/fvOptions 's/selectionMode   all;/selectionMode   po
 bad stepWrites system/controlDict 's/adjustableRunTime/timeStep/' "writeControl"
 bad lbmKeyword system/lbmDict 's/^tau /taw /' "taw"
 bad noRho constant/transportProperties 's/^rho .*//' "rho"
+# Numbers out of range: refused naming the entry, before any arithmetic on them
+# (an overflowing literal is an ill-defined entry of the parser, the floating-point
+# trap being off; a literal below 1e-300 reads as 0)
+bad tinyInnerCutoff constant/demCloudProperties 's/innerCutoff .*/innerCutoff 1e-300;/' "entry .innerCutoff."
+bad hugeTau system/lbmDict 's/^tau .*/tau 1e999;/' "keyword .tau."
+bad hugeDlvoCutoff constant/demCloudProperties 's/cutoff              1e-8;/cutoff 1e999;/' "keyword .cutoff."
+bad dlvoCutoffBeyondRange constant/demCloudProperties 's/cutoff              1e-8;/cutoff 1e300;/' "entry .cutoff."
+bad tauAtHalf system/lbmDict 's/^tau .*/tau 0.5;/' "entry .tau."
+bad negativeVtkInterval system/lbmDict 's/^vtkInterval .*/vtkInterval -1;/' "entry .vtkInterval."
+bad hugeStiffness constant/demCloudProperties 's/normalStiffness     0.5;/normalStiffness 1e999;/' "keyword .normalStiffness."
+# The contact model's coefficients are its own (hookeCoulombCoeffs), not the material's
+bad stiffnessInMaterial constant/demCloudProperties 's/density             2650;/density 2650; normalStiffness 0.5;/' "unknown entry .normalStiffness."
+bad noHookeCoulombCoeffs constant/demCloudProperties 's/^hookeCoulombCoeffs/hookeCoulombCoefs/' "hookeCoulombCoefs"
+bad misspeltDlvoKey constant/demCloudProperties 's/hamaker /hamacker /' "unknown entry .hamacker."
 
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]
