@@ -72,24 +72,14 @@ public:
     {
         return s_.number(key, what);
     }
-    double number(const std::string& key, const std::string& what,
-                  double fallback) const override
-    {
-        return s_.number(key, what, fallback);
-    }
     double positive(const std::string& key, const std::string& what) const override
     {
         return s_.positive(key, what);
     }
-    double positive(const std::string& key, const std::string& what,
-                    double fallback) const override
+    double nonNegative(const std::string& key, const std::string& what) const override
     {
-        return s_.positive(key, what, fallback);
-    }
-    double nonNegative(const std::string& key, const std::string& what,
-                       double fallback) const override
-    {
-        return s_.nonNegative(key, what, fallback);
+        s_.number(key, what);  // the message for a missing key
+        return s_.nonNegative(key, what, 0.0);
     }
     std::string oneOf(std::initializer_list<const char*> keys) const override
     {

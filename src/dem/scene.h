@@ -67,13 +67,8 @@ public:
     virtual bool has(const std::string& key) const = 0;
     //- A number; "what" says what it is and its unit, for the message
     virtual double number(const std::string& key, const std::string& what) const = 0;
-    virtual double number(const std::string& key, const std::string& what,
-                          double fallback) const = 0;
     virtual double positive(const std::string& key, const std::string& what) const = 0;
-    virtual double positive(const std::string& key, const std::string& what,
-                            double fallback) const = 0;
-    virtual double nonNegative(const std::string& key, const std::string& what,
-                               double fallback) const = 0;
+    virtual double nonNegative(const std::string& key, const std::string& what) const = 0;
     //- Exactly one of the keys must be present; returns it
     virtual std::string oneOf(std::initializer_list<const char*> keys) const = 0;
     //- A word from the allowed list
@@ -81,6 +76,20 @@ public:
                              std::initializer_list<const char*> allowed) const = 0;
     //- Stops with the message for the key (does not return)
     virtual void fail(const std::string& key, const std::string& message) const = 0;
+
+    //- The optional ones: fallback when the key is absent
+    double number(const std::string& key, const std::string& what, double fallback) const
+    {
+        return has(key) ? number(key, what) : fallback;
+    }
+    double positive(const std::string& key, const std::string& what, double fallback) const
+    {
+        return has(key) ? positive(key, what) : fallback;
+    }
+    double nonNegative(const std::string& key, const std::string& what, double fallback) const
+    {
+        return has(key) ? nonNegative(key, what) : fallback;
+    }
 };
 
 //- The DLVO law of a section (forces.dlvo of a JSON scene, dlvoCoeffs of a

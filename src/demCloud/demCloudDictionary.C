@@ -50,6 +50,27 @@ bool finiteEntry
     return true;
 }
 
+//- The entry's value when present, else deflt; a value that fails the
+//  test is refused, with what was expected
+template<class Test>
+scalar checkedOptional
+(
+    const dictionary& dict,
+    const word& key,
+    const char* what,
+    const scalar deflt,
+    const Test& valid,
+    const std::string& expected
+)
+{
+    scalar value = deflt;
+    if (finiteEntry(dict, key, what, value) && !valid(value))
+    {
+        refuse(dict, key, what, expected, value);
+    }
+    return value;
+}
+
 } // End anonymous namespace
 
 
@@ -103,30 +124,25 @@ Foam::scalar Foam::demCloudDictionary::positive
 
 Foam::scalar Foam::demCloudDictionary::positive
 (
-    const dictionary& dict,
-    const word& key,
-    const char* what,
-    scalar deflt
+    const dictionary& dict, const word& key, const char* what, scalar deflt
 )
 {
-    return dict.found(key, keyType::LITERAL) ? positive(dict, key, what) : deflt;
+    return checkedOptional
+    (
+        dict, key, what, deflt, [](scalar v) { return v > 0; }, "positive"
+    );
 }
 
 
 Foam::scalar Foam::demCloudDictionary::nonNegative
 (
-    const dictionary& dict,
-    const word& key,
-    const char* what,
-    scalar deflt
+    const dictionary& dict, const word& key, const char* what, scalar deflt
 )
 {
-    scalar value = deflt;
-    if (finiteEntry(dict, key, what, value) && !(value >= 0))
-    {
-        refuse(dict, key, what, "not negative", value);
-    }
-    return value;
+    return checkedOptional
+    (
+        dict, key, what, deflt, [](scalar v) { return v >= 0; }, "not negative"
+    );
 }
 
 
@@ -139,12 +155,11 @@ Foam::scalar Foam::demCloudDictionary::above
     scalar deflt
 )
 {
-    scalar value = deflt;
-    if (finiteEntry(dict, key, what, value) && !(value > lower))
-    {
-        refuse(dict, key, what, "above " + std::string(Foam::name(lower)), value);
-    }
-    return value;
+    return checkedOptional
+    (
+        dict, key, what, deflt, [lower](scalar v) { return v > lower; },
+        "above " + std::string(Foam::name(lower))
+    );
 }
 
 
@@ -188,77 +203,6 @@ void Foam::demCloudDictionary::allowOnly
 
 
 // * * * * * * * * * * * * * * * dictionaryLookup  * * * * * * * * * * * * * //
-
-void Foam::demCloudDictionary::dictionaryLookup::allowOnly
-(
-    std::initializer_list<const char*> keys
-) const
-{
-    demCloudDictionary::allowOnly(dict_, keys);
-}
-
-
-bool Foam::demCloudDictionary::dictionaryLookup::has
-(
-    const std::string& key
-) const
-{
-    return dict_.found(key, keyType::LITERAL);
-}
-
-
-double Foam::demCloudDictionary::dictionaryLookup::number
-(
-    const std::string& key,
-    const std::string& what
-) const
-{
-    return demCloudDictionary::number(dict_, key, what.c_str());
-}
-
-
-double Foam::demCloudDictionary::dictionaryLookup::number
-(
-    const std::string& key,
-    const std::string& what,
-    double fallback
-) const
-{
-    return demCloudDictionary::number(dict_, key, what.c_str(), fallback);
-}
-
-
-double Foam::demCloudDictionary::dictionaryLookup::positive
-(
-    const std::string& key,
-    const std::string& what
-) const
-{
-    return demCloudDictionary::positive(dict_, key, what.c_str());
-}
-
-
-double Foam::demCloudDictionary::dictionaryLookup::positive
-(
-    const std::string& key,
-    const std::string& what,
-    double fallback
-) const
-{
-    return demCloudDictionary::positive(dict_, key, what.c_str(), fallback);
-}
-
-
-double Foam::demCloudDictionary::dictionaryLookup::nonNegative
-(
-    const std::string& key,
-    const std::string& what,
-    double fallback
-) const
-{
-    return demCloudDictionary::nonNegative(dict_, key, what.c_str(), fallback);
-}
-
 
 std::string Foam::demCloudDictionary::dictionaryLookup::oneOf
 (

@@ -86,22 +86,27 @@ public:
 
     explicit dictionaryLookup(const dictionary& dict) : dict_(dict) {}
 
-    void allowOnly(std::initializer_list<const char*> keys) const override;
-    bool has(const std::string& key) const override;
-    double number(const std::string& key, const std::string& what) const override;
-    double number
-    (
-        const std::string& key, const std::string& what, double fallback
-    ) const override;
-    double positive(const std::string& key, const std::string& what) const override;
-    double positive
-    (
-        const std::string& key, const std::string& what, double fallback
-    ) const override;
-    double nonNegative
-    (
-        const std::string& key, const std::string& what, double fallback
-    ) const override;
+    void allowOnly(std::initializer_list<const char*> keys) const override
+    {
+        demCloudDictionary::allowOnly(dict_, keys);
+    }
+    bool has(const std::string& key) const override
+    {
+        return dict_.found(key, keyType::LITERAL);
+    }
+    double number(const std::string& key, const std::string& what) const override
+    {
+        return demCloudDictionary::number(dict_, key, what.c_str());
+    }
+    double positive(const std::string& key, const std::string& what) const override
+    {
+        return demCloudDictionary::positive(dict_, key, what.c_str());
+    }
+    double nonNegative(const std::string& key, const std::string& what) const override
+    {
+        demCloudDictionary::number(dict_, key, what.c_str());
+        return demCloudDictionary::nonNegative(dict_, key, what.c_str(), 0);
+    }
     std::string oneOf(std::initializer_list<const char*> keys) const override;
     std::string word
     (

@@ -196,16 +196,16 @@ std::vector<fines::dem::ParticleSpec> readParticles
 
 //- The force laws: the run-time selected submodels set theirs; gravity
 //  (buoyant in the fluid of density rho) and damping, optional
-void readForceLaws
+fines::dem::ForceLaws readForceLaws
 (
     const Foam::dictionary& cloud,
     const Foam::demCloudModelInputs& inputs,
-    const Foam::scalar rho,
-    fines::dem::ForceLaws& laws
+    const Foam::scalar rho
 )
 {
     using namespace Foam;
     using namespace demCloudDictionary;
+    fines::dem::ForceLaws laws;
     contactModel::New(cloud, inputs)->configure(laws);
     colloidModel::New(cloud, inputs)->configure(laws);
     lubricationModel::New(cloud, inputs)->configure(laws);
@@ -226,6 +226,7 @@ void readForceLaws
         laws.rotationalDamping =
             nonNegative(*d, "rotational", "c_r of eq (12) [N m s]", 0);
     }
+    return laws;
 }
 
 
@@ -423,7 +424,7 @@ fines::dem::Scene Foam::demCloudScene(const fvMesh& mesh)
     demCloudModelInputs inputs;
     inputs.smallestRadius = smallest;
     inputs.viscosity = fluid.rho*fluid.nu;
-    readForceLaws(cloud, inputs, fluid.rho, scene.laws);
+    scene.laws = readForceLaws(cloud, inputs, fluid.rho);
     readSolution(cloud, mesh, smallest, scene);
 
     // Particles inside the box and not overlapping: buildSystem's checks
