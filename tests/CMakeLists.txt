@@ -9,6 +9,7 @@ add_subdirectory(lbm)
 add_subdirectory(geometry)
 add_subdirectory(tutorials)
 add_subdirectory(sceneCheck)
+add_subdirectory(golden)
 
 # The OpenFOAM part is built by wmake (Allwmake) into the same platform folder;
 # its tests run from there, in the environment of etc/bashrc.

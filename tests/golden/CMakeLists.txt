@@ -1,0 +1,27 @@
+# Golden references (tests/reference/, README there): the comparer and writer
+# of the reference files, and the tests that compare against them. With
+# FINES_REGENERATE_GOLDEN=1 in the environment the tests rewrite their files.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(finesGolden STATIC golden.cpp)
+target_include_directories(finesGolden PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(finesGolden PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+add_executable(goldenTests
+    testColloidLawsGolden.cpp
+    testDlvoVerificationGolden.cpp
+)
+target_link_libraries(goldenTests PRIVATE finesGolden finesDem GTest::gtest_main)
+target_compile_definitions(goldenTests PRIVATE
+    FINES_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/reference"
+    FINES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(goldenTests TEST_PREFIX "golden." DISCOVERY_TIMEOUT 60)
+
+# The LBM-DEM coupling on one thread: the immersed boundary's force sums are
+# then added in one order (see tests/reference/README.md)
+add_executable(goldenLbmTests testLbmDemGolden.cpp)
+target_link_libraries(goldenLbmTests PRIVATE finesGolden finesLbm GTest::gtest_main)
+target_compile_definitions(goldenLbmTests PRIVATE
+    FINES_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/reference"
+    FINES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(goldenLbmTests TEST_PREFIX "golden." DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
