@@ -50,6 +50,17 @@ if(FINES_OPENFOAM_TESTS)
             ENVIRONMENT "WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
     endforeach()
 
+    # Golden reference of resolvedDemFoam (tests/reference/README.md): a fixed
+    # bed and two free fines, 20 steps on one process, particles.csv against
+    # tests/reference/resolvedDemFoam.bedAndFines.json
+    add_test(NAME golden.resolvedDemFoam.bedAndFines
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/golden/runGolden.sh
+                ${CMAKE_CURRENT_BINARY_DIR}/openfoam/golden)
+    set_tests_properties(golden.resolvedDemFoam.bedAndFines PROPERTIES
+        TIMEOUT 300
+        FAIL_REGULAR_EXPRESSION "FAILED"
+        ENVIRONMENT "WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
+
     # The dislodgement scene (tutorials/dislodgement/openfoam) run by both
     # methods at 8 cells per diameter (compareMethods.py): the lattice side
     # through caseToScene against the lbmDem tutorial's own scene, and

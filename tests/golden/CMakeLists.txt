@@ -25,3 +25,12 @@ target_compile_definitions(goldenLbmTests PRIVATE
     FINES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(goldenLbmTests TEST_PREFIX "golden." DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+
+# The lbmDem executable on the same scene, its particles.csv against the
+# reference (the Python comparer, tests/golden/compareGolden.py)
+add_test(NAME golden.lbmDem.executable
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lbmDemGolden.sh $<TARGET_FILE:lbmDem>
+            ${CMAKE_CURRENT_BINARY_DIR}/lbmDemExecutable)
+set_tests_properties(golden.lbmDem.executable PROPERTIES
+    FAIL_REGULAR_EXPRESSION "FAILED"
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")

@@ -1,0 +1,111 @@
+#!/usr/bin/python3
+"""Golden reference of a solver's particle time series (particles.csv, the
+format of src/dem/particleTimeSeries.h, written by demRun, lbmDem and
+resolvedDemFoam): every particle's position, periodic images, velocity,
+angular velocity and forces by origin (hydrodynamic, DLVO, lubrication,
+contact) at chosen output times, compared with (or, with
+FINES_REGENERATE_GOLDEN=1, written to) a reference file of tests/reference/.
+
+usage: particleSeriesGolden.py --series particles.csv --reference FILE
+           --outputs 1,20 --what TEXT --generator TEXT
+           [--input FILE ...] [--relative R] [--floor F] [--position-relative R]
+
+The scene of the reference is the text of each --input file (the scene, or the
+case's dictionaries), so that a reference of another input is reported as such.
+The CSV holds 12 significant digits: a relative tolerance under about 1e-11
+would fail on the printing alone.
+"""
+import argparse
+import csv
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import compareGolden  # noqa: E402
+
+VECTORS = [
+    # name, unit, columns
+    ("velocity", "m/s", ("vx_m_s", "vy_m_s", "vz_m_s")),
+    ("angularVelocity", "rad/s", ("wx_rad_s", "wy_rad_s", "wz_rad_s")),
+    ("hydrodynamicForce", "N", ("fhx_N", "fhy_N", "fhz_N")),
+    ("dlvoForce", "N", ("fdlvox_N", "fdlvoy_N", "fdlvoz_N")),
+    ("lubricationForce", "N", ("flubx_N", "fluby_N", "flubz_N")),
+    ("contactForce", "N", ("fcx_N", "fcy_N", "fcz_N")),
+]
+
+
+def input_text(path):
+    """The lines of an input file without its comments (// and /* */, as in
+    scene files and OpenFOAM dictionaries) and blank lines: what it says, not
+    how it is annotated."""
+    with open(path) as f:
+        text = re.sub(r"/\*.*?\*/", "", f.read(), flags=re.S)
+    lines = (re.sub(r"//.*", "", line).strip() for line in text.splitlines())
+    return [line for line in lines if line]
+
+
+def read_outputs(path):
+    """The rows of the series grouped by output time, in order, each sorted by id."""
+    outputs, times = [], []
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            t = float(row["time_s"])
+            if not times or t != times[-1]:
+                times.append(t)
+                outputs.append([])
+            outputs[-1].append(row)
+    return times, [sorted(rows, key=lambda r: int(r["id"])) for rows in outputs]
+
+
+def quantities_at(k, time, rows, args):
+    at = "output %d" % k
+    column = lambda names: [[float(r[n]) for n in names] for r in rows]  # noqa: E731
+    out = [
+        compareGolden.quantity("time", at, "s", [[time]] * len(rows), 1e-11, 0.0),
+        compareGolden.quantity("id", at, "-", [[int(r["id"])] for r in rows], 0.0, 0.0),
+        compareGolden.quantity("position", at, "m", column(("x_m", "y_m", "z_m")),
+                               args.position_relative, 0.0, 1e-18),
+        compareGolden.quantity("image", at, "-", column(("ix", "iy", "iz")), 0.0, 0.0),
+    ]
+    for name, unit, names in VECTORS:
+        out.append(compareGolden.quantity(name, at, unit, column(names), args.relative,
+                                          args.floor, 1e-300))
+    return out
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--series", required=True)
+    parser.add_argument("--reference", required=True)
+    parser.add_argument("--outputs", required=True, help="output indices, 0 the first row block")
+    parser.add_argument("--what", required=True)
+    parser.add_argument("--generator", required=True)
+    parser.add_argument("--input", action="append", default=[],
+                        help="NAME=FILE: an input whose text is part of the scene")
+    parser.add_argument("--relative", type=float, default=1e-9)
+    parser.add_argument("--floor", type=float, default=1e-11,
+                        help="absolute floor as a fraction of a quantity's largest component")
+    parser.add_argument("--position-relative", type=float, default=1e-12)
+    args = parser.parse_args()
+
+    times, outputs = read_outputs(args.series)
+    wanted = [int(k) for k in args.outputs.split(",")]
+    if max(wanted) >= len(outputs):
+        print("FAILED: %s: %d output times, the reference asks for output %d"
+              % (args.series, len(outputs), max(wanted)))
+        return 1
+    scene = {}
+    for item in args.input:
+        name, _, path = item.partition("=")
+        scene[name] = input_text(path)
+    scene["outputs"] = wanted
+    quantities = []
+    for k in wanted:
+        quantities += quantities_at(k, times[k], outputs[k], args)
+    ref = compareGolden.reference(args.what, args.generator, scene, quantities)
+    return compareGolden.report(compareGolden.compare_or_write(args.reference, ref))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
