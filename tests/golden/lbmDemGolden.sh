@@ -18,7 +18,7 @@ OMP_NUM_THREADS=1 "$lbmDem" bedAndFines.json > log.lbmDem 2>&1 \
 /usr/bin/python3 "$here/particleSeriesGolden.py" \
     --series results/particles.csv \
     --reference "$(cd "$here/../reference" && pwd)/lbmDem.executable.bedAndFines.json" \
-    --outputs 1,10,20 \
+    --outputs 1,10,20 --box-length 8e-6,1.2e-5,8e-6 \
     --input tests/golden/scenes/bedAndFines.json="$here/scenes/bedAndFines.json" \
     --what "Per-particle state and forces in lbmDem's particles.csv on tests/golden/scenes/bedAndFines.json after 1, 10 and 20 coupled steps (outputs 1, 10, 20), one thread" \
     --generator "tests/golden/lbmDemGolden.sh (ctest golden.lbmDem.executable)"

@@ -1,13 +1,13 @@
 #!/usr/bin/python3
 """Golden reference of a solver's particle time series (particles.csv, the
 format of src/dem/particleTimeSeries.h, written by demRun, lbmDem and
-resolvedDemFoam): every particle's position, periodic images, velocity,
+resolvedDemFoam): every particle's unwrapped position, velocity,
 angular velocity and forces by origin (hydrodynamic, DLVO, lubrication,
 contact) at chosen output times, compared with (or, with
 FINES_REGENERATE_GOLDEN=1, written to) a reference file of tests/reference/.
 
 usage: particleSeriesGolden.py --series particles.csv --reference FILE
-           --outputs 1,20 --what TEXT --generator TEXT
+           --outputs 1,20 --box-length LX,LY,LZ --what TEXT --generator TEXT
            [--input FILE ...] [--relative R] [--floor F] [--position-relative R]
 
 The scene of the reference is the text of each --input file (the scene, or the
@@ -58,15 +58,21 @@ def read_outputs(path):
     return times, [sorted(rows, key=lambda r: int(r["id"])) for rows in outputs]
 
 
+def unwrapped(rows, length):
+    """Positions counting the periodic images crossed, x + i L: a centre on a
+    periodic face is written as 0 or as L with one image less, by round-off."""
+    axes = list(zip(("x_m", "y_m", "z_m"), ("ix", "iy", "iz"), length))
+    return [[float(r[x]) + int(r[i]) * l for x, i, l in axes] for r in rows]
+
+
 def quantities_at(k, time, rows, args):
     at = "output %d" % k
     column = lambda names: [[float(r[n]) for n in names] for r in rows]  # noqa: E731
     out = [
         compareGolden.quantity("time", at, "s", [[time]] * len(rows), 1e-11, 0.0),
         compareGolden.quantity("id", at, "-", [[int(r["id"])] for r in rows], 0.0, 0.0),
-        compareGolden.quantity("position", at, "m", column(("x_m", "y_m", "z_m")),
+        compareGolden.quantity("position", at, "m", unwrapped(rows, args.box_length),
                                args.position_relative, 0.0, 1e-18),
-        compareGolden.quantity("image", at, "-", column(("ix", "iy", "iz")), 0.0, 0.0),
     ]
     for name, unit, names in VECTORS:
         out.append(compareGolden.quantity(name, at, unit, column(names), args.relative,
@@ -87,6 +93,8 @@ def main():
     parser.add_argument("--floor", type=float, default=1e-11,
                         help="absolute floor as a fraction of a quantity's largest component")
     parser.add_argument("--position-relative", type=float, default=1e-12)
+    parser.add_argument("--box-length", required=True, type=lambda t: [float(v) for v in t.split(",")],
+                        help="Lx,Ly,Lz [m]: the periodic lengths, for the unwrapped positions")
     args = parser.parse_args()
 
     times, outputs = read_outputs(args.series)
@@ -100,6 +108,7 @@ def main():
         name, _, path = item.partition("=")
         scene[name] = input_text(path)
     scene["outputs"] = wanted
+    scene["boxLength"] = args.box_length
     quantities = []
     for k in wanted:
         quantities += quantities_at(k, times[k], outputs[k], args)
