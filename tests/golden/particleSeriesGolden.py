@@ -92,7 +92,8 @@ def main():
     parser.add_argument("--relative", type=float, default=1e-9)
     parser.add_argument("--floor", type=float, default=1e-11,
                         help="absolute floor as a fraction of a quantity's largest component")
-    parser.add_argument("--position-relative", type=float, default=1e-12)
+    # 12 printed digits: one in the last digit is 1e-12 to 1e-11 relative
+    parser.add_argument("--position-relative", type=float, default=1e-11)
     parser.add_argument("--box-length", required=True, type=lambda t: [float(v) for v in t.split(",")],
                         help="Lx,Ly,Lz [m]: the periodic lengths, for the unwrapped positions")
     args = parser.parse_args()

@@ -33,6 +33,6 @@ done
     --series "$case/particles.csv" \
     --reference "$root/tests/reference/resolvedDemFoam.bedAndFines.json" \
     --outputs 1,10,20 --box-length 8e-6,1.2e-5,8e-6 "${inputs[@]}" \
-    --relative 1e-9 --floor 1e-11 --position-relative 1e-12 \
+    --relative 1e-9 --floor 1e-11 --position-relative 1e-11 \
     --what "Per-particle state and forces in resolvedDemFoam's particles.csv on the case tests/openfoam/golden/bedAndFines after 1, 10 and 20 steps (outputs 1, 10, 20), one process" \
     --generator "tests/openfoam/golden/runGolden.sh (ctest golden.resolvedDemFoam.bedAndFines)"
