@@ -34,3 +34,19 @@ add_test(NAME golden.lbmDem.executable
 set_tests_properties(golden.lbmDem.executable PROPERTIES
     FAIL_REGULAR_EXPRESSION "FAILED"
     ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+
+# The same reference on two threads: the immersed boundary's per-thread sums
+# give the same bits on this scene (checked when it was written); a threaded
+# reduction that changes them by more than round-off fails here. It compares
+# only: the one-thread test writes the file
+add_test(NAME golden.LbmDem.bedAndFines.twoThreads
+    COMMAND goldenLbmTests --gtest_filter=LbmDem.bedAndFines)
+set_tests_properties(golden.LbmDem.bedAndFines.twoThreads PROPERTIES
+    ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE;FINES_REGENERATE_GOLDEN=0")
+
+# The demRun executable on a dlvoVerification scene, its particles.csv
+# against the reference
+add_test(NAME golden.demRun.executable
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demRunGolden.sh $<TARGET_FILE:demRun>
+            ${CMAKE_CURRENT_BINARY_DIR}/demRunExecutable)
+set_tests_properties(golden.demRun.executable PROPERTIES FAIL_REGULAR_EXPRESSION "FAILED")
