@@ -50,3 +50,16 @@ add_test(NAME golden.demRun.executable
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demRunGolden.sh $<TARGET_FILE:demRun>
             ${CMAKE_CURRENT_BINARY_DIR}/demRunExecutable)
 set_tests_properties(golden.demRun.executable PROPERTIES FAIL_REGULAR_EXPRESSION "FAILED")
+
+# The comparers themselves: the C++ one (a value beyond its tolerance, a NaN,
+# another scene, a missing quantity or file each named) and the Python one on
+# the files the C++ one wrote
+add_executable(goldenComparerTests testGolden.cpp)
+target_link_libraries(goldenComparerTests PRIVATE finesGolden GTest::gtest_main)
+target_compile_definitions(goldenComparerTests PRIVATE
+    FINES_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+gtest_discover_tests(goldenComparerTests TEST_PREFIX "golden." DISCOVERY_TIMEOUT 60)
+add_test(NAME golden.compareGoldenPython
+    COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/testCompareGolden.py
+            ${PROJECT_SOURCE_DIR}/tests/reference)
+set_tests_properties(golden.compareGoldenPython PROPERTIES FAIL_REGULAR_EXPRESSION "FAILED")
