@@ -27,10 +27,15 @@ gtest_discover_tests(goldenLbmTests TEST_PREFIX "golden." DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
 
 # The lbmDem executable on the same scene, its particles.csv against the
-# reference (the Python comparer, tests/golden/compareGolden.py)
+# reference (particleSeriesGolden.py, through the Python comparer)
 add_test(NAME golden.lbmDem.executable
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lbmDemGolden.sh $<TARGET_FILE:lbmDem>
-            ${CMAKE_CURRENT_BINARY_DIR}/lbmDemExecutable)
+    COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/particleSeriesGolden.py
+        --run $<TARGET_FILE:lbmDem> --scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/bedAndFines.json
+        --work ${CMAKE_CURRENT_BINARY_DIR}/lbmDemExecutable
+        --reference ${PROJECT_SOURCE_DIR}/tests/reference/lbmDem.executable.bedAndFines.json
+        --outputs 1,10,20 --box-length 8e-6,1.2e-5,8e-6
+        --what "Per-particle state and forces in lbmDem's particles.csv on tests/golden/scenes/bedAndFines.json after 1, 10 and 20 coupled steps (outputs 1, 10, 20), one thread"
+        --generator "tests/golden/CMakeLists.txt (ctest golden.lbmDem.executable)")
 set_tests_properties(golden.lbmDem.executable PROPERTIES
     FAIL_REGULAR_EXPRESSION "FAILED"
     ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
@@ -44,11 +49,20 @@ add_test(NAME golden.LbmDem.bedAndFines.twoThreads
 set_tests_properties(golden.LbmDem.bedAndFines.twoThreads PROPERTIES
     ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE;FINES_REGENERATE_GOLDEN=0")
 
-# The demRun executable on a dlvoVerification scene, its particles.csv
-# against the reference
+# The demRun executable on the dlvoVerification tutorial's fiveParticle scene
+# (a free particle above four fixed ones, contact and DLVO) cut to its first
+# 5e-4 s (25000 steps, the approach before contact), an output every 1e-4 s:
+# its particles.csv at the 6 outputs against the reference
 add_test(NAME golden.demRun.executable
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demRunGolden.sh $<TARGET_FILE:demRun>
-            ${CMAKE_CURRENT_BINARY_DIR}/demRunExecutable)
+    COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/particleSeriesGolden.py
+        --run $<TARGET_FILE:demRun>
+        --scene ${PROJECT_SOURCE_DIR}/tutorials/dlvoVerification/scenes/fiveParticle.json
+        --set time.end=5e-4 --set output.interval=1e-4 --set output.directory=\"results\"
+        --work ${CMAKE_CURRENT_BINARY_DIR}/demRunExecutable
+        --reference ${PROJECT_SOURCE_DIR}/tests/reference/demRun.executable.fiveParticle.json
+        --outputs 0,1,2,3,4,5 --box-length 1e-5,1e-5,1e-5 --position-relative 1e-10
+        --what "Per-particle state and forces in demRun's particles.csv on tutorials/dlvoVerification/scenes/fiveParticle.json cut to 5e-4 s (25000 steps), at its 6 outputs"
+        --generator "tests/golden/CMakeLists.txt (ctest golden.demRun.executable)")
 set_tests_properties(golden.demRun.executable PROPERTIES FAIL_REGULAR_EXPRESSION "FAILED")
 
 # The comparers themselves: the C++ one (a value beyond its tolerance, a NaN,

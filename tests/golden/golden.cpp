@@ -273,8 +273,8 @@ std::vector<std::string> Reference::compare(const json& reference,
         const std::string where = change.at("path").get<std::string>();
         const json ours = change.contains("value") ? change.at("value") : json("(absent)");
         const json::json_pointer pointer(where);
-        const json theirs =
-            reference.at("scene").contains(pointer) ? reference.at("scene").at(pointer) : json("(absent)");
+        const json& scene = reference.at("scene");
+        const json theirs = scene.contains(pointer) ? scene.at(pointer) : json("(absent)");
         messages.push_back(path_ + ": scene" + where + ": " + ours.dump() + " against the reference "
                            + theirs.dump() + " (the test's scene is not the reference's)");
     }
@@ -290,9 +290,10 @@ std::vector<std::string> Reference::compare(const json& reference,
     }
     for (const json& ref : reference.at("quantities"))
     {
-        const auto ours = std::find_if(quantities_.begin(), quantities_.end(), [&](const Quantity& q) {
+        const auto sameQuantity = [&](const Quantity& q) {
             return ref.at("name") == q.name && ref.at("at") == q.at;
-        });
+        };
+        const auto ours = std::find_if(quantities_.begin(), quantities_.end(), sameQuantity);
         if (ours == quantities_.end())
         {
             messages.push_back(path_ + ": " + label(ref.at("name"), ref.at("at"))

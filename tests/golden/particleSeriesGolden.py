@@ -6,19 +6,28 @@ angular velocity and forces by origin (hydrodynamic, DLVO, lubrication,
 contact) at chosen output times, compared with (or, with
 FINES_REGENERATE_GOLDEN=1, written to) a reference file of tests/reference/.
 
-usage: particleSeriesGolden.py --series particles.csv --reference FILE
-           --outputs 1,20 --box-length LX,LY,LZ --what TEXT --generator TEXT
-           [--input FILE ...] [--relative R] [--floor F] [--position-relative R]
+usage: particleSeriesGolden.py --reference FILE --outputs 1,20
+           --box-length LX,LY,LZ --what TEXT --generator TEXT
+           (--series particles.csv [--input FILE ...]
+            | --run EXECUTABLE --scene SCENE --work DIR [--set KEY=JSON ...])
+           [--relative R] [--floor F] [--position-relative R]
 
-The scene of the reference is the text of each --input file (the scene, or the
-case's dictionaries), so that a reference of another input is reported as such.
-The CSV holds 12 significant digits: a relative tolerance under about 1e-11
-would fail on the printing alone.
+With --series the series is read as it is; with --run the scene file is
+copied to the work folder (with the --set edits, e.g. time.end=5e-4), the
+executable (demRun, lbmDem) run on it, and the particles.csv of its output
+directory read. The scene of the reference is the text of the scene and of
+each --input file (the case's dictionaries), named by their paths in the
+project, without comments, with the edits: a reference of another input is
+reported as such. The CSV holds 12 significant digits: a relative tolerance
+under about 1e-11 would fail on the printing alone.
 """
 import argparse
 import csv
+import json
 import os
 import re
+import shutil
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -35,14 +44,54 @@ VECTORS = [
 ]
 
 
-def input_text(path):
-    """The lines of an input file without its comments (// and /* */, as in
-    scene files and OpenFOAM dictionaries) and blank lines: what it says, not
-    how it is annotated."""
-    with open(path) as f:
-        text = re.sub(r"/\*.*?\*/", "", f.read(), flags=re.S)
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def uncommented_lines(text):
+    """The lines of an input without its comments (// and /* */, as in scene
+    files and OpenFOAM dictionaries) and blank lines: what it says, not how it
+    is annotated."""
+    text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
     lines = (re.sub(r"//.*", "", line).strip() for line in text.splitlines())
     return [line for line in lines if line]
+
+
+def project_name(path):
+    return os.path.relpath(os.path.abspath(path), ROOT)
+
+
+def run_scene(args):
+    """Copy the scene to the work folder with the edits, run the executable on
+    it; the path of its particles.csv, or None (with a FAILED line) when it
+    fails."""
+    with open(args.scene) as f:
+        text = f.read()
+    document = json.loads("\n".join(uncommented_lines(text)))
+    for item in args.set:
+        key, _, value = item.partition("=")
+        *parents, last = key.split(".")
+        section = document
+        for name in parents:
+            section = section.setdefault(name, {})
+        section[last] = json.loads(value)
+    if args.set:
+        text = json.dumps(document, indent=1)
+    shutil.rmtree(args.work, ignore_errors=True)
+    os.makedirs(args.work)
+    name = os.path.basename(args.scene)
+    with open(os.path.join(args.work, name), "w") as f:
+        f.write(text)
+    log = os.path.join(args.work, "log." + os.path.basename(args.run))
+    with open(log, "w") as f:
+        status = subprocess.call([args.run, name], cwd=args.work, stdout=f,
+                                 stderr=subprocess.STDOUT)
+    if status != 0:
+        with open(log) as f:
+            print("".join(f.readlines()[-20:]))
+        print("FAILED: %s %s exits %d" % (args.run, name, status))
+        return None
+    directory = document.get("output", {}).get("directory", ".")
+    return os.path.join(args.work, directory, "particles.csv")
 
 
 def read_outputs(path):
@@ -82,32 +131,45 @@ def quantities_at(k, time, rows, args):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--series", required=True)
+    parser.add_argument("--series")
+    parser.add_argument("--run", help="the executable to run on --scene")
+    parser.add_argument("--scene")
+    parser.add_argument("--work", help="the folder --run runs in (emptied first)")
+    parser.add_argument("--set", action="append", default=[],
+                        help="KEY=JSON: an edit of the scene, KEY dotted (time.end=5e-4)")
     parser.add_argument("--reference", required=True)
     parser.add_argument("--outputs", required=True, help="output indices, 0 the first row block")
     parser.add_argument("--what", required=True)
     parser.add_argument("--generator", required=True)
     parser.add_argument("--input", action="append", default=[],
-                        help="NAME=FILE: an input whose text is part of the scene")
+                        help="an input file whose text is part of the scene")
     parser.add_argument("--relative", type=float, default=1e-9)
     parser.add_argument("--floor", type=float, default=1e-11,
                         help="absolute floor as a fraction of a quantity's largest component")
     # 12 printed digits: one in the last digit is 1e-12 to 1e-11 relative
     parser.add_argument("--position-relative", type=float, default=1e-11)
-    parser.add_argument("--box-length", required=True, type=lambda t: [float(v) for v in t.split(",")],
+    parser.add_argument("--box-length", required=True,
+                        type=lambda t: [float(v) for v in t.split(",")],
                         help="Lx,Ly,Lz [m]: the periodic lengths, for the unwrapped positions")
     args = parser.parse_args()
+    if bool(args.series) == bool(args.run) or (args.run and not (args.scene and args.work)):
+        parser.error("give --series, or --run with --scene and --work")
 
-    times, outputs = read_outputs(args.series)
+    series = args.series or run_scene(args)
+    if not series:
+        return 1
+    times, outputs = read_outputs(series)
     wanted = [int(k) for k in args.outputs.split(",")]
     if max(wanted) >= len(outputs):
         print("FAILED: %s: %d output times, the reference asks for output %d"
-              % (args.series, len(outputs), max(wanted)))
+              % (series, len(outputs), max(wanted)))
         return 1
     scene = {}
-    for item in args.input:
-        name, _, path = item.partition("=")
-        scene[name] = input_text(path)
+    for path in args.input + ([args.scene] if args.scene else []):
+        with open(path) as f:
+            scene[project_name(path)] = uncommented_lines(f.read())
+    if args.set:
+        scene["edits"] = args.set
     scene["outputs"] = wanted
     scene["boxLength"] = args.box_length
     quantities = []

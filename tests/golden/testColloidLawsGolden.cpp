@@ -207,7 +207,8 @@ void checkLaw(const std::string& name, const ForceLaws& laws)
                         "Per-particle forces of the " + name
                             + " law(s) alone in DemSystem on a seeded random cluster of "
                             + std::to_string(clusterSize) + " spheres, at the start and after "
-                            + std::to_string(steps) + " steps, with the displacements and velocities",
+                            + std::to_string(steps)
+                            + " steps, with the displacements and velocities",
                         "tests/golden/testColloidLawsGolden.cpp (ctest golden.ColloidLaws." + name
                             + ")");
     reference.scene() = describe(cluster, laws, dt);

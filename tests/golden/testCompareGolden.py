@@ -50,7 +50,8 @@ def main(reference_dir):
     expected = "%s: quantity %s at %s, particle %d, component y: %s %s against the reference %s" % (
         path, q["name"], q["at"], p, "%.13g" % (r * (1 + 1e-6)), q["unit"], "%.13g" % r)
     check("a value moved by 1e-6 is named: " + (messages[0] if messages else "no message"),
-          len(messages) == 1 and messages[0].startswith(expected) and "above the tolerance" in messages[0])
+          len(messages) == 1 and messages[0].startswith(expected)
+          and "above the tolerance" in messages[0])
 
     q["values"][p][1] = math.nan
     messages = compareGolden.compare(path, ref, moved)
@@ -61,7 +62,8 @@ def main(reference_dir):
     other["scene"]["laws"]["contact"].pop("friction")
     messages = compareGolden.compare(path, ref, other)
     check("another scene is named",
-          any("scene/laws/contact/friction: \"(absent)\" against the reference 0.3" in m for m in messages))
+          any("scene/laws/contact/friction: \"(absent)\" against the reference 0.3" in m
+              for m in messages))
 
     fewer = copy.deepcopy(ref)
     dropped = fewer["quantities"].pop()
@@ -73,8 +75,8 @@ def main(reference_dir):
     with tempfile.TemporaryDirectory() as tmp:
         target = os.path.join(tmp, "written.json")
         check("a missing file is named",
-              compareGolden.compare_or_write(target, ref) == [target + ": cannot be read; write it "
-                                                                        "with FINES_REGENERATE_GOLDEN=1"])
+              compareGolden.compare_or_write(target, ref)
+              == [target + ": cannot be read; write it with FINES_REGENERATE_GOLDEN=1"])
         os.environ["FINES_REGENERATE_GOLDEN"] = "1"
         compareGolden.compare_or_write(target, ref)
         del os.environ["FINES_REGENERATE_GOLDEN"]

@@ -5,6 +5,7 @@
 // its end time, with every particle's position, velocity, angular velocity
 // and DLVO and contact force at a few times. References:
 // tests/reference/dlvoVerification.<case>.json.
+#include "goldenDem.h"
 #include "goldenTest.h"
 
 #include "dem/scene.h"
@@ -25,16 +26,6 @@ namespace
 constexpr double endFraction = 0.25;
 constexpr int samples = 5;
 
-std::vector<Vector3> unwrapped(const DemSystem& system)
-{
-    std::vector<Vector3> x;
-    for (std::size_t i = 0; i < system.particles().size(); ++i)
-    {
-        x.push_back(system.unwrappedPosition(i));
-    }
-    return x;
-}
-
 void addState(Reference& reference, const DemSystem& system, const std::string& at)
 {
     const Particles& p = system.particles();
@@ -44,7 +35,8 @@ void addState(Reference& reference, const DemSystem& system, const std::string& 
     // to 1e-10 relative (5e-16 m in the 10 um box, 1e-9 of the distance
     // travelled); velocities and forces to 1e-9, with a floor of 1e-11 of
     // the largest component for the components that vanish by symmetry.
-    reference.addVectors("position", at, "m", unwrapped(system), 1e-10, 0.0, 1e-17);
+    const auto x = golden::unwrappedPositions(system);
+    reference.addVectors("position", at, "m", x, 1e-10, 0.0, 1e-17);
     reference.addVectors("velocity", at, "m/s", p.velocity, 1e-9, 1e-11);
     reference.addVectors("angularVelocity", at, "rad/s", p.angularVelocity, 1e-9, 1e-11, 1e-300);
     reference.addVectors("dlvoForce", at, "N", p.dlvoForce, 1e-9, 1e-11, 1e-300);
@@ -63,8 +55,8 @@ void checkCase(const std::string& name)
     Reference reference(golden::referencePath("dlvoVerification." + name + ".json"),
                         "DEM trajectory of the dlvoVerification scene " + name
                             + " (demRun's readScene, buildSystem and step) over "
-                            + std::to_string(steps) + " steps, the state at " + std::to_string(samples)
-                            + " times",
+                            + std::to_string(steps) + " steps, the state at "
+                            + std::to_string(samples) + " times",
                         "tests/golden/testDlvoVerificationGolden.cpp (ctest golden.DlvoVerification."
                             + name + ")");
     reference.scene() = {{"file", "tutorials/dlvoVerification/scenes/" + name + ".json"},

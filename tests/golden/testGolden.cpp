@@ -102,7 +102,8 @@ TEST_F(GoldenComparer, AnotherSceneIsNamed)
     write(make("scene.json"));
     const auto messages = make("scene.json", 1.5e-12, 2.1e-21).compareOrWrite();
     ASSERT_EQ(messages.size(), 1u);
-    EXPECT_TRUE(contains(messages, "scene.json: scene/hamaker: 2.1e-21 against the reference 2e-21"))
+    EXPECT_TRUE(
+        contains(messages, "scene.json: scene/hamaker: 2.1e-21 against the reference 2e-21"))
         << messages[0];
 }
 
@@ -115,7 +116,8 @@ TEST_F(GoldenComparer, MissingFileQuantityAndParticleCountAreNamed)
     fewer.scene() = make("count.json").scene();
     fewer.addVectors("force", "step 0", "N", {Eigen::Vector3d::Zero()}, 1e-9, 0.0);
     const auto messages = fewer.compareOrWrite();
-    EXPECT_TRUE(contains(messages, "quantity force at step 0: 1 particles against the reference's 2"));
+    EXPECT_TRUE(
+        contains(messages, "quantity force at step 0: 1 particles against the reference's 2"));
     EXPECT_TRUE(contains(messages, "quantity energy at step 0: in the reference, not computed"));
 }
 

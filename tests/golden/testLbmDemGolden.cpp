@@ -8,6 +8,7 @@
 // Reference: tests/reference/lbmDem.bedAndFines.json. Run on one OpenMP
 // thread (the ctest sets OMP_NUM_THREADS=1): the immersed boundary sums its
 // per-thread forces in thread order.
+#include "goldenDem.h"
 #include "goldenTest.h"
 
 #include "dem/scene.h"
@@ -25,16 +26,6 @@ namespace
 
 const std::string sceneName = "tests/golden/scenes/bedAndFines.json";
 
-std::vector<Vector3> unwrapped(const DemSystem& system)
-{
-    std::vector<Vector3> x;
-    for (std::size_t i = 0; i < system.particles().size(); ++i)
-    {
-        x.push_back(system.unwrappedPosition(i));
-    }
-    return x;
-}
-
 void addState(Reference& reference, const DemSystem& system, const std::string& at)
 {
     const Particles& p = system.particles();
@@ -47,7 +38,8 @@ void addState(Reference& reference, const DemSystem& system, const std::string& 
     reference.addVectors("contactTorque", at, "N m", p.contactTorque, 1e-9, 1e-12, 1e-300);
     reference.addVectors("dlvoForce", at, "N", p.dlvoForce, 1e-9, 1e-12, 1e-300);
     reference.addVectors("lubricationForce", at, "N", p.lubricationForce, 1e-9, 1e-12, 1e-300);
-    reference.addVectors("position", at, "m", unwrapped(system), 1e-12, 0.0, 1e-18);
+    const auto x = golden::unwrappedPositions(system);
+    reference.addVectors("position", at, "m", x, 1e-12, 0.0, 1e-18);
     reference.addVectors("velocity", at, "m/s", p.velocity, 1e-9, 1e-12, 1e-300);
     reference.addVectors("angularVelocity", at, "rad/s", p.angularVelocity, 1e-9, 1e-12, 1e-300);
 }
@@ -75,8 +67,9 @@ TEST(LbmDem, bedAndFines)
     lbm::CoupledSystem coupled(lattice, ib, system, units, options);
 
     Reference reference(golden::referencePath("lbmDem.bedAndFines.json"),
-                        "Per-particle forces, torques and states of lbm::CoupledSystem (lbmDem's step) "
-                        "on the scene " + sceneName + " after 1 and after 20 coupled steps, one thread",
+                        "Per-particle forces, torques and states of lbm::CoupledSystem "
+                        "(lbmDem's step) on the scene " + sceneName
+                            + " after 1 and after 20 coupled steps, one thread",
                         "tests/golden/testLbmDemGolden.cpp (ctest golden.LbmDem.bedAndFines)");
     reference.scene() = {{"file", sceneName},
                          {"document", scene.document},

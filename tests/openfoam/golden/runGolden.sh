@@ -27,7 +27,7 @@ inputs=()
 for f in system/blockMeshDict system/controlDict system/fvSchemes system/fvSolution \
          constant/demCloudProperties constant/fvOptions constant/transportProperties 0/U 0/p
 do
-    inputs+=(--input "tests/openfoam/golden/bedAndFines/$f=$here/bedAndFines/$f")
+    inputs+=(--input "$here/bedAndFines/$f")
 done
 /usr/bin/python3 "$root/tests/golden/particleSeriesGolden.py" \
     --series "$case/particles.csv" \
