@@ -23,8 +23,11 @@ target_link_libraries(goldenLbmTests PRIVATE finesGolden finesLbm GTest::gtest_m
 target_compile_definitions(goldenLbmTests PRIVATE
     FINES_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/tests/reference"
     FINES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# (the lock: under ctest -j the two-thread test below must not read the file
+# while this one rewrites it)
 gtest_discover_tests(goldenLbmTests TEST_PREFIX "golden." DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE"
+               RESOURCE_LOCK lbmDemGoldenReference)
 
 # The lbmDem executable on the same scene, its particles.csv against the
 # reference (particleSeriesGolden.py, through the Python comparer)
@@ -47,7 +50,8 @@ set_tests_properties(golden.lbmDem.executable PROPERTIES
 add_test(NAME golden.LbmDem.bedAndFines.twoThreads
     COMMAND goldenLbmTests --gtest_filter=LbmDem.bedAndFines)
 set_tests_properties(golden.LbmDem.bedAndFines.twoThreads PROPERTIES
-    ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE;FINES_REGENERATE_GOLDEN=0")
+    ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE;FINES_REGENERATE_GOLDEN=0"
+    RESOURCE_LOCK lbmDemGoldenReference)
 
 # The demRun executable on the dlvoVerification tutorial's fiveParticle scene
 # (a free particle above four fixed ones, contact and DLVO) cut to its first
