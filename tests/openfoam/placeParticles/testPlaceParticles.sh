@@ -52,18 +52,19 @@ cp "$here/case/system/placeParticlesDict" "$work/otherDict"
 placeParticles -case "$c" -dict "$work/otherDict" > "$c/log.placeParticles4" 2>&1
 check "-dict reads the given dictionary" "cmp -s '$work/first' '$c/constant/demParticles'"
 
-# --- Bad input: exit non-zero naming the keyword
+# --- Bad input: a FatalIOError naming the keyword, exit 1 (not a signal, not
+# a hang: a timeout exits 124)
 bad() {  # name, sed expression, text the message must hold
     local b="$work/bad_$1"
     newCase "$here/case" "$b"
     sed -i "$2" "$b/system/placeParticlesDict"
-    placeParticles -case "$b" > "$b/log.placeParticles" 2>&1
+    timeout 30 placeParticles -case "$b" > "$b/log.placeParticles" 2>&1
     local rc=$?
-    check "bad $1: exit non-zero ($rc) naming '$3'" "[ $rc -ne 0 ] && grep -q -- '$3' '$b/log.placeParticles'"
+    check "bad $1: exit 1 ($rc) naming '$3'" "[ $rc -eq 1 ] && grep -q -- '$3' '$b/log.placeParticles'"
 }
 bad misspeltKeyword 's/        fixed       yes;/        fixd        yes;/' "fixd"
 bad missingRadius '0,/radius      2e-6;/s/        radius      2e-6;//' "radius"
-bad unknownType 's/type        sparse;/type        spares;/' "valid types: (fcc square sparse explicit)"
+bad unknownType 's/type        sparse;/type        spares;/' "valid types: (explicit fcc sparse square)"
 bad badAxis '0,/axis        z;/s/axis        z;/axis        w;/' "axis"
 bad periodicAxis '0,/axis        z;/s/axis        z;/axis        x;/' "axis"
 bad uniformBounds 's/uniform (1.5e-6 2e-6)/uniform (2e-6 1.5e-6)/' "radius"
@@ -71,6 +72,25 @@ bad tooManySites 's/count       3;/count       9;/' "count"
 bad overlap 's/((8e-6 4e-6 10.5e-6))/((2e-6 2e-6 3e-6))/' "overlaps"
 bad throughWall 's/((8e-6 4e-6 10.5e-6))/((8e-6 4e-6 11.5e-6))/' "walls"
 bad outsideMesh 's/((8e-6 4e-6 10.5e-6))/((17e-6 4e-6 10.5e-6))/' "positions"
+# Numbers that overflow when read (SIGFPE under OpenFOAM's trap), extreme
+# values (a site count past 2^31, hours of overlap checks) and non-numbers
+bed='0,/radius      2e-6;/s/radius      2e-6;/'
+bad overflowRadius "${bed}radius      1e999;/" "starting at keyword .radius."
+bad overflowUniform 's/uniform (1.5e-6 2e-6)/uniform (1.5e-6 2e999)/' "starting at keyword .radius."
+bad overflowGap 's/        fixed       yes;/        fixed       yes; gap 1e999;/' "starting at keyword .gap."
+bad overflowCentre 's/        fixed       yes;/        fixed       yes; firstLayerCentre -1e999;/' "starting at keyword .firstLayerCentre."
+bad overflowFraction 's/count       3;/fraction    1e999;/' "starting at keyword .fraction."
+bad overflowSeed 's/seed        5;/seed        1e999;/' "starting at keyword .seed."
+bad overflowPosition 's/((8e-6 4e-6 10.5e-6))/((8e-6 4e-6 1e999))/' "starting at keyword .positions."
+bad hugeRadius "${bed}radius      1e300;/" "radius: expected 0 < rMin <= rMax <= 1.6e-05 m"
+bad hugeGap 's/        fixed       yes;/        fixed       yes; gap 1e300;/' "gap: expected a surface gap"
+bad underflowRadius "${bed}radius      1e-999;/" "radius: expected 0 < rMin"
+bad tinyRadius "${bed}radius      1e-12;/" "more than the 10000 particles"
+bad manySites "${bed}radius      1e-8;/" "radius, gap, layers: 800 x 400 sites"
+bad manyLayers 's/layers      1;/layers      2000000000;/' "in 2000000000 layers"
+bad nanRadius "${bed}radius      nan;/" "radius: expected a radius"
+bad nanFraction 's/count       3;/fraction    nan;/' "placeParticlesDict.layers.top.fraction"
+bad manyPositions "s/positions   ((8e-6 4e-6 10.5e-6));/positions   10001{(8e-6 4e-6 10.5e-6)};/" "10020 particles up to layer single"
 
 # --- The paper's examples
 exampleCase() {  # name, hi, periodic, count, fixed
