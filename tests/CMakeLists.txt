@@ -76,3 +76,7 @@ if(FINES_OPENFOAM_TESTS)
             ENVIRONMENT "FINES_DIR=${PROJECT_SOURCE_DIR};WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
     endforeach()
 endif()
+
+# bin/caseEdit.py, the scripts' one way to edit a case file
+add_test(NAME scripts.caseEdit
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testCaseEdit.py)

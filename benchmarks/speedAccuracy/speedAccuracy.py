@@ -67,7 +67,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 PROJECT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(PROJECT, "tutorials", "dislodgement"))
 sys.path.insert(0, os.path.join(PROJECT, "tests", "openfoam", "resolvedDemFoam"))
+sys.path.insert(0, os.path.join(PROJECT, "bin"))
 import makeScenes as dislodgement  # noqa: E402  (the dislodgement scene's one definition)
+from caseEdit import set_entry  # noqa: E402  (bin/caseEdit.py)
 from foamFields import internal_field, latest_time  # noqa: E402
 
 # Zick & Homsy (1982), Table 2, simple cubic array (as in
@@ -193,15 +195,6 @@ def timed(args, cwd, log, env):
     wall = time.time() - start
     rc = os.waitstatus_to_exitcode(status)
     return rc, usage.ru_utime + usage.ru_stime, wall
-
-
-def set_entry(path, entry, value):
-    """Replace the value of the first 'entry value;' line of a dictionary."""
-    text, count = re.subn(rf"^(\s*{re.escape(entry)}\s+)[^;]*;", rf"\g<1>{value};",
-                          open(path).read(), count=1, flags=re.M)
-    if count != 1:
-        raise RuntimeError(f"{path}: no entry '{entry}' to set")
-    open(path, "w").write(text)
 
 
 def log_tail(path, n=3):

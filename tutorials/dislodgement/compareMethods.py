@@ -52,7 +52,9 @@ TEMPLATE = os.path.join(HERE, "openfoam")
 TOP_ID = 0
 
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(PROJECT, "bin"))
 import makeScenes as tutorial  # noqa: E402  (the scene's one definition)
+from caseEdit import set_entry  # noqa: E402  (bin/caseEdit.py)
 
 
 def foam_environment():
@@ -61,15 +63,6 @@ def foam_environment():
         ["bash", "-c", '. "$0/etc/bashrc" >/dev/null 2>&1; env -0', PROJECT],
         check=True, stdout=subprocess.PIPE).stdout.decode()
     return dict(item.split("=", 1) for item in out.split("\0") if "=" in item)
-
-
-def set_entry(path, entry, value):
-    """Replace the value of the first 'entry value;' line of a dictionary."""
-    text, count = re.subn(rf"^(\s*{re.escape(entry)}\s+)[^;]*;", rf"\g<1>{value};",
-                          open(path).read(), count=1, flags=re.M)
-    if count != 1:
-        sys.exit(f"{path}: no entry '{entry}' to set")
-    open(path, "w").write(text)
 
 
 def run(app, case, env, args=(), cwd=None):

@@ -15,7 +15,6 @@ Prints a line per case; with --tolerance exits 1 when an error exceeds it.
 """
 import math
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -23,19 +22,16 @@ import sys
 from foamFields import latest_time, internal_field, particle_rows
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "bin"))
+import caseEdit  # noqa: E402  (bin/caseEdit.py)
+
 ZICK_HOMSY = {0.027: 2.008, 0.064: 2.810, 0.125: 4.292, 0.216: 7.442}
 NU, RHO, DIAMETER, VELOCITY = 1e-6, 1000.0, 4e-6, 1e-5
 
 
 def set_entry(case, file, entry, value):
-    """Replace the value of a top-level 'entry value;' line (foamDictionary
-    -set would expand the $variables of the file)."""
-    path = os.path.join(case, file)
-    text, count = re.subn(rf"^(\s*{entry}\s+)[^;]*;", rf"\g<1>{value};",
-                          open(path).read(), count=1, flags=re.M)
-    if count != 1:
-        raise RuntimeError(f"{path}: no entry {entry}")
-    open(path, "w").write(text)
+    """caseEdit.set_entry on the file of a case."""
+    caseEdit.set_entry(os.path.join(case, file), entry, value)
 
 
 def run(workdir, cells_per_diameter, phi, penalty=None):
