@@ -77,6 +77,9 @@ if(FINES_OPENFOAM_TESTS)
     endforeach()
 endif()
 
-# bin/caseEdit.py, the scripts' one way to edit a case file
+# bin/caseEdit.py and bin/loggedRun.py, the scripts' one way to edit a case
+# file and to run a solver into its log showing its progress
 add_test(NAME scripts.caseEdit
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testCaseEdit.py)
+add_test(NAME scripts.loggedRun
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testLoggedRun.py)

@@ -55,6 +55,7 @@ sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(PROJECT, "bin"))
 import makeScenes as tutorial  # noqa: E402  (the scene's one definition)
 from caseEdit import set_entry  # noqa: E402  (bin/caseEdit.py)
+import loggedRun  # noqa: E402  (bin/loggedRun.py)
 
 
 def foam_environment():
@@ -66,11 +67,11 @@ def foam_environment():
 
 
 def run(app, case, env, args=(), cwd=None):
-    """Run an application with its log in the case (log.<app>); wall time [s]."""
+    """Run an application with its log in the case (log.<app>) and its progress
+    lines on the terminal; wall time [s]."""
     start = time.time()
-    with open(os.path.join(case, f"log.{app}"), "w") as log:
-        rc = subprocess.run([app, *args], cwd=cwd or case, env=env,
-                            stdout=log, stderr=subprocess.STDOUT).returncode
+    rc = loggedRun.run([app, *args], os.path.join(case, f"log.{app}"),
+                       f"{os.path.basename(case)}: {app}", cwd=cwd or case, env=env)
     wall = time.time() - start
     if rc:
         tail = open(os.path.join(case, f"log.{app}")).read().splitlines()[-15:]
