@@ -44,42 +44,7 @@ Foam::particleLayers::packedLayer::packedLayer
             << " m (the mesh's longest side), got " << gap_
             << exit(FatalIOError);
     }
-    if (box.periodic[axis])
-    {
-        FatalIOErrorInFunction(dict)
-            << "axis: the layers stack along the wall-normal axis, but "
-            << dict.get<word>("axis") << " is periodic in the mesh"
-            << exit(FatalIOError);
-    }
-
-    lattice_.valid = true;
-    lattice_.axis = axis;
-    lattice_.b = (axis + 1) % 3;
-    lattice_.c = (axis + 2) % 3;
-    for (const label a : {lattice_.b, lattice_.c})
-    {
-        if (!box.periodic[a])
-        {
-            FatalIOErrorInFunction(dict)
-                << "axis: the in-plane axis " << "xyz"[a] << " of a "
-                << dict.get<word>("type") << " layer must be periodic (cyclic "
-                << "patches) for the layer to tile it" << exit(FatalIOError);
-        }
-    }
-    lattice_.distance = 2*radius_.max() + gap_;
-    lattice_.nb = sitesAlong(lattice_.b);
-    lattice_.nc = sitesAlong(lattice_.c);
-    lattice_.sb = box.length[lattice_.b]/lattice_.nb;
-    lattice_.sc = box.length[lattice_.c]/lattice_.nc;
-    if (scalar(lattice_.nb)*lattice_.nc*nLayers_ > maxParticles())
-    {
-        FatalIOErrorInFunction(dict)
-            << "radius, gap, layers: " << lattice_.nb << " x " << lattice_.nc
-            << " sites in " << nLayers_ << " layers, more than the "
-            << maxParticles() << " particles placeParticles places"
-            << exit(FatalIOError);
-    }
-
+    lattice_ = tiling(axis);
     if (firstCentreGiven_)
     {
         firstCentre_ = dict.get<scalar>("firstLayerCentre");
@@ -109,23 +74,69 @@ Foam::label Foam::particleLayers::packedLayer::readAxis() const
 }
 
 
-Foam::label Foam::particleLayers::packedLayer::sitesAlong(label axis) const
+Foam::siteLattice
+Foam::particleLayers::packedLayer::tiling(label axis) const
+{
+    if (box_.periodic[axis])
+    {
+        FatalIOErrorInFunction(dict_)
+            << "axis: the layers stack along the wall-normal axis, but "
+            << dict_.get<word>("axis") << " is periodic in the mesh"
+            << exit(FatalIOError);
+    }
+    siteLattice lat;
+    lat.valid = true;
+    lat.axis = axis;
+    lat.b = (axis + 1) % 3;
+    lat.c = (axis + 2) % 3;
+    for (const label a : {lat.b, lat.c})
+    {
+        if (!box_.periodic[a])
+        {
+            FatalIOErrorInFunction(dict_)
+                << "axis: the in-plane axis " << "xyz"[a] << " of a "
+                << dict_.get<word>("type") << " layer must be periodic (cyclic "
+                << "patches) for the layer to tile it" << exit(FatalIOError);
+        }
+    }
+    lat.distance = 2*radius_.max() + gap_;
+    lat.nb = sitesAlong(lat.b, lat.distance);
+    lat.nc = sitesAlong(lat.c, lat.distance);
+    lat.sb = box_.length[lat.b]/lat.nb;
+    lat.sc = box_.length[lat.c]/lat.nc;
+    if (scalar(lat.nb)*lat.nc*nLayers_ > maxParticles())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "radius, gap, layers: " << lat.nb << " x " << lat.nc
+            << " sites in " << nLayers_ << " layers, more than the "
+            << maxParticles() << " particles placeParticles places"
+            << exit(FatalIOError);
+    }
+    return lat;
+}
+
+
+Foam::label Foam::particleLayers::packedLayer::sitesAlong
+(
+    label axis,
+    scalar distance
+) const
 {
     // A length that is a whole multiple of the distance (to round-off) tiles;
     // counted as a scalar, as a label it could overflow
     const scalar length = box_.length[axis];
-    const scalar n = std::floor(length/lattice_.distance*(1 + 1e-9));
+    const scalar n = std::floor(length/distance*(1 + 1e-9));
     if (n < 1)
     {
         FatalIOErrorInFunction(dict_)
-            << "radius, gap: a site distance of " << lattice_.distance
+            << "radius, gap: a site distance of " << distance
             << " m does not fit in the period along " << "xyz"[axis]
             << " (" << length << " m)" << exit(FatalIOError);
     }
     if (n > maxParticles())
     {
         FatalIOErrorInFunction(dict_)
-            << "radius, gap: a site distance of " << lattice_.distance
+            << "radius, gap: a site distance of " << distance
             << " m gives " << n << " sites along " << "xyz"[axis]
             << ", more than the " << maxParticles()
             << " particles placeParticles places" << exit(FatalIOError);

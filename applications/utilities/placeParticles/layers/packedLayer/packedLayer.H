@@ -43,8 +43,12 @@ class packedLayer
     //- Read 'axis': x, y or z
     label readAxis() const;
 
-    //- Positive number of sites of spacing >= distance that tile a period
-    label sitesAlong(label axis) const;
+    //- The lattice that tiles the in-plane axes of a wall-normal axis
+    siteLattice tiling(label axis) const;
+
+    //- Positive number of sites of spacing >= distance that tile the
+    //  period along axis
+    label sitesAlong(label axis, scalar distance) const;
 
     //- The first layer's centre height and parity, on lattice (the layers
     //  below) when that is valid and firstLayerCentre is not given

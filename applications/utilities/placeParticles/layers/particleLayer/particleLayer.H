@@ -66,8 +66,8 @@ public:
     );
 
     //- The most particles placeParticles places: the overlap check is
-    //  pairwise, N^2/2 distances (about 3 s at this count on a loaded core,
-    //  5 minutes at 10^5)
+    //  pairwise, N^2/2 distances (9870 particles: 4 s, 10^5: 5 minutes, on
+    //  a shared 2-core machine)
     static label maxParticles()
     {
         return 10000;
