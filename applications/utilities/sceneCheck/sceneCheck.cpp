@@ -164,32 +164,99 @@ AccuracyTable builtInAccuracyTable()
     return t;
 }
 
+namespace
+{
+
+std::vector<std::string> splitCsv(const std::string& line)
+{
+    std::vector<std::string> out;
+    std::string cell;
+    std::istringstream ss(line);
+    while (std::getline(ss, cell, ',')) out.push_back(cell);
+    return out;
+}
+
+//- Where the columns of an accuracy table are; -1: absent
+struct AccuracyColumns
+{
+    int method, op, tau, phi, cpd, err, errPct, kase, status;
+
+    explicit AccuracyColumns(const std::vector<std::string>& header)
+    {
+        auto column = [&](std::initializer_list<const char*> names) -> int {
+            for (const char* n : names)
+                for (std::size_t k = 0; k < header.size(); ++k)
+                    if (header[k] == n) return int(k);
+            return -1;
+        };
+        method = column({"method"});
+        op = column({"solidCollision", "operator"});
+        tau = column({"tau"});
+        phi = column({"solidFraction", "phi"});
+        cpd = column({"cellsPerDiameter", "cpd"});
+        err = column({"error", "relativeError"});
+        errPct = column({"errorPercent"});
+        kase = column({"case"});
+        status = column({"status"});
+    }
+};
+
+//- The point of a table row; nothing for a row of another kind (another
+//  case, a failed run, a blank)
+std::optional<AccuracyPoint> accuracyPoint(const AccuracyColumns& col,
+                                           const std::vector<std::string>& c)
+{
+    auto at = [&](int k) { return k >= 0 && k < int(c.size()) ? c[std::size_t(k)] : std::string(); };
+    // Only the Zick & Homsy array when the table holds several cases, and
+    // only runs that ended well
+    if (col.kase >= 0 && at(col.kase).find("ick") == std::string::npos) return std::nullopt;
+    if (col.status >= 0 && at(col.status) != "ok") return std::nullopt;
+    try
+    {
+        AccuracyPoint p;
+        std::string m = at(col.method);
+        if (m == "lbm" || m == "lbmDem" || m == "reference")
+            m = col.op >= 0 && !at(col.op).empty() ? at(col.op) : "bounceBackNonEquilibrium";
+        if (m == "foam" || m == "openfoam" || m == "OpenFOAM") m = "resolvedDemFoam";
+        p.method = m;
+        p.tau = col.tau >= 0 && !at(col.tau).empty() ? std::stod(at(col.tau)) : 0.0;
+        p.solidFraction = col.phi >= 0 && !at(col.phi).empty() ? std::stod(at(col.phi)) : 0.0;
+        p.cellsPerDiameter = std::stod(at(col.cpd));
+        p.error = col.err >= 0 ? std::stod(at(col.err)) : 0.01*std::stod(at(col.errPct));
+        if (!(std::isfinite(p.error) && p.cellsPerDiameter > 0.0)) return std::nullopt;
+        return p;
+    }
+    catch (const std::exception&)
+    {
+        return std::nullopt;
+    }
+}
+
+//- Adds p to the points; several settings at one resolution (correctors,
+//  time steps): the most accurate stands for it
+void addMostAccurate(std::vector<AccuracyPoint>& points, const AccuracyPoint& p)
+{
+    bool merged = false;
+    for (AccuracyPoint& q : points)
+        if (q.method == p.method && q.tau == p.tau && q.solidFraction == p.solidFraction
+            && q.cellsPerDiameter == p.cellsPerDiameter)
+        {
+            if (std::abs(p.error) < std::abs(q.error)) q.error = p.error;
+            merged = true;
+        }
+    if (!merged) points.push_back(p);
+}
+
+} // namespace
+
 AccuracyTable readAccuracyTable(const std::string& file)
 {
     std::ifstream in(file);
     if (!in) throw std::runtime_error(file + ": cannot read the accuracy table");
     std::string line;
     std::getline(in, line);
-    auto split = [](const std::string& s) {
-        std::vector<std::string> out;
-        std::string cell;
-        std::istringstream ss(s);
-        while (std::getline(ss, cell, ',')) out.push_back(cell);
-        return out;
-    };
-    const std::vector<std::string> header = split(line);
-    auto column = [&](std::initializer_list<const char*> names) -> int {
-        for (const char* n : names)
-            for (std::size_t k = 0; k < header.size(); ++k)
-                if (header[k] == n) return int(k);
-        return -1;
-    };
-    const int method = column({"method"}), op = column({"solidCollision", "operator"});
-    const int tau = column({"tau"}), phi = column({"solidFraction", "phi"});
-    const int cpd = column({"cellsPerDiameter", "cpd"});
-    const int err = column({"error", "relativeError"}), errPct = column({"errorPercent"});
-    const int kase = column({"case"}), status = column({"status"});
-    if (method < 0 || cpd < 0 || (err < 0 && errPct < 0))
+    const AccuracyColumns col(splitCsv(line));
+    if (col.method < 0 || col.cpd < 0 || (col.err < 0 && col.errPct < 0))
     {
         throw std::runtime_error(file + ": the accuracy table needs the columns method, "
                                  "cellsPerDiameter (or cpd) and error (or errorPercent); header: "
@@ -197,185 +264,188 @@ AccuracyTable readAccuracyTable(const std::string& file)
     }
     AccuracyTable t;
     t.source = file + " (the most accurate setting at each resolution"
-               + std::string(phi < 0 ? "; no solid fraction given" : "") + ")";
+               + std::string(col.phi < 0 ? "; no solid fraction given" : "") + ")";
     while (std::getline(in, line))
     {
-        const std::vector<std::string> c = split(line);
-        auto at = [&](int k) { return k >= 0 && k < int(c.size()) ? c[std::size_t(k)] : std::string(); };
-        // Only the Zick & Homsy array when the table holds several cases, and
-        // only runs that ended well
-        if (kase >= 0 && at(kase).find("ick") == std::string::npos) continue;
-        if (status >= 0 && at(status) != "ok") continue;
-        try
-        {
-            AccuracyPoint p;
-            std::string m = at(method);
-            if (m == "lbm" || m == "lbmDem" || m == "reference")
-                m = op >= 0 && !at(op).empty() ? at(op) : "bounceBackNonEquilibrium";
-            if (m == "foam" || m == "openfoam" || m == "OpenFOAM") m = "resolvedDemFoam";
-            p.method = m;
-            p.tau = tau >= 0 && !at(tau).empty() ? std::stod(at(tau)) : 0.0;
-            p.solidFraction = phi >= 0 && !at(phi).empty() ? std::stod(at(phi)) : 0.0;
-            p.cellsPerDiameter = std::stod(at(cpd));
-            p.error = err >= 0 ? std::stod(at(err)) : 0.01*std::stod(at(errPct));
-            if (!(std::isfinite(p.error) && p.cellsPerDiameter > 0.0)) continue;
-            // Several settings at one resolution (correctors, time steps):
-            // the most accurate stands for it
-            bool merged = false;
-            for (AccuracyPoint& q : t.points)
-                if (q.method == p.method && q.tau == p.tau && q.solidFraction == p.solidFraction
-                    && q.cellsPerDiameter == p.cellsPerDiameter)
-                {
-                    if (std::abs(p.error) < std::abs(q.error)) q.error = p.error;
-                    merged = true;
-                }
-            if (!merged) t.points.push_back(p);
-        }
-        catch (const std::exception&)
-        {
-            // a row of another kind (a failed run, a blank): not a point
-        }
+        if (const auto p = accuracyPoint(col, splitCsv(line))) addMostAccurate(t.points, *p);
     }
     return t;
 }
 
-Resolution resolutionFor(const AccuracyTable& table, const std::string& method, double tau,
-                         double solidFraction, double cpdNow, double accuracy)
+namespace
 {
-    Resolution r;
-    r.method = method;
-    r.source = table.source;
-    r.errorNow = nan;
-    r.cellsPerDiameterNeeded = nan;
+
+//- The table's points of one method
+std::vector<AccuracyPoint> pointsOf(const AccuracyTable& table, const std::string& method)
+{
     std::vector<AccuracyPoint> mine;
     for (const AccuracyPoint& p : table.points)
         if (p.method == method) mine.push_back(p);
-    if (mine.empty())
-    {
-        r.note = "no measurements of " + method + " in the table";
-        return r;
-    }
-    // The row: the smallest tabulated solid fraction at or above the scene's
-    // (the drag error grows with phi), else the densest
+    return mine;
+}
+
+//- The solid fractions of the points, ascending, each once
+std::vector<double> solidFractionsOf(const std::vector<AccuracyPoint>& points)
+{
     std::vector<double> phis;
-    for (const AccuracyPoint& p : mine) phis.push_back(p.solidFraction);
+    for (const AccuracyPoint& p : points) phis.push_back(p.solidFraction);
     std::sort(phis.begin(), phis.end());
     phis.erase(std::unique(phis.begin(), phis.end()), phis.end());
-    double phi = phis.back();
+    return phis;
+}
+
+//- The row: the smallest tabulated solid fraction at or above the scene's
+//  (the drag error grows with phi), else the densest
+double rowSolidFraction(const std::vector<double>& phis, double solidFraction)
+{
     for (const double f : phis)
-        if (f >= solidFraction - 1e-12)
-        {
-            phi = f;
-            break;
-        }
-    // Error against cpd at this phi, interpolated linearly in tau between the
-    // tabulated relaxation times that bracket the scene's (clamped outside)
-    auto curveAt = [&](double rowPhi) {
-        std::map<double, std::map<double, double>> byTau; // tau -> cpd -> error
-        for (const AccuracyPoint& p : mine)
-            if (p.solidFraction == rowPhi) byTau[p.tau][p.cellsPerDiameter] = p.error;
-        std::map<double, double> curve;
-        auto hi = byTau.lower_bound(tau);
-        if (hi == byTau.end()) return std::prev(hi)->second;
-        if (hi->first == tau || hi == byTau.begin()) return hi->second;
-        auto lo = std::prev(hi);
-        const double w = (tau - lo->first)/(hi->first - lo->first);
-        for (const auto& [c, e] : lo->second)
-            if (hi->second.count(c)) curve[c] = e + w*(hi->second.at(c) - e);
-        return curve;
-    };
-    std::map<double, double> curve = curveAt(phi);
+        if (f >= solidFraction - 1e-12) return f;
+    return phis.back();
+}
+
+//- Error against cpd at the row's solid fraction, interpolated linearly in
+//  tau between the tabulated relaxation times that bracket the scene's
+//  (clamped outside)
+std::map<double, double> errorCurve(const std::vector<AccuracyPoint>& points, double rowPhi,
+                                    double tau)
+{
+    std::map<double, std::map<double, double>> byTau; // tau -> cpd -> error
+    for (const AccuracyPoint& p : points)
+        if (p.solidFraction == rowPhi) byTau[p.tau][p.cellsPerDiameter] = p.error;
+    std::map<double, double> curve;
+    auto hi = byTau.lower_bound(tau);
+    if (hi == byTau.end()) return std::prev(hi)->second;
+    if (hi->first == tau || hi == byTau.begin()) return hi->second;
+    auto lo = std::prev(hi);
+    const double w = (tau - lo->first)/(hi->first - lo->first);
+    for (const auto& [c, e] : lo->second)
+        if (hi->second.count(c)) curve[c] = e + w*(hi->second.at(c) - e);
+    return curve;
+}
+
+//- The row used, in words; adds to note what the table cannot tell (no
+//  solid fraction, tau outside it)
+std::string rowText(const std::vector<AccuracyPoint>& points, const std::string& method,
+                    double phi, double solidFraction, double tau, std::string& note)
+{
     std::ostringstream row;
     row << method << ", solid fraction ";
     if (phi > 0.0) row << phi;
     else
     {
         row << "not given";
-        r.note += "the table's array has one solid fraction, whatever the scene's (the error "
-                  "grows with it: lbmReference/README.md). ";
+        note += "the table's array has one solid fraction, whatever the scene's (the error "
+                "grows with it: lbmReference/README.md). ";
     }
     row << " (scene " << num(solidFraction) << ")";
     if (method != "resolvedDemFoam") row << ", tau " << tau;
+    double taus[2] = {inf, -inf};
+    for (const AccuracyPoint& p : points)
     {
-        double taus[2] = {inf, -inf};
-        for (const AccuracyPoint& p : mine)
-        {
-            taus[0] = std::min(taus[0], p.tau);
-            taus[1] = std::max(taus[1], p.tau);
-        }
-        if (method != "resolvedDemFoam" && (tau < taus[0] || tau > taus[1]))
-        {
-            r.note += "tau outside the table's " + num(taus[0]) + ".." + num(taus[1])
-                      + ": the nearest is used (the error grows with tau, so above the "
-                        "table this is a lower bound). ";
-        }
+        taus[0] = std::min(taus[0], p.tau);
+        taus[1] = std::max(taus[1], p.tau);
     }
-    r.row = row.str();
-    // |e| against cpd: log-log interpolation between the tabulated points;
-    // outside them the power law |e| ~ cpd^-p of the two nearest, p held in
-    // [1/2, 2] (the error may change sign between resolutions, bounce-back at
-    // small tau: -1.2% at 8, +0.8% at 16, which makes |e| fall faster than
-    // any scheme converges; the lattice is at best second order, the
-    // partially saturated cells first). A row with one resolution borrows p
-    // from the nearest row with two, else first order
-    for (auto& [c, e] : curve) e = std::max(std::abs(e), 1e-12);
-    auto orderOf = [](const std::map<double, double>& c, bool finest) {
-        if (c.size() < 2) return nan;
-        auto a = finest ? std::prev(std::prev(c.end())) : c.begin();
-        auto b = std::next(a);
-        return std::log(std::abs(a->second)/std::abs(b->second))/std::log(b->first/a->first);
-    };
-    auto held = [&](double q) {
-        if (!(q > 0.0)) return q;
-        if (q > maxOrder || q < minOrder)
-        {
-            r.note += "order " + num(q) + " held to " + num(std::clamp(q, minOrder, maxOrder)) + ". ";
-            q = std::clamp(q, minOrder, maxOrder);
-        }
-        return q;
-    };
-    double pFirst = orderOf(curve, false), pLast = orderOf(curve, true);
-    if (std::isnan(pFirst))
+    if (method != "resolvedDemFoam" && (tau < taus[0] || tau > taus[1]))
+    {
+        note += "tau outside the table's " + num(taus[0]) + ".." + num(taus[1])
+                + ": the nearest is used (the error grows with tau, so above the "
+                  "table this is a lower bound). ";
+    }
+    return row.str();
+}
+
+//- The order p of |e| ~ cpd^-p between a curve's first two points or its
+//  finest two; NaN with fewer than two
+double convergenceOrder(const std::map<double, double>& curve, bool finest)
+{
+    if (curve.size() < 2) return nan;
+    auto a = finest ? std::prev(std::prev(curve.end())) : curve.begin();
+    auto b = std::next(a);
+    return std::log(std::abs(a->second)/std::abs(b->second))/std::log(b->first/a->first);
+}
+
+//- The orders of convergence below and above the tabulated resolutions
+struct ConvergenceOrders
+{
+    double first, last;
+};
+
+//- An order held in [minOrder, maxOrder], saying so in note
+double heldOrder(double q, std::string& note)
+{
+    if (!(q > 0.0)) return q;
+    if (q > maxOrder || q < minOrder)
+    {
+        note += "order " + num(q) + " held to " + num(std::clamp(q, minOrder, maxOrder)) + ". ";
+        q = std::clamp(q, minOrder, maxOrder);
+    }
+    return q;
+}
+
+//- The orders of the row's curve: the power law |e| ~ cpd^-p of the two
+//  nearest points, p held in [1/2, 2] (the error may change sign between
+//  resolutions, bounce-back at small tau: -1.2% at 8, +0.8% at 16, which
+//  makes |e| fall faster than any scheme converges; the lattice is at best
+//  second order, the partially saturated cells first). A row with one
+//  resolution borrows p from the nearest row with two, else first order
+ConvergenceOrders convergenceOrders(const std::vector<AccuracyPoint>& points,
+                                    const std::vector<double>& phis, double phi, double tau,
+                                    const std::map<double, double>& curve, std::string& note)
+{
+    ConvergenceOrders p{convergenceOrder(curve, false), convergenceOrder(curve, true)};
+    if (std::isnan(p.first))
     {
         double best = inf;
         for (const double f : phis)
         {
-            const double q = orderOf(curveAt(f), true);
+            const double q = convergenceOrder(errorCurve(points, f, tau), true);
             if (!std::isnan(q) && std::abs(f - phi) < best)
             {
                 best = std::abs(f - phi);
-                pFirst = pLast = q;
+                p.first = p.last = q;
             }
         }
-        if (!std::isnan(pFirst))
-            r.note += "one resolution in this row: the order " + num(pFirst)
-                      + " of the nearest row with two. ";
+        if (!std::isnan(p.first))
+            note += "one resolution in this row: the order " + num(p.first)
+                    + " of the nearest row with two. ";
         else
         {
-            pFirst = pLast = 1.0;
-            r.note += "one resolution only: first order assumed. ";
+            p.first = p.last = 1.0;
+            note += "one resolution only: first order assumed. ";
         }
     }
-    pFirst = held(pFirst);
-    pLast = held(pLast);
-    auto errorAt = [&](double cpd) {
-        const auto hi = curve.lower_bound(cpd);
-        if (hi != curve.end() && hi->first == cpd) return hi->second;
-        if (hi == curve.begin()) return hi->second*std::pow(hi->first/cpd, pFirst);
-        const auto lo = std::prev(hi);
-        if (hi == curve.end()) return lo->second*std::pow(lo->first/cpd, pLast);
-        const double w = std::log(cpd/lo->first)/std::log(hi->first/lo->first);
-        return std::exp(std::log(lo->second) + w*(std::log(hi->second) - std::log(lo->second)));
-    };
-    if (std::isfinite(cpdNow) && cpdNow > 0.0) r.errorNow = errorAt(cpdNow);
-    // The first tabulated resolution that meets the accuracy, refined toward
-    // the point below it; beyond the table, the power law of its finest two
+    p.first = heldOrder(p.first, note);
+    p.last = heldOrder(p.last, note);
+    return p;
+}
+
+//- |e| at cpd: log-log interpolation between the tabulated points; outside
+//  them the power law of the nearest two
+double errorAt(const std::map<double, double>& curve, const ConvergenceOrders& p, double cpd)
+{
+    const auto hi = curve.lower_bound(cpd);
+    if (hi != curve.end() && hi->first == cpd) return hi->second;
+    if (hi == curve.begin()) return hi->second*std::pow(hi->first/cpd, p.first);
+    const auto lo = std::prev(hi);
+    if (hi == curve.end()) return lo->second*std::pow(lo->first/cpd, p.last);
+    const double w = std::log(cpd/lo->first)/std::log(hi->first/lo->first);
+    return std::exp(std::log(lo->second) + w*(std::log(hi->second) - std::log(lo->second)));
+}
+
+//- The cells per diameter that meet the accuracy: the first tabulated
+//  resolution that does, refined toward the point below it; beyond the
+//  table, the power law of its finest two. NaN, saying why in note, when
+//  the error does not fall at the finest resolutions
+double resolutionNeeded(const std::map<double, double>& curve, const ConvergenceOrders& p,
+                        double accuracy, std::string& note)
+{
     double needed = nan;
     for (auto it = curve.begin(); it != curve.end(); ++it)
     {
         if (it->second > accuracy) continue;
         if (it == curve.begin())
-            needed = pFirst > 0.0 ? it->first*std::pow(it->second/accuracy, 1.0/pFirst) : it->first;
+            needed = p.first > 0.0 ? it->first*std::pow(it->second/accuracy, 1.0/p.first)
+                                   : it->first;
         else
         {
             const auto lo = std::prev(it);
@@ -387,32 +457,70 @@ Resolution resolutionFor(const AccuracyTable& table, const std::string& method, 
     if (std::isnan(needed))
     {
         const auto last = std::prev(curve.end());
-        if (!(pLast > 0.0))
+        if (!(p.last > 0.0))
         {
-            r.note += "not reached in the table, and the error does not fall at its finest "
-                      "resolutions. ";
-            return r;
+            note += "not reached in the table, and the error does not fall at its finest "
+                    "resolutions. ";
+            return nan;
         }
-        needed = last->first*std::pow(last->second/accuracy, 1.0/pLast);
-        r.note += "beyond the table's finest resolution: extrapolated. ";
+        needed = last->first*std::pow(last->second/accuracy, 1.0/p.last);
+        note += "beyond the table's finest resolution: extrapolated. ";
     }
-    r.cellsPerDiameterNeeded = std::ceil(needed - 1e-9);
+    return std::ceil(needed - 1e-9);
+}
+
+} // namespace
+
+Resolution resolutionFor(const AccuracyTable& table, const std::string& method, double tau,
+                         double solidFraction, double cpdNow, double accuracy)
+{
+    Resolution r;
+    r.method = method;
+    r.source = table.source;
+    r.errorNow = nan;
+    r.cellsPerDiameterNeeded = nan;
+    const std::vector<AccuracyPoint> mine = pointsOf(table, method);
+    if (mine.empty())
+    {
+        r.note = "no measurements of " + method + " in the table";
+        return r;
+    }
+    const std::vector<double> phis = solidFractionsOf(mine);
+    const double phi = rowSolidFraction(phis, solidFraction);
+    std::map<double, double> curve = errorCurve(mine, phi, tau);
+    r.row = rowText(mine, method, phi, solidFraction, tau, r.note);
+    if (curve.empty())
+    {
+        // A table of the user's whose rows at the two tau around the scene's
+        // have no resolution in common
+        r.note += "the table's rows at the relaxation times around tau " + num(tau)
+                  + " have no resolution in common. ";
+        return r;
+    }
+    for (auto& [c, e] : curve) e = std::max(std::abs(e), 1e-12);
+    const ConvergenceOrders p = convergenceOrders(mine, phis, phi, tau, curve, r.note);
+    if (std::isfinite(cpdNow) && cpdNow > 0.0) r.errorNow = errorAt(curve, p, cpdNow);
+    r.cellsPerDiameterNeeded = resolutionNeeded(curve, p, accuracy, r.note);
     return r;
 }
 
 // ---- The check ----------------------------------------------------------------
 
-Report checkScene(const dem::Scene& scene, const Options& options)
+namespace
 {
-    Report report;
-    report.scene = scene.file;
-    report.options = options;
-    if (scene.document.contains("description") && scene.document["description"].is_string())
-        report.description = scene.document["description"].get<std::string>();
-    Numbers& n = report.numbers;
-    const dem::ForceLaws& laws = scene.laws;
 
-    // ---- The particles: the fine and the bed
+//- The scene's lattice, when it has one: lbm::readFluid with the Mach limit
+//  lifted, so that a scene above it is reported rather than refused
+struct Lattice
+{
+    std::optional<lbm::FluidSettings> fluid;
+    lbm::PeakVelocityEstimate peak;
+};
+
+//- The particles: the fine (the smallest free particle, the smallest of all
+//  when none is free) and the bed (the largest fixed one, else the fine)
+void describeParticles(const dem::Scene& scene, Numbers& n)
+{
     n.particles = scene.particles.size();
     double fineR = inf, bedR = 0.0, fineRho = 0.0, solid = 0.0, smallestR = inf;
     double smallestRho = 0.0;
@@ -448,12 +556,15 @@ Report checkScene(const dem::Scene& scene, const Options& options)
     const Eigen::Vector3d L = scene.box.length();
     n.solidFraction = solid/(L[0]*L[1]*L[2]);
     n.smallestGap = n.freeParticles > 0 ? smallestFreeGap(scene) : nan;
+}
 
-    // ---- The fluid: lbm::readFluid with the Mach limit lifted, so that a
-    //      scene above it is reported rather than refused
+//- The fluid: the lattice's, or in a dry scene that of the gravity
+//  (buoyancy) and lubrication laws
+Lattice describeFluid(const dem::Scene& scene, Numbers& n)
+{
+    const dem::ForceLaws& laws = scene.laws;
+    Lattice lattice;
     n.hasFluid = lbm::hasFluid(scene);
-    std::optional<lbm::FluidSettings> fluid;
-    lbm::PeakVelocityEstimate peak;
     if (n.hasFluid)
     {
         dem::Scene probe = scene;
@@ -461,33 +572,39 @@ Report checkScene(const dem::Scene& scene, const Options& options)
         if (probe.document["fluid"].contains("maxMach") && probe.document["fluid"]["maxMach"].is_number())
             n.maxMach = probe.document["fluid"]["maxMach"].get<double>();
         probe.document["fluid"]["maxMach"] = std::numeric_limits<double>::max();
-        fluid = lbm::readFluid(probe);
-        fluid->maxMach = n.maxMach;
-        peak = lbm::poiseuilleEstimate(probe, *fluid);
-        n.fluidDensity = fluid->units.rho;
-        n.kinematicViscosity = fluid->units.nu;
-        n.spacing = fluid->units.dx;
-        n.tau = fluid->units.tau;
-        n.latticeTimeStep = fluid->units.dt;
-        n.solidCollision = collisionName(fluid->collision);
-        n.cellsPerDiameterFine = 2.0*fineR/n.spacing;
-        n.cellsPerDiameterBed = 2.0*bedR/n.spacing;
+        lattice.fluid = lbm::readFluid(probe);
+        const lbm::FluidSettings& fluid = *lattice.fluid;
+        lattice.fluid->maxMach = n.maxMach;
+        lattice.peak = lbm::poiseuilleEstimate(probe, fluid);
+        n.fluidDensity = fluid.units.rho;
+        n.kinematicViscosity = fluid.units.nu;
+        n.spacing = fluid.units.dx;
+        n.tau = fluid.units.tau;
+        n.latticeTimeStep = fluid.units.dt;
+        n.solidCollision = collisionName(fluid.collision);
+        n.cellsPerDiameterFine = 2.0*n.fineRadius/n.spacing;
+        n.cellsPerDiameterBed = 2.0*n.bedRadius/n.spacing;
     }
     else
     {
-        // A dry scene: the fluid of the gravity (buoyancy) and lubrication laws
         n.fluidDensity = laws.gravity ? laws.gravity->fluidDensity : 0.0;
         n.spacing = n.tau = n.latticeTimeStep = n.mach = n.maxMach = nan;
         n.cellsPerDiameterFine = n.cellsPerDiameterBed = nan;
     }
+    const std::optional<lbm::FluidSettings>& fluid = lattice.fluid;
     n.dynamicViscosity = fluid ? fluid->units.nu*fluid->units.rho
                        : laws.lubrication ? laws.lubrication->parameters.viscosity
                                           : nan;
     if (!fluid)
         n.kinematicViscosity = n.fluidDensity > 0.0 ? n.dynamicViscosity/n.fluidDensity : nan;
-    const double mu = n.dynamicViscosity;
+    return lattice;
+}
 
-    // ---- The characteristic flow
+//- The characteristic flow: the user's -velocity, else the Poiseuille peak
+void describeFlow(const dem::Scene& scene, const Options& options, const Lattice& lattice,
+                  Numbers& n)
+{
+    const Eigen::Vector3d L = scene.box.length();
     double closestWalls = inf;
     for (int a = 0; a < 3; ++a)
         if (!scene.box.periodic(a)) closestWalls = std::min(closestWalls, L[a]);
@@ -498,29 +615,33 @@ Report checkScene(const dem::Scene& scene, const Options& options)
         n.velocitySource = "given (-velocity)";
         n.channelHeight = std::isfinite(closestWalls) ? closestWalls : L.minCoeff();
     }
-    else if (fluid && peak.valid)
+    else if (lattice.fluid && lattice.peak.valid)
     {
         n.hasFlow = true;
-        n.velocity = peak.velocity;
-        n.channelHeight = peak.gap;
+        n.velocity = lattice.peak.velocity;
+        n.channelHeight = lattice.peak.gap;
         n.velocitySource = "plane Poiseuille peak g H^2/(8 nu) between the closest walls "
                            "(an upper bound with particles in the channel)";
     }
     else
     {
-        n.velocitySource = fluid ? "no drive along a periodic axis between walls: no estimate "
-                                   "(give -velocity)"
-                                 : "no fluid section: no flow";
+        n.velocitySource = lattice.fluid ? "no drive along a periodic axis between walls: no "
+                                           "estimate (give -velocity)"
+                                         : "no fluid section: no flow";
         n.velocity = n.channelHeight = nan;
     }
     n.shearRate = n.hasFlow ? colloid::channelShearRate(n.velocity, n.channelHeight) : nan;
-    if (fluid && n.hasFlow) n.mach = fluid->units.machNumber(n.velocity);
-    else if (fluid) n.mach = nan;
+    if (lattice.fluid && n.hasFlow) n.mach = lattice.fluid->units.machNumber(n.velocity);
+    else if (lattice.fluid) n.mach = nan;
+}
 
-    // ---- Dimensionless numbers of the flow
-    const double mass = fineRho*colloid::sphereVolume(fineR);
+//- The dimensionless numbers of the flow and the drag on the fine
+void flowNumbers(const Options& options, Numbers& n)
+{
+    const double mu = n.dynamicViscosity, fineR = n.fineRadius;
+    const double mass = n.particleDensity*colloid::sphereVolume(fineR);
     const double responseTime = mu > 0.0 ? mass/colloid::stokesDragCoefficient(mu, fineR) : nan;
-    n.densityRatio = n.fluidDensity > 0.0 ? fineRho/n.fluidDensity : nan;
+    n.densityRatio = n.fluidDensity > 0.0 ? n.particleDensity/n.fluidDensity : nan;
     if (n.hasFlow && mu > 0.0)
     {
         n.reynolds = n.velocity*2.0*fineR/n.kinematicViscosity;
@@ -536,16 +657,22 @@ Report checkScene(const dem::Scene& scene, const Options& options)
     }
     else
         n.reynolds = n.stokes = n.peclet = n.stokesDrag = n.wallDrag = nan;
+}
 
-    // ---- Forces on the fine: weight, DLVO
+//- The forces on the fine: its buoyant weight and the DLVO force between two
+//  fines. Returns the largest DLVO attraction of the fine on a plate (0
+//  without DLVO)
+double fineForces(const dem::ForceLaws& laws, const Lattice& lattice, Numbers& n)
+{
+    const double fineR = n.fineRadius;
     const double g = laws.gravity ? laws.gravity->acceleration.norm()
                                   : colloid::constants::standardGravity;
     // Buoyancy: the gravity law's fluid, else the lattice's, else water (a
     // dry scene without gravity still sits in brine in the paper's eq (24))
-    const double buoyancyRho = laws.gravity ? laws.gravity->fluidDensity
-                             : fluid        ? n.fluidDensity
-                                            : assumedFluidDensity;
-    n.weight = colloid::buoyantWeight(fineR, fineRho - buoyancyRho, g);
+    const double buoyancyRho = laws.gravity    ? laws.gravity->fluidDensity
+                             : lattice.fluid ? n.fluidDensity
+                                             : assumedFluidDensity;
+    n.weight = colloid::buoyantWeight(fineR, n.particleDensity - buoyancyRho, g);
     double attractionOnPlate = 0.0;
     if (laws.dlvo)
     {
@@ -569,8 +696,13 @@ Report checkScene(const dem::Scene& scene, const Options& options)
     else
         n.debyeLength = n.dlvoCutoff = n.dlvoRange = n.maxDlvo = n.dlvoAtRange = nan;
     n.bond = laws.dlvo ? colloid::bondNumber(n.maxDlvo, n.weight) : nan;
+    return attractionOnPlate;
+}
 
-    // ---- Dislodgement, eq (27)
+//- The dislodgement number of eq (27)
+void dislodgementNumber(const dem::ForceLaws& laws, double attractionOnPlate, Numbers& n)
+{
+    const double mu = n.dynamicViscosity, fineR = n.fineRadius;
     if (n.hasFlow && mu > 0.0)
     {
         n.heleShawLift = n.fluidDensity > 0.0
@@ -584,8 +716,12 @@ Report checkScene(const dem::Scene& scene, const Options& options)
     }
     else
         n.heleShawLift = n.retainingForce = n.dislodgement = nan;
+}
 
-    // ---- DEM step bounds: the system as the solvers build it
+//- The DEM step bounds of the system as the solvers build it, and the step
+//  and sub-steps they take
+void demStepBounds(const dem::Scene& scene, const Lattice& lattice, Numbers& n)
+{
     {
         dem::Scene dry = scene;
         dry.run.timeStep = 0.0;
@@ -594,9 +730,9 @@ Report checkScene(const dem::Scene& scene, const Options& options)
         n.lubricationBound = system.lubricationStepBound();
     }
     const double bound = std::min(n.contactBound, n.lubricationBound);
-    if (fluid)
+    if (lattice.fluid)
     {
-        const int given = fluid->demSubSteps;
+        const int given = lattice.fluid->demSubSteps;
         n.subSteps = given > 0 ? given : dem::demSubStepCount(n.latticeTimeStep, bound);
         n.demStep = n.latticeTimeStep/n.subSteps;
     }
@@ -605,16 +741,24 @@ Report checkScene(const dem::Scene& scene, const Options& options)
         n.demStep = scene.run.timeStep;
         n.subSteps = nan;
     }
-    if (laws.lubrication)
+    if (scene.laws.lubrication)
     {
-        n.lubricationInnerCutoff = laws.lubrication->parameters.innerCutoff;
-        n.lubricationOuterRange = laws.lubrication->parameters.outerRange;
+        n.lubricationInnerCutoff = scene.laws.lubrication->parameters.innerCutoff;
+        n.lubricationOuterRange = scene.laws.lubrication->parameters.outerRange;
     }
     else
         n.lubricationInnerCutoff = n.lubricationOuterRange = nan;
+}
 
-    // ---- Warnings: what the run would meet
-    std::vector<std::string>& warn = report.warnings;
+//- What the run would meet: a step above a bound, Mach above the limit, an
+//  unresolved fine, a double layer inside the cut-off or cut by the range
+std::vector<std::string> runWarnings(const dem::Scene& scene, const Lattice& lattice,
+                                     const Numbers& n)
+{
+    const dem::ForceLaws& laws = scene.laws;
+    const bool fluid = bool(lattice.fluid);
+    const double bound = std::min(n.contactBound, n.lubricationBound);
+    std::vector<std::string> warn;
     if (n.demStep > bound*(1.0 + 1e-12))
     {
         warn.push_back("the DEM step " + num(n.demStep) + " s exceeds the bound "
@@ -651,172 +795,226 @@ Report checkScene(const dem::Scene& scene, const Options& options)
                        + num(100.0*n.dlvoAtRange/n.maxDlvo) + "% of its largest: the range "
                        "truncates it");
     }
+    return warn;
+}
 
-    // ---- Verdicts
+//- Brownian motion: the Peclet number of eq (25), or without a flow the
+//  thermal energy against the work of gravity over a radius and the DLVO
+//  well at the cut-off
+Verdict brownianVerdict(const dem::ForceLaws& laws, const Options& options, const Numbers& n)
+{
     const double kT = colloid::constants::boltzmann*options.temperature;
-    const bool attraction = attractionOnPlate > 0.0;
+    const double fineR = n.fineRadius;
+    Verdict v{"Brownian motion", false, false, "", ""};
+    std::ostringstream why;
+    if (n.hasFlow)
     {
-        Verdict v{"Brownian motion", false, false, "", ""};
-        std::ostringstream why;
-        if (n.hasFlow)
-        {
-            v.matters = !(n.peclet >= brownianPeclet);
-            why << "Pe = " << num(n.peclet) << " (eq (25), T = " << options.temperature
-                << " K), threshold " << brownianPeclet;
-        }
-        else
-        {
-            // No shear: thermal energy against the work of gravity over a
-            // radius and the DLVO well at the cut-off
-            const double wellDepth = laws.dlvo
-                ? std::abs(colloid::dlvoEnergySphereSphere(
-                      laws.dlvo->parameters, fineR, fineR, laws.dlvo->particlePotential,
-                      laws.dlvo->particlePotential, laws.dlvo->parameters.cutoff))
-                : 0.0;
-            const double gravityWork = laws.gravity ? n.weight*fineR : 0.0;
-            const double ratio = std::max(wellDepth, gravityWork)/kT;
-            v.matters = !(ratio >= brownianPeclet);
-            why << "no flow: the larger of the DLVO energy at the cut-off (" << num(wellDepth)
-                << " J) and the buoyant weight times a radius (" << num(gravityWork)
-                << " J) is " << num(ratio) << " k_B T, threshold " << brownianPeclet;
-        }
-        v.advice = v.matters ? "missing (not modelled)" : "not modelled (fine)";
-        v.reason = why.str();
-        report.verdicts.push_back(v);
+        v.matters = !(n.peclet >= brownianPeclet);
+        why << "Pe = " << num(n.peclet) << " (eq (25), T = " << options.temperature
+            << " K), threshold " << brownianPeclet;
     }
+    else
     {
-        Verdict v{"gravity", bool(laws.gravity), true, "", ""};
-        const bool belowDlvo = laws.dlvo && n.weight < negligibleFraction*n.maxDlvo;
-        const bool belowDrag = !n.hasFlow || n.weight < negligibleFraction*n.stokesDrag;
-        v.matters = !(belowDlvo && belowDrag);
-        std::ostringstream why;
-        why << "buoyant weight " << num(n.weight) << " N; Bo = " << num(n.bond)
-            << " (eq (24), negligible above " << 1.0/negligibleFraction << ")";
-        if (n.hasFlow)
-            why << "; weight / Stokes drag 6 pi mu r u = " << num(n.weight/n.stokesDrag)
-                << " (negligible below " << negligibleFraction << ")";
-        v.reason = why.str();
-        v.advice = advise(v.active, v.matters);
-        report.verdicts.push_back(v);
+        const double wellDepth = laws.dlvo
+            ? std::abs(colloid::dlvoEnergySphereSphere(
+                  laws.dlvo->parameters, fineR, fineR, laws.dlvo->particlePotential,
+                  laws.dlvo->particlePotential, laws.dlvo->parameters.cutoff))
+            : 0.0;
+        const double gravityWork = laws.gravity ? n.weight*fineR : 0.0;
+        const double ratio = std::max(wellDepth, gravityWork)/kT;
+        v.matters = !(ratio >= brownianPeclet);
+        why << "no flow: the larger of the DLVO energy at the cut-off (" << num(wellDepth)
+            << " J) and the buoyant weight times a radius (" << num(gravityWork)
+            << " J) is " << num(ratio) << " k_B T, threshold " << brownianPeclet;
     }
-    {
-        Verdict v{"DLVO", bool(laws.dlvo), true, "", ""};
-        std::ostringstream why;
-        if (laws.dlvo)
-        {
-            // Against the weight, which every particle feels; not against the
-            // drag: a fine sheltered in a bed or a pocket feels much less of
-            // it than one exposed to the flow, and DLVO is what holds it
-            const double weight = laws.gravity ? n.weight : 0.0;
-            v.matters = !(weight > 0.0 && n.maxDlvo < negligibleFraction*weight);
-            why << "largest |F| " << num(n.maxDlvo) << " N (at the cut-off h_c = "
-                << num(n.dlvoCutoff) << " m, Debye length " << num(n.debyeLength)
-                << " m = " << num(n.debyeLength/n.dlvoCutoff) << " h_c); against the weight "
-                << num(weight) << " N (negligible below " << negligibleFraction << " of it)";
-            if (n.hasFlow && n.maxDlvo < negligibleFraction*n.wallDrag)
-                why << "; the drag on an exposed fine at the wall, " << num(n.wallDrag)
-                    << " N, detaches it regardless, but DLVO still holds the sheltered ones";
-        }
-        else
-        {
-            v.matters = false;
-            why << "no DLVO parameters in the scene to judge it by";
-        }
-        v.reason = why.str();
-        v.advice = advise(v.active, v.matters);
-        report.verdicts.push_back(v);
-    }
-    {
-        Verdict v{"lubrication", bool(laws.lubrication), true, "", ""};
-        std::ostringstream why;
-        // Gaps above a cell are resolved by the lattice; eq (23) adds nothing
-        // beyond h_N
-        double resolved = fluid ? n.spacing : 0.0;
-        if (laws.lubrication) resolved = std::max(resolved, n.lubricationOuterRange);
-        // What pulls a free particle onto a surface (a flow along the walls
-        // carries it parallel to them)
-        const bool closing = attraction || bool(laws.gravity);
-        if (n.freeParticles == 0)
-        {
-            v.matters = false;
-            why << "no particle moves";
-        }
-        else if (!(resolved > 0.0))
-        {
-            v.matters = false;
-            why << "no fluid and no lubrication range: nothing to judge the gaps by";
-        }
-        else
-        {
-            v.matters = n.smallestGap < resolved || closing;
-            why << "smallest gap of a free particle " << num(n.smallestGap) << " m against "
-                << num(resolved) << " m (" << (fluid ? "a cell" : "") << (fluid && laws.lubrication ? ", " : "")
-                << (laws.lubrication ? "h_N" : "") << ")";
-            if (closing)
-                why << "; " << (attraction ? "DLVO attraction" : "gravity") << " can close the gaps";
-        }
-        if (laws.lubrication)
-            why << "; its step bound " << num(n.lubricationBound) << " s (eq (14): "
-                << num(n.contactBound) << " s)";
-        v.reason = why.str();
-        v.advice = advise(v.active, v.matters);
-        report.verdicts.push_back(v);
-    }
-    {
-        Verdict v{"contact", bool(laws.contact), n.freeParticles > 0, "", ""};
-        v.reason = n.freeParticles > 0 ? "free particles can touch" : "no particle moves";
-        v.advice = advise(v.active, v.matters);
-        report.verdicts.push_back(v);
-    }
-    {
-        const bool drive = fluid && fluid->drive != lbm::FluidSettings::Drive::none;
-        Verdict v{"fluid", n.hasFluid, n.hasFluid && (drive || n.freeParticles > 0), "", ""};
-        v.reason = !n.hasFluid ? "DEM only by the scene's choice (no drag on the particles)"
-                 : drive       ? "a driven flow"
-                 : n.freeParticles > 0 ? "no drive, but free particles move the fluid"
-                                       : "no drive and no particle moves: the lattice adds "
-                                         "nothing (a scene without a fluid section runs DEM only)";
-        v.advice = advise(v.active, v.matters);
-        report.verdicts.push_back(v);
-    }
+    v.advice = v.matters ? "missing (not modelled)" : "not modelled (fine)";
+    v.reason = why.str();
+    return v;
+}
 
-    // ---- Resolution for the requested accuracy
-    if (fluid || options.openFoamCase)
+//- Gravity: negligible below 1% of the largest DLVO force and of the drag
+Verdict gravityVerdict(const dem::ForceLaws& laws, const Numbers& n)
+{
+    Verdict v{"gravity", bool(laws.gravity), true, "", ""};
+    const bool belowDlvo = laws.dlvo && n.weight < negligibleFraction*n.maxDlvo;
+    const bool belowDrag = !n.hasFlow || n.weight < negligibleFraction*n.stokesDrag;
+    v.matters = !(belowDlvo && belowDrag);
+    std::ostringstream why;
+    why << "buoyant weight " << num(n.weight) << " N; Bo = " << num(n.bond)
+        << " (eq (24), negligible above " << 1.0/negligibleFraction << ")";
+    if (n.hasFlow)
+        why << "; weight / Stokes drag 6 pi mu r u = " << num(n.weight/n.stokesDrag)
+            << " (negligible below " << negligibleFraction << ")";
+    v.reason = why.str();
+    v.advice = advise(v.active, v.matters);
+    return v;
+}
+
+//- DLVO: negligible below 1% of the weight, which every particle feels; not
+//  of the drag: a fine sheltered in a bed or a pocket feels much less of it
+//  than one exposed to the flow, and DLVO is what holds it
+Verdict dlvoVerdict(const dem::ForceLaws& laws, const Numbers& n)
+{
+    Verdict v{"DLVO", bool(laws.dlvo), true, "", ""};
+    std::ostringstream why;
+    if (laws.dlvo)
     {
-        AccuracyTable table;
-        if (options.accuracyTable.empty()) table = builtInAccuracyTable();
-        else
-        {
-            try
-            {
-                table = readAccuracyTable(options.accuracyTable);
-            }
-            catch (const std::runtime_error& e)
-            {
-                if (!options.accuracyTableFound) throw;
-                // The study's table, found rather than asked for, may be
-                // half written while the study runs: the built-in one
-                report.warnings.push_back(std::string(e.what()) + ": the built-in table is used");
-                table = builtInAccuracyTable();
-            }
-        }
-        std::vector<std::string> methods;
-        if (fluid) methods.push_back(n.solidCollision);
-        if (options.openFoamCase) methods.push_back("resolvedDemFoam");
-        for (const std::string& m : methods)
-        {
-            Resolution r = resolutionFor(table, m, fluid ? n.tau : 0.0, n.solidFraction,
-                                         n.cellsPerDiameterFine, options.accuracy);
-            if (r.row.empty() && table.source != builtInAccuracyTable().source)
-            {
-                // The study's table has no such method: the built-in one
-                r = resolutionFor(builtInAccuracyTable(), m, fluid ? n.tau : 0.0, n.solidFraction,
-                                  n.cellsPerDiameterFine, options.accuracy);
-                r.note = "not in " + table.source + ": " + r.note;
-            }
-            report.resolutions.push_back(r);
-        }
+        const double weight = laws.gravity ? n.weight : 0.0;
+        v.matters = !(weight > 0.0 && n.maxDlvo < negligibleFraction*weight);
+        why << "largest |F| " << num(n.maxDlvo) << " N (at the cut-off h_c = "
+            << num(n.dlvoCutoff) << " m, Debye length " << num(n.debyeLength)
+            << " m = " << num(n.debyeLength/n.dlvoCutoff) << " h_c); against the weight "
+            << num(weight) << " N (negligible below " << negligibleFraction << " of it)";
+        if (n.hasFlow && n.maxDlvo < negligibleFraction*n.wallDrag)
+            why << "; the drag on an exposed fine at the wall, " << num(n.wallDrag)
+                << " N, detaches it regardless, but DLVO still holds the sheltered ones";
     }
+    else
+    {
+        v.matters = false;
+        why << "no DLVO parameters in the scene to judge it by";
+    }
+    v.reason = why.str();
+    v.advice = advise(v.active, v.matters);
+    return v;
+}
+
+//- Lubrication: gaps above a cell are resolved by the lattice, and eq (23)
+//  adds nothing beyond h_N; what pulls a free particle onto a surface keeps
+//  it on (a flow along the walls carries it parallel to them)
+Verdict lubricationVerdict(const dem::ForceLaws& laws, bool fluid, bool attraction,
+                           const Numbers& n)
+{
+    Verdict v{"lubrication", bool(laws.lubrication), true, "", ""};
+    std::ostringstream why;
+    double resolved = fluid ? n.spacing : 0.0;
+    if (laws.lubrication) resolved = std::max(resolved, n.lubricationOuterRange);
+    const bool closing = attraction || bool(laws.gravity);
+    if (n.freeParticles == 0)
+    {
+        v.matters = false;
+        why << "no particle moves";
+    }
+    else if (!(resolved > 0.0))
+    {
+        v.matters = false;
+        why << "no fluid and no lubrication range: nothing to judge the gaps by";
+    }
+    else
+    {
+        v.matters = n.smallestGap < resolved || closing;
+        why << "smallest gap of a free particle " << num(n.smallestGap) << " m against "
+            << num(resolved) << " m (" << (fluid ? "a cell" : "") << (fluid && laws.lubrication ? ", " : "")
+            << (laws.lubrication ? "h_N" : "") << ")";
+        if (closing)
+            why << "; " << (attraction ? "DLVO attraction" : "gravity") << " can close the gaps";
+    }
+    if (laws.lubrication)
+        why << "; its step bound " << num(n.lubricationBound) << " s (eq (14): "
+            << num(n.contactBound) << " s)";
+    v.reason = why.str();
+    v.advice = advise(v.active, v.matters);
+    return v;
+}
+
+Verdict contactVerdict(const dem::ForceLaws& laws, const Numbers& n)
+{
+    Verdict v{"contact", bool(laws.contact), n.freeParticles > 0, "", ""};
+    v.reason = n.freeParticles > 0 ? "free particles can touch" : "no particle moves";
+    v.advice = advise(v.active, v.matters);
+    return v;
+}
+
+Verdict fluidVerdict(const Lattice& lattice, const Numbers& n)
+{
+    const auto& fluid = lattice.fluid;
+    const bool drive = fluid && fluid->drive != lbm::FluidSettings::Drive::none;
+    Verdict v{"fluid", n.hasFluid, n.hasFluid && (drive || n.freeParticles > 0), "", ""};
+    v.reason = !n.hasFluid ? "DEM only by the scene's choice (no drag on the particles)"
+             : drive       ? "a driven flow"
+             : n.freeParticles > 0 ? "no drive, but free particles move the fluid"
+                                   : "no drive and no particle moves: the lattice adds "
+                                     "nothing (a scene without a fluid section runs DEM only)";
+    v.advice = advise(v.active, v.matters);
+    return v;
+}
+
+//- The accuracy table asked for, else the study's when found (the built-in
+//  one, with a warning, when that is unreadable), else the built-in one
+AccuracyTable accuracyTable(const Options& options, std::vector<std::string>& warnings)
+{
+    if (options.accuracyTable.empty()) return builtInAccuracyTable();
+    try
+    {
+        return readAccuracyTable(options.accuracyTable);
+    }
+    catch (const std::runtime_error& e)
+    {
+        if (!options.accuracyTableFound) throw;
+        // The study's table, found rather than asked for, may be half
+        // written while the study runs: the built-in one
+        warnings.push_back(std::string(e.what()) + ": the built-in table is used");
+        return builtInAccuracyTable();
+    }
+}
+
+//- The resolution for the requested accuracy of each method the scene runs
+//  with: lbmDem's operator, and resolvedDemFoam for an OpenFOAM case
+std::vector<Resolution> resolutions(const Options& options, const Lattice& lattice,
+                                    const Numbers& n, std::vector<std::string>& warnings)
+{
+    const bool fluid = bool(lattice.fluid);
+    if (!fluid && !options.openFoamCase) return {};
+    const AccuracyTable table = accuracyTable(options, warnings);
+    std::vector<std::string> methods;
+    if (fluid) methods.push_back(n.solidCollision);
+    if (options.openFoamCase) methods.push_back("resolvedDemFoam");
+    std::vector<Resolution> result;
+    for (const std::string& m : methods)
+    {
+        Resolution r = resolutionFor(table, m, fluid ? n.tau : 0.0, n.solidFraction,
+                                     n.cellsPerDiameterFine, options.accuracy);
+        if (r.row.empty() && table.source != builtInAccuracyTable().source)
+        {
+            // The study's table has no such method: the built-in one
+            r = resolutionFor(builtInAccuracyTable(), m, fluid ? n.tau : 0.0, n.solidFraction,
+                              n.cellsPerDiameterFine, options.accuracy);
+            r.note = "not in " + table.source + ": " + r.note;
+        }
+        result.push_back(r);
+    }
+    return result;
+}
+
+} // namespace
+
+Report checkScene(const dem::Scene& scene, const Options& options)
+{
+    Report report;
+    report.scene = scene.file;
+    report.options = options;
+    if (scene.document.contains("description") && scene.document["description"].is_string())
+        report.description = scene.document["description"].get<std::string>();
+    Numbers& n = report.numbers;
+    const dem::ForceLaws& laws = scene.laws;
+
+    describeParticles(scene, n);
+    const Lattice lattice = describeFluid(scene, n);
+    describeFlow(scene, options, lattice, n);
+    flowNumbers(options, n);
+    const double attractionOnPlate = fineForces(laws, lattice, n);
+    dislodgementNumber(laws, attractionOnPlate, n);
+    demStepBounds(scene, lattice, n);
+    report.warnings = runWarnings(scene, lattice, n);
+
+    report.verdicts.push_back(brownianVerdict(laws, options, n));
+    report.verdicts.push_back(gravityVerdict(laws, n));
+    report.verdicts.push_back(dlvoVerdict(laws, n));
+    report.verdicts.push_back(lubricationVerdict(laws, bool(lattice.fluid), attractionOnPlate > 0.0, n));
+    report.verdicts.push_back(contactVerdict(laws, n));
+    report.verdicts.push_back(fluidVerdict(lattice, n));
+
+    report.resolutions = resolutions(options, lattice, n, report.warnings);
     return report;
 }
 
