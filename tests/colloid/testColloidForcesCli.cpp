@@ -105,6 +105,13 @@ TEST(ColloidForcesCli, HelpDocumentsEveryOptionWithUnits)
         EXPECT_NE(r.out.find(option), std::string::npos) << option;
     }
     EXPECT_NE(r.out.find("[Pa s]"), std::string::npos);
+    for (const char* text :
+         {"Output columns: h_m,vdw_N,edl_N,dlvo_N,lubrication_N", "combined by eq (6)",
+          "kappa from eq (7b)", "zhang (eq 8, default) or hhf (eq 7a)",
+          "the paper's 8 cells per diameter", "space them geometrically", "--help"})
+    {
+        EXPECT_NE(r.out.find(text), std::string::npos) << text;
+    }
     EXPECT_NE(r.out.find("[mol/m^3]"), std::string::npos);
 }
 
@@ -156,13 +163,13 @@ std::string badInputName(const ::testing::TestParamInfo<BadInput>& info)
 INSTANTIATE_TEST_SUITE_P(
     BadInputs, ColloidForcesCliRejects,
     ::testing::Values(
-        BadInput{minimal({"--radius", "1e-6"}), "unknown option --radius"},
-        BadInput{minimal({"stray"}), "unexpected argument 'stray'"},
-        BadInput{minimal({"--r1", "abc"}), "--r1 expects a radius in m, got 'abc'"},
-        BadInput{minimal({"--r1", "1e-6x"}), "--r1 expects a radius in m"},
-        BadInput{minimal({"--h-max", "nan"}), "--h-max expects a separation in m"},
-        BadInput{minimal({"--n", "2.5"}), "--n expects a whole number"},
-        BadInput{minimal({"--r1"}), "--r1 expects a radius in m, got nothing"},
+        BadInput{minimal({"--radius", "1e-6"}), "not expected: 1e-6 --radius"},
+        BadInput{minimal({"stray"}), "not expected: stray"},
+        BadInput{minimal({"--r1", "abc"}), "--r1: expected a radius in m, got 'abc'"},
+        BadInput{minimal({"--r1", "1e-6x"}), "--r1: expected a radius in m"},
+        BadInput{minimal({"--h-max", "nan"}), "--h-max: expected a separation in m, got 'nan'"},
+        BadInput{minimal({"--n", "2.5"}), "--n: expected a whole number"},
+        BadInput{minimal({"--r1"}), "--r1: 1 required R missing"},
         BadInput{minimal({"--r1", "-2e-6"}), "--r1 must be positive"},
         BadInput{minimal({"--r1", "0"}), "--r1 must be positive"},
         BadInput{minimal({"--r2", "-1e-6"}), "--r2 must be positive"},
@@ -191,6 +198,20 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{minimal({"--geometry", "plate"}), "--geometry expects sphere-sphere or sphere-plate"},
         BadInput{minimal({"--cutoff", "-1e-9"}), "--cutoff must not be negative"},
         BadInput{minimal({"--eps-r", "0"}), "--eps-r must be positive"},
-        BadInput{minimal({"--log=yes"}), "--log takes no value"},
-        BadInput{minimal({"--n", "3", "--n", "4"}), "--n is given twice"}),
+        BadInput{minimal({"--log=yes"}), "log was given a disallowed flag override"},
+        BadInput{minimal({"--n", "3", "--n", "4"}), "--n: At Most 1 required but received 2"},
+        // Absurd values: not numbers a double holds, or forces it cannot
+        BadInput{minimal({"--r1", "inf"}), "--r1: expected a radius in m, got 'inf'"},
+        BadInput{minimal({"--psi1", "nan"}), "--psi1: expected a surface potential in V, got 'nan'"},
+        BadInput{minimal({"--hamaker", "1e999"}), "--hamaker: expected a Hamaker constant in J"},
+        BadInput{minimal({"--n", "1e300"}), "--n: expected a whole number of separations"},
+        BadInput{minimal({"--n", "99999999999999999999"}), "--n: expected a whole number"},
+        BadInput{minimal({"--salinity"}), "--salinity: 1 required C missing"},
+        BadInput{minimal({"--r1", "1e300"}), "the force edl_N at h = 1e-09 m is not a finite number"},
+        BadInput{minimal({"--psi1", "1e300"}), "the force edl_N at h = 1e-09 m is not a finite"},
+        BadInput{minimal({"--h-min", "-1e300"}), "--h-min must be positive"},
+        BadInput{minimal({"--h-max", "1e300", "--log"}), "the separation h_m is not a finite number"},
+        BadInput{minimal({"--h-max", "1e300", "--n", "3", "--log", "--h-min", "1e-300",
+                          "--cutoff", "0"}),
+                 "the force vdw_N at h = 1e-300 m is not a finite number"}),
     badInputName);

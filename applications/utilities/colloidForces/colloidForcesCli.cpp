@@ -1,5 +1,7 @@
 #include "colloidForcesCli.h"
 
+#include "cli/commandLine.h"
+
 #include "colloid/constants.h"
 #include "colloid/dlvo.h"
 #include "colloid/electricDoubleLayer.h"
@@ -14,6 +16,8 @@
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace fines::colloidForces
 {
@@ -21,9 +25,9 @@ namespace fines::colloidForces
 namespace
 {
 
-const char* const helpText = R"(Usage: colloidForces [OPTIONS]
-
-Print the DLVO and lubrication normal forces between two spheres, or a sphere
+//- What --help says above the options (CLI11 lists the options below it,
+//  in the groups of optionSpecs())
+const char* const description = R"(Print the DLVO and lubrication normal forces between two spheres, or a sphere
 and a plate, as CSV over a range of surface separations. Positive forces push
 the surfaces apart (repulsion). All values are SI.
 
@@ -32,45 +36,7 @@ Output columns: h_m,vdw_N,edl_N,dlvo_N,lubrication_N
   edl_N          electric double layer force, eq (8) or -dV/dh of eq (7a)
   dlvo_N         vdw_N + edl_N
   lubrication_N  eq (23); positive when the surfaces approach; zero without --viscosity
-Below the cut-off separation the DLVO forces are held at their value there.
-
-Geometry:
-  --geometry G          sphere-sphere (default) or sphere-plate
-  --r1 R                radius of particle 1 [m] (default 2e-6, the paper's fines)
-  --r2 R                radius of particle 2 [m] (default: r1; ignored for sphere-plate)
-
-van der Waals (exactly one of):
-  --hamaker A           Hamaker constant A132 [J] (paper, Table 5: 2.02e-21)
-  --A11 A --A22 A --A33 A
-                        Hamaker constants of particle, surface and fluid [J],
-                        combined by eq (6) (paper, Table 1: 6e-20 6e-20 4e-20)
-
-Electric double layer:
-  --debye-length L      Debye length 1/kappa [m] (paper, Table 5: 6.05e-10), or
-  --salinity C          salt concentration [mol/m^3]; kappa from eq (7b)
-  --valence z           valence of the symmetric z:z salt for --salinity [-] (default 1)
-  --psi1 V              surface potential of particle 1 [V] (default -0.030, Table 5)
-  --psi2 V              surface potential of particle 2 or the plate [V] (default: psi1)
-  --eps-r E             relative permittivity of the brine [-] (default 78.5)
-  --edl M               zhang (eq 8, default) or hhf (eq 7a)
-  --cutoff H            DLVO cut-off separation h_c [m] (default 1% of the smaller radius)
-
-Lubrication (eq 23; only with --viscosity):
-  --viscosity MU        dynamic viscosity [Pa s] (water: 1e-3)
-  --approach-velocity V approach speed of the surfaces [m/s]; required with --viscosity
-  --lub-inner H         inner cut-off h_min [m] (default 1% of the smaller radius)
-  --lub-outer H         outer range h_N [m], zero force beyond it
-                        (default 25% of the smaller radius: one lattice spacing at
-                        the paper's 8 cells per diameter)
-
-Separations:
-  --h-min H             smallest separation [m] (default 1e-9)
-  --h-max H             largest separation [m] (default 1e-7)
-  --n N                 number of separations (default 100)
-  --log                 space them geometrically (default: linearly)
-
-  --help                print this help and exit
-)";
+Below the cut-off separation the DLVO forces are held at their value there.)";
 
 enum class Kind
 {
@@ -82,37 +48,72 @@ enum class Kind
 
 struct OptionSpec
 {
+    const char* name;
+    //- The value's name in --help ("R" for a radius)
+    const char* placeholder;
     Kind kind;
+    //- What a value must be, for the message that rejects one
     const char* expected;
+    const char* group;
+    const char* help;
 };
 
-const std::map<std::string, OptionSpec>& optionSpecs()
+const char* const geometryGroup = "Geometry";
+const char* const vanDerWaalsGroup = "van der Waals (exactly one of --hamaker or --A11 --A22 --A33)";
+const char* const edlGroup = "Electric double layer";
+const char* const lubricationGroup = "Lubrication (eq 23; only with --viscosity)";
+const char* const separationGroup = "Separations";
+
+const std::vector<OptionSpec>& optionSpecs()
 {
-    static const std::map<std::string, OptionSpec> specs{
-        {"geometry", {Kind::word, "sphere-sphere or sphere-plate"}},
-        {"r1", {Kind::number, "a radius in m"}},
-        {"r2", {Kind::number, "a radius in m"}},
-        {"hamaker", {Kind::number, "a Hamaker constant in J"}},
-        {"A11", {Kind::number, "a Hamaker constant in J"}},
-        {"A22", {Kind::number, "a Hamaker constant in J"}},
-        {"A33", {Kind::number, "a Hamaker constant in J"}},
-        {"debye-length", {Kind::number, "a length in m"}},
-        {"salinity", {Kind::number, "a concentration in mol/m^3"}},
-        {"valence", {Kind::number, "an ion valence"}},
-        {"psi1", {Kind::number, "a surface potential in V"}},
-        {"psi2", {Kind::number, "a surface potential in V"}},
-        {"eps-r", {Kind::number, "a relative permittivity"}},
-        {"edl", {Kind::word, "zhang or hhf"}},
-        {"cutoff", {Kind::number, "a separation in m"}},
-        {"viscosity", {Kind::number, "a dynamic viscosity in Pa s"}},
-        {"approach-velocity", {Kind::number, "a velocity in m/s"}},
-        {"lub-inner", {Kind::number, "a separation in m"}},
-        {"lub-outer", {Kind::number, "a separation in m"}},
-        {"h-min", {Kind::number, "a separation in m"}},
-        {"h-max", {Kind::number, "a separation in m"}},
-        {"n", {Kind::integer, "a whole number of separations"}},
-        {"log", {Kind::flag, ""}},
-        {"help", {Kind::flag, ""}},
+    static const std::vector<OptionSpec> specs{
+        {"geometry", "G", Kind::word, "sphere-sphere or sphere-plate", geometryGroup,
+         "sphere-sphere (default) or sphere-plate"},
+        {"r1", "R", Kind::number, "a radius in m", geometryGroup,
+         "radius of particle 1 [m] (default 2e-6, the paper's fines)"},
+        {"r2", "R", Kind::number, "a radius in m", geometryGroup,
+         "radius of particle 2 [m] (default: r1; ignored for sphere-plate)"},
+        {"hamaker", "A", Kind::number, "a Hamaker constant in J", vanDerWaalsGroup,
+         "Hamaker constant A132 [J] (paper, Table 5: 2.02e-21)"},
+        {"A11", "A", Kind::number, "a Hamaker constant in J", vanDerWaalsGroup,
+         "Hamaker constant of the particle [J] (paper, Table 1: 6e-20);\n"
+         "--A11 --A22 --A33 go together, combined by eq (6)"},
+        {"A22", "A", Kind::number, "a Hamaker constant in J", vanDerWaalsGroup,
+         "Hamaker constant of the surface [J] (paper, Table 1: 6e-20)"},
+        {"A33", "A", Kind::number, "a Hamaker constant in J", vanDerWaalsGroup,
+         "Hamaker constant of the fluid [J] (paper, Table 1: 4e-20)"},
+        {"debye-length", "L", Kind::number, "a length in m", edlGroup,
+         "Debye length 1/kappa [m] (paper, Table 5: 6.05e-10), or"},
+        {"salinity", "C", Kind::number, "a concentration in mol/m^3", edlGroup,
+         "salt concentration [mol/m^3]; kappa from eq (7b)"},
+        {"valence", "z", Kind::number, "an ion valence", edlGroup,
+         "valence of the symmetric z:z salt for --salinity [-] (default 1)"},
+        {"psi1", "V", Kind::number, "a surface potential in V", edlGroup,
+         "surface potential of particle 1 [V] (default -0.030, Table 5)"},
+        {"psi2", "V", Kind::number, "a surface potential in V", edlGroup,
+         "surface potential of particle 2 or the plate [V] (default: psi1)"},
+        {"eps-r", "E", Kind::number, "a relative permittivity", edlGroup,
+         "relative permittivity of the brine [-] (default 78.5)"},
+        {"edl", "M", Kind::word, "zhang or hhf", edlGroup, "zhang (eq 8, default) or hhf (eq 7a)"},
+        {"cutoff", "H", Kind::number, "a separation in m", edlGroup,
+         "DLVO cut-off separation h_c [m] (default 1% of the smaller radius)"},
+        {"viscosity", "MU", Kind::number, "a dynamic viscosity in Pa s", lubricationGroup,
+         "dynamic viscosity [Pa s] (water: 1e-3)"},
+        {"approach-velocity", "V", Kind::number, "a velocity in m/s", lubricationGroup,
+         "approach speed of the surfaces [m/s]; required with --viscosity"},
+        {"lub-inner", "H", Kind::number, "a separation in m", lubricationGroup,
+         "inner cut-off h_min [m] (default 1% of the smaller radius)"},
+        {"lub-outer", "H", Kind::number, "a separation in m", lubricationGroup,
+         "outer range h_N [m], zero force beyond it\n"
+         "(default 25% of the smaller radius: one lattice spacing at\n"
+         "the paper's 8 cells per diameter)"},
+        {"h-min", "H", Kind::number, "a separation in m", separationGroup,
+         "smallest separation [m] (default 1e-9)"},
+        {"h-max", "H", Kind::number, "a separation in m", separationGroup,
+         "largest separation [m] (default 1e-7)"},
+        {"n", "N", Kind::integer, "a whole number of separations", separationGroup,
+         "number of separations (default 100)"},
+        {"log", "", Kind::flag, "", separationGroup, "space them geometrically (default: linearly)"},
     };
     return specs;
 }
@@ -123,104 +124,45 @@ struct InputError : std::runtime_error
     using std::runtime_error::runtime_error;
 };
 
-//- The options as given: name -> value (empty for flags)
+//- The options of a command line, declared on a CLI11 app: each value is
+//  kept as its text and read by std::stod, as the force laws' tests read
+//  theirs (CLI11 reads a double through long double)
 class Arguments
 {
 public:
-    explicit Arguments(const std::vector<std::string>& args)
+    explicit Arguments(CLI::App& app) : app_(app)
     {
-        for (std::size_t i = 0; i < args.size(); ++i)
+        for (const OptionSpec& spec : optionSpecs())
         {
-            const std::string& arg = args[i];
-            if (arg.rfind("--", 0) != 0)
+            const std::string name = std::string("--") + spec.name;
+            if (spec.kind == Kind::flag)
             {
-                throw InputError("unexpected argument '" + arg
-                                 + "': options start with -- (see --help)");
-            }
-            std::string name = arg.substr(2);
-            std::optional<std::string> value;
-            if (const auto eq = name.find('='); eq != std::string::npos)
-            {
-                value = name.substr(eq + 1);
-                name = name.substr(0, eq);
-            }
-            const auto spec = optionSpecs().find(name);
-            if (spec == optionSpecs().end())
-            {
-                throw InputError("unknown option --" + name + " (see --help)");
-            }
-            if (given_.count(name))
-            {
-                throw InputError("option --" + name + " is given twice");
-            }
-            if (spec->second.kind == Kind::flag)
-            {
-                if (value)
-                {
-                    throw InputError("option --" + name + " takes no value");
-                }
-                given_[name] = "";
+                app.add_flag(name, spec.help)->group(spec.group)->disable_flag_override();
                 continue;
             }
-            if (!value)
-            {
-                if (i + 1 >= args.size())
-                {
-                    throw InputError("option --" + name + " expects "
-                                     + spec->second.expected + ", got nothing");
-                }
-                value = args[++i];
-            }
-            given_[name] = *value;
-            checkValue(name, spec->second);
+            CLI::Option* option = app.add_option(name, text_[spec.name], spec.help)
+                                      ->type_name(spec.placeholder)
+                                      ->group(spec.group);
+            if (spec.kind == Kind::number) option->check(cli::finiteNumber(spec.expected));
+            if (spec.kind == Kind::integer) option->check(cli::wholeNumber(spec.expected));
         }
     }
 
-    bool has(const std::string& name) const { return given_.count(name) > 0; }
+    bool has(const std::string& name) const { return app_.count("--" + name) > 0; }
 
     double number(const std::string& name, double fallback) const
     {
-        return has(name) ? std::stod(given_.at(name)) : fallback;
+        return has(name) ? std::stod(text_.at(name)) : fallback;
     }
 
     std::string word(const std::string& name, const std::string& fallback) const
     {
-        return has(name) ? given_.at(name) : fallback;
+        return has(name) ? text_.at(name) : fallback;
     }
 
 private:
-    void checkValue(const std::string& name, const OptionSpec& spec) const
-    {
-        const std::string& text = given_.at(name);
-        if (spec.kind == Kind::word)
-        {
-            return;
-        }
-        std::size_t used = 0;
-        bool ok = !text.empty();
-        try
-        {
-            if (spec.kind == Kind::integer)
-            {
-                (void)std::stol(text, &used);
-            }
-            else
-            {
-                ok = ok && std::isfinite(std::stod(text, &used));
-            }
-        }
-        catch (const std::exception&)
-        {
-            ok = false;
-        }
-        if (!ok || used != text.size())
-        {
-            throw InputError("option --" + name + " expects " + spec.expected
-                             + ", got '" + text + "'");
-        }
-    }
-
-    std::map<std::string, std::string> given_;
+    const CLI::App& app_;
+    std::map<std::string, std::string> text_;
 };
 
 enum class Geometry
@@ -329,10 +271,13 @@ double inverseDebyeLengthFrom(const Arguments& a)
                                                     a.number("valence", 1.0));
 }
 
-Settings settingsFrom(const Arguments& a)
+double smallerRadius(const Settings& s)
 {
-    Settings s;
+    return s.geometry == Geometry::spherePlate ? s.r1 : std::min(s.r1, s.r2);
+}
 
+void readGeometry(const Arguments& a, Settings& s)
+{
     const std::string geometry = a.word("geometry", "sphere-sphere");
     if (geometry == "sphere-plate") s.geometry = Geometry::spherePlate;
     else if (geometry != "sphere-sphere")
@@ -345,9 +290,10 @@ Settings settingsFrom(const Arguments& a)
     requirePositive("r1", s.r1);
     s.r2 = a.number("r2", s.r1);
     requirePositive("r2", s.r2);
-    const double smallerRadius =
-        s.geometry == Geometry::spherePlate ? s.r1 : std::min(s.r1, s.r2);
+}
 
+void readDlvo(const Arguments& a, Settings& s)
+{
     s.psi1 = a.number("psi1", s.psi1);
     s.psi2 = a.number("psi2", s.psi1);
 
@@ -364,9 +310,12 @@ Settings settingsFrom(const Arguments& a)
         throw InputError("option --edl expects zhang or hhf, got '" + edl + "'");
     }
     s.dlvo.edlModel = *model;
-    s.dlvo.cutoff = a.number("cutoff", 0.01*smallerRadius);
+    s.dlvo.cutoff = a.number("cutoff", 0.01*smallerRadius(s));
     requireNonNegative("cutoff", s.dlvo.cutoff);
+}
 
+void readLubrication(const Arguments& a, Settings& s)
+{
     const bool viscosity = a.has("viscosity");
     if (viscosity != a.has("approach-velocity"))
     {
@@ -384,26 +333,27 @@ Settings settingsFrom(const Arguments& a)
                                  + " needs --viscosity and --approach-velocity");
             }
         }
+        return;
     }
-    else
+    colloid::LubricationParameters lub;
+    lub.viscosity = a.number("viscosity", 0.0);
+    requirePositive("viscosity", lub.viscosity);
+    lub.innerCutoff = a.number("lub-inner", 0.01*smallerRadius(s));
+    requireNonNegative("lub-inner", lub.innerCutoff);
+    lub.outerRange = a.number("lub-outer", 0.25*smallerRadius(s));
+    if (!(lub.outerRange > lub.innerCutoff))
     {
-        colloid::LubricationParameters lub;
-        lub.viscosity = a.number("viscosity", 0.0);
-        requirePositive("viscosity", lub.viscosity);
-        lub.innerCutoff = a.number("lub-inner", 0.01*smallerRadius);
-        requireNonNegative("lub-inner", lub.innerCutoff);
-        lub.outerRange = a.number("lub-outer", 0.25*smallerRadius);
-        if (!(lub.outerRange > lub.innerCutoff))
-        {
-            std::ostringstream msg;
-            msg << "option --lub-outer must exceed --lub-inner (" << lub.innerCutoff
-                << " m), got " << lub.outerRange;
-            throw InputError(msg.str());
-        }
-        s.lubrication = lub;
-        s.approachVelocity = a.number("approach-velocity", 0.0);
+        std::ostringstream msg;
+        msg << "option --lub-outer must exceed --lub-inner (" << lub.innerCutoff
+            << " m), got " << lub.outerRange;
+        throw InputError(msg.str());
     }
+    s.lubrication = lub;
+    s.approachVelocity = a.number("approach-velocity", 0.0);
+}
 
+void readSeparations(const Arguments& a, Settings& s)
+{
     s.hMin = a.number("h-min", s.hMin);
     requirePositive("h-min", s.hMin);
     s.hMax = a.number("h-max", s.hMax);
@@ -421,6 +371,15 @@ Settings settingsFrom(const Arguments& a)
                          + std::to_string(s.n));
     }
     s.logSpacing = a.has("log");
+}
+
+Settings settingsFrom(const Arguments& a)
+{
+    Settings s;
+    readGeometry(a, s);
+    readDlvo(a, s);
+    readLubrication(a, s);
+    readSeparations(a, s);
     return s;
 }
 
@@ -432,36 +391,79 @@ double separation(const Settings& s, long i)
                         : s.hMin + t*(s.hMax - s.hMin);
 }
 
+//- One line of the table: h_m,vdw_N,edl_N,dlvo_N,lubrication_N
+struct TableRow
+{
+    double h;
+    colloid::DlvoForce dlvo;
+    double lubrication;
+};
+
+TableRow tableRow(const Settings& s, double h)
+{
+    TableRow row{h, {}, 0.0};
+    if (s.geometry == Geometry::sphereSphere)
+    {
+        row.dlvo = colloid::dlvoForceSphereSphere(s.dlvo, s.r1, s.r2, s.psi1, s.psi2, h);
+        if (s.lubrication)
+        {
+            row.lubrication = colloid::lubricationForceSphereSphere(
+                *s.lubrication, s.r1, s.r2, h, s.approachVelocity);
+        }
+    }
+    else
+    {
+        row.dlvo = colloid::dlvoForceSpherePlate(s.dlvo, s.r1, s.psi1, s.psi2, h);
+        if (s.lubrication)
+        {
+            row.lubrication = colloid::lubricationForceSpherePlate(
+                *s.lubrication, s.r1, h, s.approachVelocity);
+        }
+    }
+    return row;
+}
+
+//- Inputs each within range can still give a force no double holds (a
+//  radius of 1e300 m): bad input, refused before a line is written
+void requireFinite(const TableRow& row)
+{
+    if (!std::isfinite(row.h))
+    {
+        std::ostringstream msg;
+        msg << "the separation h_m is not a finite number (" << row.h
+            << "): --h-min and --h-max span more than a double holds";
+        throw InputError(msg.str());
+    }
+    const std::pair<const char*, double> columns[] = {
+        {"vdw_N", row.dlvo.vanDerWaals},
+        {"edl_N", row.dlvo.electricDoubleLayer},
+        {"dlvo_N", row.dlvo.total()},
+        {"lubrication_N", row.lubrication}};
+    for (const auto& [name, value] : columns)
+    {
+        if (std::isfinite(value)) continue;
+        std::ostringstream msg;
+        msg << "the force " << name << " at h = " << row.h << " m is not a finite number ("
+            << value << "): the radii, potentials, Hamaker constant or separations are outside the "
+               "range of a double";
+        throw InputError(msg.str());
+    }
+}
+
 void writeTable(const Settings& s, std::ostream& out)
 {
-    out << "h_m,vdw_N,edl_N,dlvo_N,lubrication_N\n";
-    out << std::setprecision(17);
+    std::vector<TableRow> rows;
     for (long i = 0; i < s.n; ++i)
     {
-        const double h = separation(s, i);
-        colloid::DlvoForce dlvo;
-        double lubrication = 0.0;
-        if (s.geometry == Geometry::sphereSphere)
-        {
-            dlvo = colloid::dlvoForceSphereSphere(s.dlvo, s.r1, s.r2, s.psi1,
-                                                  s.psi2, h);
-            if (s.lubrication)
-            {
-                lubrication = colloid::lubricationForceSphereSphere(
-                    *s.lubrication, s.r1, s.r2, h, s.approachVelocity);
-            }
-        }
-        else
-        {
-            dlvo = colloid::dlvoForceSpherePlate(s.dlvo, s.r1, s.psi1, s.psi2, h);
-            if (s.lubrication)
-            {
-                lubrication = colloid::lubricationForceSpherePlate(
-                    *s.lubrication, s.r1, h, s.approachVelocity);
-            }
-        }
-        out << h << ',' << dlvo.vanDerWaals << ',' << dlvo.electricDoubleLayer
-            << ',' << dlvo.total() << ',' << lubrication << '\n';
+        rows.push_back(tableRow(s, separation(s, i)));
+        requireFinite(rows.back());
+    }
+    out << "h_m,vdw_N,edl_N,dlvo_N,lubrication_N\n";
+    out << std::setprecision(17);
+    for (const TableRow& row : rows)
+    {
+        out << row.h << ',' << row.dlvo.vanDerWaals << ',' << row.dlvo.electricDoubleLayer
+            << ',' << row.dlvo.total() << ',' << row.lubrication << '\n';
     }
 }
 
@@ -469,16 +471,26 @@ void writeTable(const Settings& s, std::ostream& out)
 
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err)
 {
+    CLI::App app(description, "colloidForces");
+    cli::setUsage(app, "Usage: colloidForces [OPTIONS]\n");
+    const Arguments arguments(app);
     try
     {
-        const Arguments arguments(args);
-        if (arguments.has("help"))
-        {
-            out << helpText;
-            return 0;
-        }
+        // CLI11 takes a vector of arguments last first
+        std::vector<std::string> reversed(args.rbegin(), args.rend());
+        app.parse(reversed);
         writeTable(settingsFrom(arguments), out);
         return 0;
+    }
+    catch (const CLI::CallForHelp&)
+    {
+        out << app.help();
+        return 0;
+    }
+    catch (const CLI::ParseError& e)
+    {
+        err << "colloidForces: " << e.what() << '\n';
+        return 1;
     }
     catch (const InputError& e)
     {
