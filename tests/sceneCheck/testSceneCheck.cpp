@@ -356,6 +356,22 @@ TEST(SceneCheck, ResolutionFromAStudyCsv)
     }
 }
 
+// A user's table whose rows at the two tau around the scene's have no
+// resolution in common: no curve to read, said in the note
+TEST(SceneCheck, ResolutionWithoutACommonResolutionSaysSo)
+{
+    sceneCheck::AccuracyTable table;
+    table.source = "a table of two rows";
+    table.points = {{"bounceBackNonEquilibrium", 0.6, 0.1, 8.0, 0.05},
+                    {"bounceBackNonEquilibrium", 1.0, 0.1, 16.0, 0.02}};
+    const sceneCheck::Resolution r =
+        sceneCheck::resolutionFor(table, "bounceBackNonEquilibrium", 0.8, 0.1, 10.0, 0.01);
+    EXPECT_TRUE(std::isnan(r.cellsPerDiameterNeeded));
+    EXPECT_TRUE(std::isnan(r.errorNow));
+    EXPECT_NE(r.note.find("have no resolution in common"), std::string::npos) << r.note;
+    EXPECT_NE(r.row.find("tau 0.8"), std::string::npos) << r.row;
+}
+
 TEST(SceneCheck, ReportsCarryEveryNumber)
 {
     const sceneCheck::Report rep = check(Tiny{}, "outputs");
