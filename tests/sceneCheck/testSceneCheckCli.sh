@@ -36,4 +36,35 @@ grep -q "missing.json" "$work/err2" || fail "message: $(cat "$work/err2")"
 "$exe" > /dev/null 2> "$work/err3"
 [ $? -eq 1 ] || fail "no argument should exit 1"
 grep -q "give a scene file or -case DIR" "$work/err3" || fail "message: $(cat "$work/err3")"
+
+# Each option with one dash or two, and absurd values: exit 1, one line
+# naming the option and what it expects
+"$exe" "$scenes/channel.json" --output "$work/out2" --accuracy 0.02 > "$work/report2.md" 2> "$work/err" \
+    || fail "two-dash options exited $?: $(cat "$work/err")"
+cmp -s "$work/out/sceneCheck.json" "$work/out2/sceneCheck.json" || fail "--accuracy and -accuracy differ"
+"$exe" -help > "$work/help" 2>&1 || fail "-help exited $?"
+for option in --case --accuracy --temperature --velocity --table --output "the drag" "Writes sceneCheck.json"; do
+    grep -q -- "$option" "$work/help" || fail "-help does not mention $option"
+done
+bad() { # OPTION VALUE EXPECTED: exit 1 with one line naming OPTION and EXPECTED
+    "$exe" "$scenes/channel.json" -output "$work/bad" "$1" "$2" > /dev/null 2> "$work/errBad"
+    [ $? -eq 1 ] || fail "$1 $2 should exit 1"
+    [ "$(wc -l < "$work/errBad")" -eq 1 ] || fail "$1 $2: not one line: $(cat "$work/errBad")"
+    grep -q -- "$1: $3" "$work/errBad" || fail "$1 $2: message: $(cat "$work/errBad")"
+}
+for value in nan inf -inf 1e999 -1 0; do
+    bad -accuracy "$value" "expected a positive number, got '$value'"
+    bad -temperature "$value" "expected a positive number, got '$value'"
+    bad -velocity "$value" "expected a positive number, got '$value'"
+done
+bad -accuracy 1e300 "expected a fraction below 1, got '1e300'"
+"$exe" "$scenes/channel.json" -accuracy > /dev/null 2> "$work/err4"
+[ $? -eq 1 ] || fail "-accuracy without a value should exit 1"
+grep -q -- "--accuracy: 1 required A missing" "$work/err4" || fail "message: $(cat "$work/err4")"
+"$exe" "$scenes/channel.json" "$scenes/channel.json" > /dev/null 2> "$work/err5"
+[ $? -eq 1 ] || fail "two scenes should exit 1"
+grep -q "not expected: .*channel.json" "$work/err5" || fail "message: $(cat "$work/err5")"
+"$exe" "$scenes/channel.json" -resolution 8 > /dev/null 2> "$work/err6"
+[ $? -eq 1 ] || fail "an unknown option should exit 1"
+grep -q "not expected: .*-resolution" "$work/err6" || fail "message: $(cat "$work/err6")"
 echo "sceneCheck command line: passed"

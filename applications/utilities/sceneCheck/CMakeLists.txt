@@ -6,6 +6,6 @@ target_include_directories(sceneCheckLib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sceneCheckLib PUBLIC finesLbm finesDem finesColloid)
 
 add_executable(sceneCheck sceneCheckMain.cpp)
-target_link_libraries(sceneCheck PRIVATE sceneCheckLib)
+target_link_libraries(sceneCheck PRIVATE sceneCheckLib finesCli)
 # Beside the other tools (tests/ sets its own output folder)
 set_target_properties(sceneCheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${FINES_PLATFORM_DIR}/bin")

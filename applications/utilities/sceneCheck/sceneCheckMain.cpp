@@ -6,7 +6,7 @@
 //   sceneCheck -case DIR  [options]   an OpenFOAM case: caseToScene writes its
 //                                     scene to a temporary folder (the case's
 //                                     own scene.json when caseToScene fails)
-// options:
+// options (one dash or two):
 //   -accuracy A      relative drag accuracy wanted (default 0.05)
 //   -temperature T   brine temperature [K] for eq (25) (default 293)
 //   -velocity U      characteristic (peak) flow velocity [m/s] instead of the
@@ -19,6 +19,8 @@
 // Prints the report (Markdown) on stdout. Exit status 0, 1 on bad input.
 #include "sceneCheck.h"
 
+#include "cli/commandLine.h"
+#include "cli/guardedMain.h"
 #include "dem/scene.h"
 
 #include <cstdlib>
@@ -34,29 +36,61 @@ using namespace fines;
 namespace
 {
 
-void usage(std::ostream& os)
-{
-    os << "Usage: sceneCheck <scene.json> | -case <dir> [-accuracy A] [-temperature T]\n"
-          "                  [-velocity U] [-table file.csv] [-output dir]\n"
-          "Reports a scene's dimensionless numbers (particle Reynolds, Stokes, Peclet eq (25),\n"
-          "Bond eq (24), dislodgement eq (27)), the Debye length against the DLVO cut-off, the\n"
-          "lattice Mach number, cells per diameter, the eq (14) and lubrication step bounds,\n"
-          "which physics matter or can be switched off, and the cells per diameter the drag\n"
-          "accuracy A needs. Writes sceneCheck.json.\n";
-}
+const char* const description =
+    "Reports a scene's dimensionless numbers (particle Reynolds, Stokes, Peclet eq (25),\n"
+    "Bond eq (24), dislodgement eq (27)), the Debye length against the DLVO cut-off, the\n"
+    "lattice Mach number, cells per diameter, the eq (14) and lubrication step bounds,\n"
+    "which physics matter or can be switched off, and the cells per diameter the drag\n"
+    "accuracy A needs. Writes sceneCheck.json. Each option takes one dash or two.";
 
-double numberArgument(const std::string& option, const char* text)
+const char* const usage =
+    "Usage: sceneCheck <scene.json> | -case <dir> [-accuracy A] [-temperature T]\n"
+    "                  [-velocity U] [-table file.csv] [-output dir]";
+
+//- The command line
+struct Arguments
 {
-    try
-    {
-        std::size_t used = 0;
-        const double x = std::stod(text, &used);
-        if (used == std::string(text).size() && x > 0.0) return x;
-    }
-    catch (const std::exception&)
-    {
-    }
-    throw std::invalid_argument(option + ": expected a positive number, got '" + text + "'");
+    sceneCheck::Options options;
+    std::string scene, caseDir, output;
+};
+
+//- The options declared on app, read into a
+void declareOptions(CLI::App& app, Arguments& a)
+{
+    app.add_option("scene", a.scene, "the scene file (src/dem/sceneFormat.md)")
+        ->type_name("<scene.json>");
+    app.add_option("--case", a.caseDir,
+                   "an OpenFOAM case instead of a scene: caseToScene writes its scene\n"
+                   "(the case's own scene.json when caseToScene fails)")
+        ->type_name("DIR");
+    // A relative accuracy of 1 or more asks for nothing
+    const CLI::Validator belowOne(
+        [](std::string& text) {
+            return std::stod(text) < 1.0 ? std::string() : cli::expected("a fraction below 1", text);
+        },
+        "");
+    cli::addNumber(app, "--accuracy", a.options.accuracy,
+                   "relative drag accuracy wanted, between 0 and 1 (default 0.05)")
+        ->type_name("A")
+        ->check(cli::positiveNumber("a positive number"))
+        ->check(belowOne);
+    cli::addNumber(app, "--temperature", a.options.temperature,
+                   "brine temperature [K] for eq (25) (default 293)")
+        ->type_name("T")
+        ->check(cli::positiveNumber("a positive number"));
+    cli::addNumber(app, "--velocity", a.options.velocity,
+                   "characteristic (peak) flow velocity [m/s] instead of the\n"
+                   "Poiseuille estimate")
+        ->type_name("U")
+        ->check(cli::positiveNumber("a positive number"));
+    app.add_option("--table", a.options.accuracyTable,
+                   "speed-accuracy table (default: the first of\n"
+                   "$FINES_DIR/benchmarks/speedAccuracy/results/*.csv, else\n"
+                   "the built-in Zick & Homsy table)")
+        ->type_name("file.csv");
+    app.add_option("--output", a.output,
+                   "where sceneCheck.json goes (default: the scene's folder, or the case)")
+        ->type_name("dir");
 }
 
 //- The first CSV of the speed-accuracy study, or empty
@@ -99,79 +133,75 @@ std::string caseScene(const std::string& caseDir)
                                           "blockMesh, placeParticles?) and there is no scene.json");
 }
 
+//- The report of the scene or case of a; writes sceneCheck.json
+int check(Arguments a)
+{
+    sceneCheck::Options& options = a.options;
+    if (options.accuracyTable.empty())
+    {
+        options.accuracyTable = studyTable();
+        options.accuracyTableFound = !options.accuracyTable.empty();
+    }
+    if (!a.caseDir.empty())
+    {
+        options.openFoamCase = true;
+        a.scene = caseScene(a.caseDir);
+        if (a.output.empty()) a.output = a.caseDir;
+    }
+    if (a.output.empty()) a.output = fs::path(a.scene).parent_path().string();
+    if (a.output.empty()) a.output = ".";
+
+    const dem::Scene s = dem::readScene(a.scene);
+    // caseToScene's temporary folder is not needed once the scene is read
+    if (!a.caseDir.empty() && a.scene.rfind("/tmp/sceneCheck.", 0) == 0)
+        fs::remove_all(fs::path(a.scene).parent_path());
+    sceneCheck::Report report = sceneCheck::checkScene(s, options);
+    if (!a.caseDir.empty()) report.scene = a.caseDir + " (caseToScene)";
+    std::cout << sceneCheck::markdown(report);
+    fs::create_directories(a.output);
+    const fs::path json = fs::path(a.output) / "sceneCheck.json";
+    std::ofstream(json) << sceneCheck::toJson(report).dump(2) << '\n';
+    std::cerr << "sceneCheck: wrote " << json.string() << '\n';
+    return cli::exitDone;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
 {
-    sceneCheck::Options options;
-    std::string scene, caseDir, output;
-    try
-    {
-        for (int a = 1; a < argc; ++a)
+    return cli::guardedMain("sceneCheck", [&]() -> int {
+        CLI::App app(description, "sceneCheck");
+        cli::setUsage(app, usage);
+        Arguments arguments;
+        declareOptions(app, arguments);
+        try
         {
-            const std::string arg = argv[a];
-            auto value = [&]() -> const char* {
-                if (a + 1 >= argc) throw std::invalid_argument(arg + ": expected a value");
-                return argv[++a];
-            };
-            if (arg == "-help" || arg == "--help")
-            {
-                usage(std::cout);
-                return 0;
-            }
-            else if (arg == "-case") caseDir = value();
-            else if (arg == "-accuracy") options.accuracy = numberArgument(arg, value());
-            else if (arg == "-temperature") options.temperature = numberArgument(arg, value());
-            else if (arg == "-velocity") options.velocity = numberArgument(arg, value());
-            else if (arg == "-table") options.accuracyTable = value();
-            else if (arg == "-output") output = value();
-            else if (!arg.empty() && arg[0] == '-')
-                throw std::invalid_argument("unknown option " + arg);
-            else if (scene.empty()) scene = arg;
-            else throw std::invalid_argument("one scene only, got " + scene + " and " + arg);
+            cli::parse(app, argc, argv);
         }
-        if (scene.empty() == caseDir.empty())
-            throw std::invalid_argument("give a scene file or -case DIR (one of the two)");
-    }
-    catch (const std::invalid_argument& e)
-    {
-        std::cerr << "sceneCheck: " << e.what() << '\n';
-        usage(std::cerr);
-        return 1;
-    }
-
-    try
-    {
-        if (options.accuracyTable.empty())
+        catch (const CLI::CallForHelp&)
         {
-            options.accuracyTable = studyTable();
-            options.accuracyTableFound = !options.accuracyTable.empty();
+            std::cout << app.help();
+            return cli::exitDone;
         }
-        if (!caseDir.empty())
+        catch (const CLI::ParseError& e)
         {
-            options.openFoamCase = true;
-            scene = caseScene(caseDir);
-            if (output.empty()) output = caseDir;
+            std::cerr << "sceneCheck: " << e.what() << " (see --help)\n";
+            return cli::exitBadInput;
         }
-        if (output.empty()) output = fs::path(scene).parent_path().string();
-        if (output.empty()) output = ".";
-
-        const dem::Scene s = dem::readScene(scene);
-        // caseToScene's temporary folder is not needed once the scene is read
-        if (!caseDir.empty() && scene.rfind("/tmp/sceneCheck.", 0) == 0)
-            fs::remove_all(fs::path(scene).parent_path());
-        sceneCheck::Report report = sceneCheck::checkScene(s, options);
-        if (!caseDir.empty()) report.scene = caseDir + " (caseToScene)";
-        std::cout << sceneCheck::markdown(report);
-        fs::create_directories(output);
-        const fs::path json = fs::path(output) / "sceneCheck.json";
-        std::ofstream(json) << sceneCheck::toJson(report).dump(2) << '\n';
-        std::cerr << "sceneCheck: wrote " << json.string() << '\n';
-    }
-    catch (const std::exception& e)
-    {
-        std::cerr << "sceneCheck: " << e.what() << '\n';
-        return 1;
-    }
-    return 0;
+        if (arguments.scene.empty() == arguments.caseDir.empty())
+        {
+            std::cerr << "sceneCheck: give a scene file or -case DIR (one of the two)\n";
+            return cli::exitBadInput;
+        }
+        try
+        {
+            return check(arguments);
+        }
+        catch (const std::exception& e)
+        {
+            // A scene, a case or a table that cannot be read or checked
+            std::cerr << "sceneCheck: " << e.what() << '\n';
+            return cli::exitBadInput;
+        }
+    });
 }
