@@ -38,7 +38,7 @@ nlohmann::json SceneSection::parseFile(const std::string& file)
     {
         return nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/true);
     }
-    catch (const nlohmann::json::parse_error& e)
+    catch (const nlohmann::json::exception& e)
     {
         throw SceneError(file + ": not valid JSON: " + e.what());
     }
