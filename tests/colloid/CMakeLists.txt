@@ -21,7 +21,7 @@ add_test(NAME colloid.colloidForcesAgainstIndependentReference
 # The installed tool runs and documents its options
 add_test(NAME colloid.colloidForcesHelp COMMAND colloidForces --help)
 set_tests_properties(colloid.colloidForcesHelp PROPERTIES
-    PASS_REGULAR_EXPRESSION "--approach-velocity V approach speed of the surfaces \\[m/s\\]")
+    PASS_REGULAR_EXPRESSION "--approach-velocity V +approach speed of the surfaces \\[m/s\\]")
 add_test(NAME colloid.colloidForcesRejectsUnknownOption
     COMMAND colloidForces --hamaker 1e-21 --debye-length 1e-9 --radius 1)
 set_tests_properties(colloid.colloidForcesRejectsUnknownOption PROPERTIES WILL_FAIL TRUE)

@@ -39,7 +39,7 @@ grep -q "give a scene file or -case DIR" "$work/err3" || fail "message: $(cat "$
 
 # Each option with one dash or two, and absurd values: exit 1, one line
 # naming the option and what it expects
-"$exe" "$scenes/channel.json" --output "$work/out2" --accuracy 0.02 > "$work/report2.md" 2> "$work/err" \
+FINES_DIR=/nonexistent "$exe" "$scenes/channel.json" --output "$work/out2" --accuracy 0.02 > "$work/report2.md" 2> "$work/err" \
     || fail "two-dash options exited $?: $(cat "$work/err")"
 cmp -s "$work/out/sceneCheck.json" "$work/out2/sceneCheck.json" || fail "--accuracy and -accuracy differ"
 "$exe" -help > "$work/help" 2>&1 || fail "-help exited $?"
