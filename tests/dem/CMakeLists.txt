@@ -18,11 +18,5 @@ gtest_discover_tests(demTests TEST_PREFIX "dem." DISCOVERY_TIMEOUT 60)
 
 add_test(NAME dem.demRunEndToEnd
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testDemRun.sh $<TARGET_FILE:demRun>
-            ${CMAKE_CURRENT_BINARY_DIR}/demRunEndToEnd)
-
-# demRun on bad input (a tutorial scene with one value changed) and its
-# command line: exit 1 with one line naming the file and key, never a signal
-add_test(NAME dem.demRunBadInput
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testDemRunBadInput.sh $<TARGET_FILE:demRun>
             ${PROJECT_SOURCE_DIR}/tutorials/dlvoVerification/scenes/twoParticleAttractive.json
-            ${CMAKE_CURRENT_BINARY_DIR}/demRunBadInput)
+            ${CMAKE_CURRENT_BINARY_DIR}/demRunEndToEnd)
