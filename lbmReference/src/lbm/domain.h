@@ -1,5 +1,6 @@
 // The lattice: nx x ny x nz cells and, per axis, a periodic or a wall
-// boundary. Cell (ix, iy, iz) has its node at ((ix, iy, iz) + 1/2) dx from the
+// boundary; the one home of the cell indexing (index() and its inverse,
+// coordinates()). Cell (ix, iy, iz) has its node at ((ix, iy, iz) + 1/2) dx from the
 // lower corner of the box; a wall lies on the box face, half a cell outside
 // the first and last layer of cells (halfway bounce-back).
 #pragma once
@@ -16,6 +17,14 @@ enum class Boundary
     //- A resting no-slip wall by halfway (mid-grid) bounce-back at both ends
     //  of the axis, half a cell outside the first and the last cell layer
     wall
+};
+
+//- A cell by its position along x, y and z
+struct CellCoordinates
+{
+    int ix = 0;
+    int iy = 0;
+    int iz = 0;
 };
 
 struct Domain
@@ -36,6 +45,13 @@ struct Domain
     std::int64_t index(int ix, int iy, int iz) const
     {
         return ix + std::int64_t(nx)*(iy + std::int64_t(ny)*iz);
+    }
+
+    //- The cell of a linear index: the inverse of index()
+    CellCoordinates coordinates(std::int64_t n) const
+    {
+        const std::int64_t row = n/nx;
+        return {int(n - row*nx), int(row % ny), int(row/ny)};
     }
 };
 

@@ -203,12 +203,11 @@ const detail::SweepTables& FluidLattice::tables(StepKind kind) const
 
 std::int64_t FluidLattice::storedAt(StepKind kind, std::int64_t n, int i) const
 {
-    const int nx = domain_.nx, ny = domain_.ny, nz = domain_.nz;
-    const int ix = int(n % nx), iy = int((n/nx) % ny), iz = int(n/(std::int64_t(nx)*ny));
+    const CellCoordinates at = domain_.coordinates(n);
     const detail::CellOffsets& o =
         tables(kind)
-            .rows[detail::positionClass(iz, nz)][detail::positionClass(iy, ny)]
-            .x[detail::positionClass(ix, nx)];
+            .rows[detail::positionClass(at.iz, domain_.nz)][detail::positionClass(at.iy, domain_.ny)]
+            .x[detail::positionClass(at.ix, domain_.nx)];
     return n + o.read[i];
 }
 
@@ -440,9 +439,8 @@ MacroscopicFields FluidLattice::fields() const
 #pragma omp parallel for schedule(static) if (cells >= detail::parallelCells)
     for (std::int64_t n = 0; n < cells; ++n)
     {
-        const int nx = domain_.nx, ny = domain_.ny;
-        const CellState s =
-            cell(int(n % nx), int((n/nx) % ny), int(n/(std::int64_t(nx)*ny)));
+        const CellCoordinates at = domain_.coordinates(n);
+        const CellState s = cell(at.ix, at.iy, at.iz);
         out.rho[std::size_t(n)] = s.rho;
         out.u[std::size_t(n)] = s.u;
     }
