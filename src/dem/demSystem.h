@@ -75,6 +75,9 @@ struct DemChecks
     double maxOverlapFraction = 0.05;
 };
 
+//- DemSystem's state in the binary codec (demSystemState.cpp)
+struct DemStateCodec;
+
 class DemSystem
 {
 public:
@@ -170,6 +173,8 @@ public:
     void readState(std::istream& in, const std::string& source = "DEM state");
 
 private:
+    friend struct DemStateCodec;
+
     //- Reach beyond contact of the pair forces [m]
     double pairRange() const;
 

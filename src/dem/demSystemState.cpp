@@ -1,5 +1,5 @@
 // DemSystem::writeState / readState: the full state of a DEM system for a
-// restart, in a binary file of exact doubles.
+// restart, in a binary file of exact doubles (the codec of dem/binaryState.h).
 //
 // Layout (native byte order, checked by a byte-order mark on reading):
 //     "FINESDEM" (8 bytes), uint32 version, uint32 byte-order mark 0x01020304
@@ -19,17 +19,16 @@
 //     "ENDSTATE" (8 bytes)
 // Every array carries its count, so a truncated or foreign file fails with
 // the item it was reading instead of yielding a wrong state.
+#include "dem/binaryState.h"
 #include "dem/demSystem.h"
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <cstring>
 #include <istream>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -43,96 +42,18 @@ constexpr char stateMagic[8] = {'F', 'I', 'N', 'E', 'S', 'D', 'E', 'M'};
 constexpr char stateEnd[8] = {'E', 'N', 'D', 'S', 'T', 'A', 'T', 'E'};
 //- Version 1: the first layout (above)
 constexpr std::uint32_t stateVersion = 1;
-constexpr std::uint32_t byteOrderMark = 0x01020304;
+//- Sanity limits of the counts a state file gives
+constexpr std::uint32_t maxConfigurationItems = 10000, maxConfigurationName = 1000;
+constexpr std::uint64_t maxNeighbourPairs = std::uint64_t(1) << 36;
 
 static_assert(sizeof(Vector3) == 3*sizeof(double), "Vector3 must be three packed doubles");
 static_assert(sizeof(Eigen::Vector3i) == 3*sizeof(std::int32_t),
               "Eigen::Vector3i must be three packed 32-bit ints");
 
-class StateWriter
+[[noreturn]] void fail(const std::string& what)
 {
-public:
-    explicit StateWriter(std::ostream& out) : out_(out) {}
-
-    template<class T>
-    void put(const T& x)
-    {
-        static_assert(std::is_trivially_copyable_v<T>);
-        out_.write(reinterpret_cast<const char*>(&x), sizeof(T));
-    }
-
-    void putBytes(const void* data, std::size_t bytes)
-    {
-        out_.write(static_cast<const char*>(data), std::streamsize(bytes));
-    }
-
-    //- Count, then the elements' bytes (elements of packed scalars)
-    template<class T>
-    void putArray(const std::vector<T>& v)
-    {
-        put<std::uint64_t>(v.size());
-        putBytes(v.data(), v.size()*sizeof(T));
-    }
-
-private:
-    std::ostream& out_;
-};
-
-class StateReader
-{
-public:
-    StateReader(std::istream& in, const std::string& source) : in_(in), source_(source) {}
-
-    [[noreturn]] void fail(const std::string& what) const
-    {
-        throw std::runtime_error(source_ + ": " + what);
-    }
-
-    void getBytes(void* data, std::size_t bytes, const char* what)
-    {
-        in_.read(static_cast<char*>(data), std::streamsize(bytes));
-        if (!in_ || std::size_t(in_.gcount()) != bytes)
-        {
-            fail(std::string("the file ends (or cannot be read) in ") + what
-                 + ": truncated, or not a DEM state");
-        }
-    }
-
-    template<class T>
-    T get(const char* what)
-    {
-        static_assert(std::is_trivially_copyable_v<T>);
-        T x;
-        getBytes(&x, sizeof(T), what);
-        return x;
-    }
-
-    //- An array of the expected count (expected = npos: any count up to a
-    //  sanity limit of the bytes left in a state file)
-    template<class T>
-    void getArray(std::vector<T>& v, std::size_t expected, const char* what)
-    {
-        const auto n = get<std::uint64_t>(what);
-        if (expected != std::size_t(-1) && n != expected)
-        {
-            std::ostringstream msg;
-            msg << what << " has " << n << " entries, expected " << expected
-                << " (a corrupt file)";
-            fail(msg.str());
-        }
-        if (n > (std::uint64_t(1) << 40)/sizeof(T))
-        {
-            fail(std::string(what) + " claims " + std::to_string(n)
-                 + " entries: a corrupt file or not a DEM state");
-        }
-        v.resize(std::size_t(n));
-        getBytes(v.data(), v.size()*sizeof(T), what);
-    }
-
-private:
-    std::istream& in_;
-    const std::string& source_;
-};
+    throw std::runtime_error(what);
+}
 
 //- The shortest text that reads back as x (values that differ in the last
 //  digit show where)
@@ -151,11 +72,6 @@ std::string exactText(double x)
 
 //- Named configuration values a restart must agree on
 using Configuration = std::vector<std::pair<std::string, double>>;
-
-} // namespace
-
-namespace
-{
 
 Configuration configurationOf(const Box& box, const ForceLaws& laws, bool lockRotation,
                               const NeighbourList& neighbours)
@@ -217,72 +133,325 @@ Configuration configurationOf(const Box& box, const ForceLaws& laws, bool lockRo
 
 } // namespace
 
+//- The state's own view of a DemSystem (its friend): the layout above, one
+//  function per part
+struct DemStateCodec
+{
+    //- What readState reads, held apart until the whole file has been read:
+    //  a failure leaves the system as it was
+    struct Saved
+    {
+        double time = 0.0;
+        std::int64_t steps = 0;
+        bool forcesReady = false;
+        //- The arrays a state file does not hold are zero-sized here: none
+        Particles particles;
+        std::vector<Vector3> internalForce, internalTorque, buoyantWeight;
+        std::vector<double> inverseMass, inverseInertia;
+        std::vector<Vector3> wallHistory;
+        std::vector<DemSystem::WallCandidate> wallCandidates;
+        std::int64_t builds = 0;
+        std::vector<NeighbourPair> pairs;
+        std::vector<Vector3> positionsAtBuild;
+        DemSystem::EnergyLedger ledger;
+        double springEnergy = 0.0;
+    };
+
+    static Configuration configuration(const DemSystem& s)
+    {
+        return configurationOf(s.box_, s.laws_, s.lockRotation_, s.neighbours_);
+    }
+
+    // ---- Writing
+
+    static void writeHeader(const DemSystem& s, std::ostream& out)
+    {
+        binary::putMagic(out, stateMagic);
+        binary::put(out, stateVersion);
+        binary::put(out, binary::byteOrderMark);
+        const Configuration config = configuration(s);
+        binary::put(out, std::uint32_t(config.size()));
+        for (const auto& [name, value] : config)
+        {
+            binary::put(out, std::uint32_t(name.size()));
+            binary::putBytes(out, name.data(), name.size());
+            binary::put(out, value);
+        }
+        binary::put(out, s.time_);
+        binary::put(out, std::int64_t(s.steps_));
+        binary::put(out, std::uint8_t(s.forcesReady_ ? 1 : 0));
+    }
+
+    static void writeParticles(const DemSystem& s, std::ostream& out)
+    {
+        const Particles& P = s.particles_;
+        binary::putArray(out, std::vector<std::int64_t>(P.id.begin(), P.id.end()));
+        binary::putArray(out, P.radius);
+        binary::putArray(out, P.mass);
+        binary::putArray(out, P.inertia);
+        binary::putArray(out, P.fixed);
+        for (const std::vector<Vector3>* field :
+             {&P.position, &P.velocity, &P.angularVelocity, &P.contactForce, &P.dlvoForce,
+              &P.lubricationForce, &P.externalForce, &P.externalTorque, &P.contactTorque,
+              &s.internalForce_, &s.internalTorque_, &s.buoyantWeight_})
+        {
+            binary::putArray(out, *field);
+        }
+        binary::putArray(out, P.image);
+        binary::putArray(out, s.inverseMass_);
+        binary::putArray(out, s.inverseInertia_);
+    }
+
+    static void writeContacts(const DemSystem& s, std::ostream& out)
+    {
+        binary::putArray(out, s.wallHistory_);
+        binary::put(out, std::uint64_t(s.wallCandidates_.size()));
+        for (const DemSystem::WallCandidate& c : s.wallCandidates_)
+        {
+            binary::put(out, std::uint64_t(c.particle));
+            binary::put(out, std::int32_t(c.wall));
+        }
+        binary::put(out, std::int64_t(s.neighbours_.builds()));
+        binary::put(out, std::uint64_t(s.neighbours_.pairs().size()));
+        for (const NeighbourPair& pair : s.neighbours_.pairs())
+        {
+            binary::put(out, std::int32_t(pair.i));
+            binary::put(out, std::int32_t(pair.j));
+            binary::put(out, pair.image);
+            binary::put(out, std::uint8_t(pair.shifted ? 1 : 0));
+            binary::putBytes(out, pair.tangentialDisplacement.data(), 3*sizeof(double));
+            binary::put(out, pair.dashpot);
+        }
+        binary::putArray(out, s.neighbours_.positionsAtBuild());
+    }
+
+    static void writeLedger(const DemSystem& s, std::ostream& out)
+    {
+        binary::put(out, s.ledger_.energy);
+        binary::put(out, s.ledger_.startEnergy);
+        binary::put(out, s.ledger_.sourceWork);
+        binary::put(out, s.ledger_.grossWork);
+        binary::put(out, s.springEnergy_);
+        binary::putMagic(out, stateEnd);
+    }
+
+    // ---- Reading
+
+    static void readOpening(std::istream& in)
+    {
+        if (!binary::getMagic(in, stateMagic, "the header"))
+        {
+            fail("not a DEM state (the file does not start with FINESDEM)");
+        }
+        const auto version = binary::get<std::uint32_t>(in, "the header version");
+        if (version != stateVersion)
+        {
+            fail("DEM state version " + std::to_string(version) + ", this build reads version "
+                 + std::to_string(stateVersion));
+        }
+        if (binary::get<std::uint32_t>(in, "the byte-order mark") != binary::byteOrderMark)
+        {
+            fail("written on a machine of the other byte order");
+        }
+    }
+
+    static Configuration readConfiguration(std::istream& in)
+    {
+        const auto count = binary::get<std::uint32_t>(in, "the configuration count");
+        if (count > maxConfigurationItems) fail("a corrupt configuration count");
+        Configuration theirs;
+        for (std::uint32_t k = 0; k < count; ++k)
+        {
+            const auto length = binary::get<std::uint32_t>(in, "a configuration name");
+            if (length > maxConfigurationName) fail("a corrupt configuration name");
+            std::string name(length, '\0');
+            binary::getBytes(in, name.data(), length, "a configuration name");
+            theirs.emplace_back(name, binary::get<double>(in, "a configuration value"));
+        }
+        return theirs;
+    }
+
+    //- The state belongs to a system set up as this one: the first item that
+    //  differs is named
+    static void checkConfiguration(const Configuration& mine, const Configuration& theirs)
+    {
+        for (std::size_t k = 0; k < std::max(mine.size(), theirs.size()); ++k)
+        {
+            if (k < mine.size() && k < theirs.size() && mine[k] == theirs[k]) continue;
+            std::ostringstream msg;
+            msg << "the state was written by a differently set up system: ";
+            if (k < mine.size() && k < theirs.size() && mine[k].first == theirs[k].first)
+            {
+                msg << mine[k].first << " is " << exactText(theirs[k].second)
+                    << " in the state and " << exactText(mine[k].second) << " here";
+            }
+            else
+            {
+                msg << "the state has " << (k < theirs.size() ? theirs[k].first : "nothing")
+                    << " where this system has " << (k < mine.size() ? mine[k].first : "nothing");
+            }
+            msg << " (restart with the scene the state was written with)";
+            fail(msg.str());
+        }
+    }
+
+    //- A system with particles takes only the state of the same ids in the
+    //  same order
+    static void checkIds(const Particles& mine, const std::vector<std::int64_t>& ids)
+    {
+        if (mine.size() == 0) return;
+        const std::string hint = " (restart with the scene the state was written with)";
+        if (mine.size() != ids.size())
+        {
+            fail("the state has " + std::to_string(ids.size()) + " particles, this system "
+                 + std::to_string(mine.size()) + hint);
+        }
+        for (std::size_t p = 0; p < ids.size(); ++p)
+        {
+            if (mine.id[p] != ids[p])
+            {
+                fail("particle " + std::to_string(p) + " has id " + std::to_string(ids[p])
+                     + " in the state and " + std::to_string(mine.id[p]) + " here" + hint);
+            }
+        }
+    }
+
+    static void readParticles(std::istream& in, const Particles& mine, Saved& s)
+    {
+        Particles& P = s.particles;
+        std::vector<std::int64_t> ids;
+        binary::getArray(in, ids, binary::anyCount, "the particle ids");
+        checkIds(mine, ids);
+        const std::size_t n = ids.size();
+        P.id.assign(ids.begin(), ids.end());
+        binary::getArray(in, P.radius, n, "the particle radii");
+        binary::getArray(in, P.mass, n, "the particle masses");
+        binary::getArray(in, P.inertia, n, "the particle moments of inertia");
+        binary::getArray(in, P.fixed, n, "the particle fixed flags");
+        const std::pair<std::vector<Vector3>*, const char*> fields[] = {
+            {&P.position, "the particle positions"},
+            {&P.velocity, "the particle velocities"},
+            {&P.angularVelocity, "the particle angular velocities"},
+            {&P.contactForce, "the contact forces"},
+            {&P.dlvoForce, "the DLVO forces"},
+            {&P.lubricationForce, "the lubrication forces"},
+            {&P.externalForce, "the external forces"},
+            {&P.externalTorque, "the external torques"},
+            {&P.contactTorque, "the contact torques"},
+            {&s.internalForce, "the internal forces"},
+            {&s.internalTorque, "the internal torques"},
+            {&s.buoyantWeight, "the buoyant weights"}};
+        for (const auto& [field, what] : fields) binary::getArray(in, *field, n, what);
+        binary::getArray(in, P.image, n, "the periodic images");
+        binary::getArray(in, s.inverseMass, n, "the inverse masses");
+        binary::getArray(in, s.inverseInertia, n, "the inverse moments of inertia");
+    }
+
+    static void readWallContacts(std::istream& in, std::size_t n, Saved& s)
+    {
+        binary::getArray(in, s.wallHistory, 6*n, "the wall contact histories");
+        const auto count = binary::get<std::uint64_t>(in, "the wall candidate count");
+        if (count > 6*n) fail("a corrupt wall candidate count");
+        s.wallCandidates.resize(count);
+        for (DemSystem::WallCandidate& c : s.wallCandidates)
+        {
+            c.particle = std::size_t(binary::get<std::uint64_t>(in, "a wall candidate"));
+            c.wall = binary::get<std::int32_t>(in, "a wall candidate");
+            if (c.particle >= n || c.wall < 0 || c.wall > 5) fail("a corrupt wall candidate");
+        }
+    }
+
+    static NeighbourPair readPair(std::istream& in, std::size_t n)
+    {
+        NeighbourPair pair;
+        pair.i = binary::get<std::int32_t>(in, "a neighbour pair");
+        pair.j = binary::get<std::int32_t>(in, "a neighbour pair");
+        pair.image = binary::get<std::array<std::int8_t, 3>>(in, "a neighbour pair image");
+        pair.shifted = binary::get<std::uint8_t>(in, "a neighbour pair") != 0;
+        binary::getBytes(in, pair.tangentialDisplacement.data(), 3*sizeof(double),
+                         "a neighbour pair history");
+        pair.dashpot = binary::get<double>(in, "a neighbour pair dashpot");
+        if (pair.i < 0 || pair.j < 0 || std::size_t(pair.i) >= n || std::size_t(pair.j) >= n)
+        {
+            fail("a corrupt neighbour pair (particle index out of range)");
+        }
+        return pair;
+    }
+
+    static void readNeighbours(std::istream& in, std::size_t n, Saved& s)
+    {
+        s.builds = binary::get<std::int64_t>(in, "the neighbour build count");
+        const auto count = binary::get<std::uint64_t>(in, "the neighbour pair count");
+        if (count > maxNeighbourPairs) fail("a corrupt neighbour pair count");
+        s.pairs.resize(count);
+        for (NeighbourPair& pair : s.pairs) pair = readPair(in, n);
+        // Empty until the first build (a state written before any step)
+        binary::getArray(in, s.positionsAtBuild, binary::anyCount,
+                         "the positions at the neighbour build");
+        if (!s.positionsAtBuild.empty() && s.positionsAtBuild.size() != n)
+        {
+            fail("the positions at the neighbour build do not match the particle count "
+                 "(a corrupt file)");
+        }
+    }
+
+    static void readLedger(std::istream& in, Saved& s)
+    {
+        s.ledger.energy = binary::get<double>(in, "the energy ledger");
+        s.ledger.startEnergy = binary::get<double>(in, "the energy ledger");
+        s.ledger.sourceWork = binary::get<double>(in, "the energy ledger");
+        s.ledger.grossWork = binary::get<double>(in, "the energy ledger");
+        s.springEnergy = binary::get<double>(in, "the spring energy");
+        if (!binary::getMagic(in, stateEnd, "the end mark"))
+        {
+            fail("no end mark where the state should end: a corrupt file");
+        }
+    }
+
+    static Saved read(const DemSystem& system, std::istream& in)
+    {
+        readOpening(in);
+        checkConfiguration(configuration(system), readConfiguration(in));
+        Saved s;
+        s.time = binary::get<double>(in, "the time");
+        s.steps = binary::get<std::int64_t>(in, "the step count");
+        s.forcesReady = binary::get<std::uint8_t>(in, "the forces-ready flag") != 0;
+        readParticles(in, system.particles_, s);
+        const std::size_t n = s.particles.size();
+        readWallContacts(in, n, s);
+        readNeighbours(in, n, s);
+        readLedger(in, s);
+        return s;
+    }
+
+    static void adopt(DemSystem& system, Saved&& s)
+    {
+        system.particles_ = std::move(s.particles);
+        system.internalForce_ = std::move(s.internalForce);
+        system.internalTorque_ = std::move(s.internalTorque);
+        system.buoyantWeight_ = std::move(s.buoyantWeight);
+        system.inverseMass_ = std::move(s.inverseMass);
+        system.inverseInertia_ = std::move(s.inverseInertia);
+        system.wallHistory_ = std::move(s.wallHistory);
+        system.wallCandidates_ = std::move(s.wallCandidates);
+        system.neighbours_.restore(std::move(s.pairs), std::move(s.positionsAtBuild),
+                                   long(s.builds));
+        system.ledger_ = s.ledger;
+        system.springEnergy_ = s.springEnergy;
+        system.time_ = s.time;
+        system.steps_ = long(s.steps);
+        system.forcesReady_ = s.forcesReady;
+        system.worstOverlap_ = DemSystem::OverlapRecord{};
+        system.stepWork_ = system.stepGrossWork_ = 0.0;
+    }
+};
+
 void DemSystem::writeState(std::ostream& out) const
 {
-    StateWriter w(out);
-    w.putBytes(stateMagic, sizeof stateMagic);
-    w.put(stateVersion);
-    w.put(byteOrderMark);
-
-    const Configuration config = configurationOf(box_, laws_, lockRotation_, neighbours_);
-    w.put(std::uint32_t(config.size()));
-    for (const auto& [name, value] : config)
-    {
-        w.put(std::uint32_t(name.size()));
-        w.putBytes(name.data(), name.size());
-        w.put(value);
-    }
-
-    w.put(time_);
-    w.put(std::int64_t(steps_));
-    w.put(std::uint8_t(forcesReady_ ? 1 : 0));
-
-    const Particles& P = particles_;
-    std::vector<std::int64_t> ids(P.id.begin(), P.id.end());
-    w.putArray(ids);
-    w.putArray(P.radius);
-    w.putArray(P.mass);
-    w.putArray(P.inertia);
-    w.putArray(P.fixed);
-    for (const std::vector<Vector3>* field :
-         {&P.position, &P.velocity, &P.angularVelocity, &P.contactForce, &P.dlvoForce,
-          &P.lubricationForce, &P.externalForce, &P.externalTorque, &P.contactTorque,
-          &internalForce_, &internalTorque_, &buoyantWeight_})
-    {
-        w.putArray(*field);
-    }
-    w.putArray(P.image);
-    w.putArray(inverseMass_);
-    w.putArray(inverseInertia_);
-
-    w.putArray(wallHistory_);
-    w.put(std::uint64_t(wallCandidates_.size()));
-    for (const WallCandidate& c : wallCandidates_)
-    {
-        w.put(std::uint64_t(c.particle));
-        w.put(std::int32_t(c.wall));
-    }
-
-    w.put(std::int64_t(neighbours_.builds()));
-    w.put(std::uint64_t(neighbours_.pairs().size()));
-    for (const NeighbourPair& pair : neighbours_.pairs())
-    {
-        w.put(std::int32_t(pair.i));
-        w.put(std::int32_t(pair.j));
-        w.put(pair.image);
-        w.put(std::uint8_t(pair.shifted ? 1 : 0));
-        w.putBytes(pair.tangentialDisplacement.data(), 3*sizeof(double));
-        w.put(pair.dashpot);
-    }
-    w.putArray(neighbours_.positionsAtBuild());
-
-    w.put(ledger_.energy);
-    w.put(ledger_.startEnergy);
-    w.put(ledger_.sourceWork);
-    w.put(ledger_.grossWork);
-    w.put(springEnergy_);
-
-    w.putBytes(stateEnd, sizeof stateEnd);
+    DemStateCodec::writeHeader(*this, out);
+    DemStateCodec::writeParticles(*this, out);
+    DemStateCodec::writeContacts(*this, out);
+    DemStateCodec::writeLedger(*this, out);
     if (!out)
     {
         throw std::runtime_error("DEM state: writing failed (disk full or stream closed)");
@@ -291,179 +460,16 @@ void DemSystem::writeState(std::ostream& out) const
 
 void DemSystem::readState(std::istream& in, const std::string& source)
 {
-    StateReader r(in, source);
-
-    char magic[8];
-    r.getBytes(magic, sizeof magic, "the header");
-    if (std::memcmp(magic, stateMagic, sizeof magic) != 0)
+    DemStateCodec::Saved saved;
+    try
     {
-        r.fail("not a DEM state (the file does not start with FINESDEM)");
+        saved = DemStateCodec::read(*this, in);
     }
-    const auto version = r.get<std::uint32_t>("the header version");
-    if (version != stateVersion)
+    catch (const std::runtime_error& e)
     {
-        r.fail("DEM state version " + std::to_string(version) + ", this build reads version "
-               + std::to_string(stateVersion));
+        throw std::runtime_error(source + ": " + e.what());
     }
-    if (r.get<std::uint32_t>("the byte-order mark") != byteOrderMark)
-    {
-        r.fail("written on a machine of the other byte order");
-    }
-
-    // The configuration: the state belongs to a system set up as this one
-    const Configuration mine = configurationOf(box_, laws_, lockRotation_, neighbours_);
-    const auto configCount = r.get<std::uint32_t>("the configuration count");
-    if (configCount > 10000) r.fail("a corrupt configuration count");
-    Configuration theirs;
-    for (std::uint32_t k = 0; k < configCount; ++k)
-    {
-        const auto length = r.get<std::uint32_t>("a configuration name");
-        if (length > 1000) r.fail("a corrupt configuration name");
-        std::string name(length, '\0');
-        r.getBytes(name.data(), length, "a configuration name");
-        theirs.emplace_back(name, r.get<double>("a configuration value"));
-    }
-    for (std::size_t k = 0; k < std::max(mine.size(), theirs.size()); ++k)
-    {
-        if (k < mine.size() && k < theirs.size() && mine[k] == theirs[k]) continue;
-        std::ostringstream msg;
-        msg << "the state was written by a differently set up system: ";
-        if (k < mine.size() && k < theirs.size() && mine[k].first == theirs[k].first)
-        {
-            msg << mine[k].first << " is " << exactText(theirs[k].second) << " in the state and "
-                << exactText(mine[k].second) << " here";
-        }
-        else
-        {
-            msg << "the state has " << (k < theirs.size() ? theirs[k].first : "nothing")
-                << " where this system has " << (k < mine.size() ? mine[k].first : "nothing");
-        }
-        msg << " (restart with the scene the state was written with)";
-        r.fail(msg.str());
-    }
-
-    // Read everything into temporaries: a failure leaves this system as it was
-    const double time = r.get<double>("the time");
-    const auto steps = r.get<std::int64_t>("the step count");
-    const bool forcesReady = r.get<std::uint8_t>("the forces-ready flag") != 0;
-
-    Particles P;
-    std::vector<std::int64_t> ids;
-    r.getArray(ids, std::size_t(-1), "the particle ids");
-    const std::size_t n = ids.size();
-    if (particles_.size() != 0)
-    {
-        if (particles_.size() != n)
-        {
-            r.fail("the state has " + std::to_string(n) + " particles, this system "
-                   + std::to_string(particles_.size())
-                   + " (restart with the scene the state was written with)");
-        }
-        for (std::size_t p = 0; p < n; ++p)
-        {
-            if (particles_.id[p] != ids[p])
-            {
-                r.fail("particle " + std::to_string(p) + " has id " + std::to_string(ids[p])
-                       + " in the state and " + std::to_string(particles_.id[p])
-                       + " here (restart with the scene the state was written with)");
-            }
-        }
-    }
-    P.id.assign(ids.begin(), ids.end());
-    r.getArray(P.radius, n, "the particle radii");
-    r.getArray(P.mass, n, "the particle masses");
-    r.getArray(P.inertia, n, "the particle moments of inertia");
-    r.getArray(P.fixed, n, "the particle fixed flags");
-    std::vector<Vector3> internalForce, internalTorque, buoyantWeight;
-    const std::pair<std::vector<Vector3>*, const char*> fields[] = {
-        {&P.position, "the particle positions"},
-        {&P.velocity, "the particle velocities"},
-        {&P.angularVelocity, "the particle angular velocities"},
-        {&P.contactForce, "the contact forces"},
-        {&P.dlvoForce, "the DLVO forces"},
-        {&P.lubricationForce, "the lubrication forces"},
-        {&P.externalForce, "the external forces"},
-        {&P.externalTorque, "the external torques"},
-        {&P.contactTorque, "the contact torques"},
-        {&internalForce, "the internal forces"},
-        {&internalTorque, "the internal torques"},
-        {&buoyantWeight, "the buoyant weights"}};
-    for (const auto& [field, what] : fields) r.getArray(*field, n, what);
-    r.getArray(P.image, n, "the periodic images");
-    std::vector<double> inverseMass, inverseInertia;
-    r.getArray(inverseMass, n, "the inverse masses");
-    r.getArray(inverseInertia, n, "the inverse moments of inertia");
-
-    std::vector<Vector3> wallHistory;
-    r.getArray(wallHistory, 6*n, "the wall contact histories");
-    const auto candidateCount = r.get<std::uint64_t>("the wall candidate count");
-    if (candidateCount > 6*n) r.fail("a corrupt wall candidate count");
-    std::vector<WallCandidate> wallCandidates(candidateCount);
-    for (WallCandidate& c : wallCandidates)
-    {
-        c.particle = std::size_t(r.get<std::uint64_t>("a wall candidate"));
-        c.wall = r.get<std::int32_t>("a wall candidate");
-        if (c.particle >= n || c.wall < 0 || c.wall > 5) r.fail("a corrupt wall candidate");
-    }
-
-    const auto builds = r.get<std::int64_t>("the neighbour build count");
-    const auto pairCount = r.get<std::uint64_t>("the neighbour pair count");
-    if (pairCount > (std::uint64_t(1) << 36)) r.fail("a corrupt neighbour pair count");
-    std::vector<NeighbourPair> pairs(pairCount);
-    for (NeighbourPair& pair : pairs)
-    {
-        pair.i = r.get<std::int32_t>("a neighbour pair");
-        pair.j = r.get<std::int32_t>("a neighbour pair");
-        pair.image = r.get<std::array<std::int8_t, 3>>("a neighbour pair image");
-        pair.shifted = r.get<std::uint8_t>("a neighbour pair") != 0;
-        r.getBytes(pair.tangentialDisplacement.data(), 3*sizeof(double),
-                   "a neighbour pair history");
-        pair.dashpot = r.get<double>("a neighbour pair dashpot");
-        if (pair.i < 0 || pair.j < 0 || std::size_t(pair.i) >= n || std::size_t(pair.j) >= n)
-        {
-            r.fail("a corrupt neighbour pair (particle index out of range)");
-        }
-    }
-    std::vector<Vector3> positionsAtBuild;
-    // Empty until the first build (a state written before any step)
-    r.getArray(positionsAtBuild, std::size_t(-1), "the positions at the neighbour build");
-    if (!positionsAtBuild.empty() && positionsAtBuild.size() != n)
-    {
-        r.fail("the positions at the neighbour build do not match the particle count "
-               "(a corrupt file)");
-    }
-
-    EnergyLedger ledger;
-    ledger.energy = r.get<double>("the energy ledger");
-    ledger.startEnergy = r.get<double>("the energy ledger");
-    ledger.sourceWork = r.get<double>("the energy ledger");
-    ledger.grossWork = r.get<double>("the energy ledger");
-    const double springEnergy = r.get<double>("the spring energy");
-
-    char end[8];
-    r.getBytes(end, sizeof end, "the end mark");
-    if (std::memcmp(end, stateEnd, sizeof end) != 0)
-    {
-        r.fail("no end mark where the state should end: a corrupt file");
-    }
-
-    // The arrays a state file does not hold are zero-sized in P: none
-    particles_ = std::move(P);
-    internalForce_ = std::move(internalForce);
-    internalTorque_ = std::move(internalTorque);
-    buoyantWeight_ = std::move(buoyantWeight);
-    inverseMass_ = std::move(inverseMass);
-    inverseInertia_ = std::move(inverseInertia);
-    wallHistory_ = std::move(wallHistory);
-    wallCandidates_ = std::move(wallCandidates);
-    neighbours_.restore(std::move(pairs), std::move(positionsAtBuild), long(builds));
-    ledger_ = ledger;
-    springEnergy_ = springEnergy;
-    time_ = time;
-    steps_ = long(steps);
-    forcesReady_ = forcesReady;
-    worstOverlap_ = OverlapRecord{};
-    stepWork_ = stepGrossWork_ = 0.0;
+    DemStateCodec::adopt(*this, std::move(saved));
 }
 
 } // namespace fines::dem

@@ -345,7 +345,7 @@ void FluidLattice::writeState(std::ostream& out) const
     forEachStored([&](std::int64_t n, const std::int64_t (&at)[q]) {
         for (int i = 0; i < q; ++i) f[std::size_t(n*q + i)] = d[at[i]];
     });
-    out.write(reinterpret_cast<const char*>(f.data()), std::streamsize(f.size()*sizeof(double)));
+    binary::putBytes(out, f.data(), f.size()*sizeof(double));
     if (!out) throw std::runtime_error("lbm::FluidLattice: writing the lattice state failed");
 }
 
@@ -370,11 +370,8 @@ void FluidLattice::readState(std::istream& in)
     if (time < 0) throw std::runtime_error("the lattice state has a negative step count");
     const std::int64_t cells = domain_.cells();
     std::vector<double> f(std::size_t(cells)*q);
-    if (!in.read(reinterpret_cast<char*>(f.data()), std::streamsize(f.size()*sizeof(double))))
-    {
-        throw std::runtime_error("the state ends early, reading the lattice's populations ("
-                                 + std::to_string(cells) + " cells)");
-    }
+    binary::getBytes(in, f.data(), f.size()*sizeof(double),
+                     "the lattice's populations (" + std::to_string(cells) + " cells)");
     // Where the populations lie depends on the parity of the next step
     time_ = time;
     double* d = data_[0].get();
