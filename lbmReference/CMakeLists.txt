@@ -7,6 +7,7 @@ add_library(finesLbm SHARED
     src/lbm/fluidLattice.cpp
     src/lbm/fluidSettings.cpp
     src/lbm/immersedBoundary.cpp
+    src/lbm/solidCells.cpp
     src/lbm/units.cpp
     src/lbm/vtkWriter.cpp
 )

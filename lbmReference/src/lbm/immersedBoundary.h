@@ -47,6 +47,10 @@
 // torque of one time step, accumulated during the sweep in per-thread
 // accumulators and reduced after it, and returned in SI (N, N m).
 //
+// The cells each sphere covers, their solid fractions, weights and shares are
+// kept by SolidCells (solidCells.h); this class is the sweep's side: the
+// policy, the force and torque accumulators and their reduction.
+//
 // Use:
 //     FluidLattice lattice(domain, units.tau);
 //     ImmersedBoundary ib(lattice, units, SolidCollision::bounceBackNonEquilibrium);
@@ -77,6 +81,7 @@
 #include "lbm/d3q15.h"
 #include "lbm/fluidLattice.h"
 #include "lbm/markedCells.h"
+#include "lbm/solidCells.h"
 #include "lbm/units.h"
 
 #include <Eigen/Core>
@@ -106,50 +111,6 @@ enum class SolidCollision
     superposition
 };
 
-//- A sphere as the immersed boundary sees it (SI)
-struct ImmersedSphere
-{
-    //- Centre [m], any periodic image
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    //- Velocity [m/s] and angular velocity [rad/s]
-    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-    Eigen::Vector3d angularVelocity = Eigen::Vector3d::Zero();
-    //- Radius [m]
-    double radius = 0.0;
-};
-
-//- Noble and Torczynski's weighting of a cell of solid fraction eps
-inline double noblePartialWeight(double eps, double tau)
-{
-    const double t = tau - 0.5;
-    return eps*t/((1.0 - eps) + t);
-}
-
-namespace detail
-{
-
-//- One particle's part of a marked cell
-struct SolidShare
-{
-    int particle = 0;
-    //- B_n eps_p / eps_sum
-    double weight = 0.0;
-    //- Rigid-body velocity at the cell centre (lattice units)
-    double us[3] = {0.0, 0.0, 0.0};
-    //- x_n - X_p, nearest image (lattice units)
-    double lever[3] = {0.0, 0.0, 0.0};
-};
-
-//- What the policy needs of a marked cell
-struct SolidCell
-{
-    double B = 0.0;
-    int first = 0;
-    int count = 0;
-};
-
-} // namespace detail
-
 class ImmersedBoundary
 {
 public:
@@ -175,12 +136,12 @@ public:
 
     //- Incremental updates on (default) or every update a full one (for
     //  comparison: the benchmark and the bit-for-bit test)
-    void setIncremental(bool on) { incremental_ = on; }
-    bool incremental() const { return incremental_; }
+    void setIncremental(bool on) { solid_.setIncremental(on); }
+    bool incremental() const { return solid_.incremental(); }
     //- Updates since construction that were full ones, and the cells the
     //  last update worked out (all marked cells for a full one)
-    std::size_t fullUpdates() const { return fullUpdates_; }
-    std::size_t cellsRecomputed() const { return cellsRecomputed_; }
+    std::size_t fullUpdates() const { return solid_.fullUpdates(); }
+    std::size_t cellsRecomputed() const { return solid_.cellsRecomputed(); }
 
     //- One lattice step with the immersed boundary, then reduce()
     void step();
@@ -205,96 +166,30 @@ public:
     double solidFraction(int ix, int iy, int iz) const;
     double weight(int ix, int iy, int iz) const;
     //- Sum of eps over the cells (solid volume in cells)
-    double totalSolidFraction() const;
+    double totalSolidFraction() const { return solid_.totalSolidFraction(); }
     //- Sum of B_n over the cells
-    double totalWeight() const;
+    double totalWeight() const { return solid_.totalWeight(); }
 
     SolidCollision collision() const { return collision_; }
     std::size_t particleCount() const { return nParticles_; }
     //- Cells the spheres touch (marked cells, eps > 0)
-    std::size_t cellCount() const { return cells_.size(); }
+    std::size_t cellCount() const { return solid_.cellCount(); }
+    //- The cell bookkeeping: which cells each sphere covers, and how much
+    const SolidCells& solidCells() const { return solid_; }
 
 private:
     //- Zeroes the per-thread accumulators (sized for omp_get_max_threads())
     void clearAccumulators();
-    //- The update from scratch: every slot and mark anew
-    void rebuild(const std::vector<ImmersedSphere>& spheres);
-    //- Overlaps anew for the spheres listed in movedSpheres_
-    void coverMoved(const std::vector<ImmersedSphere>& spheres);
-    //- eps, B_n and the shares of slot k from its touches in the bucket
-    void computeSlot(std::size_t k, const std::vector<ImmersedSphere>& spheres);
-    //- A new slot for a cell (marked), and the removal of an empty one
-    std::size_t addSlot(std::int64_t cell);
-    void removeSlot(std::size_t k);
     //- Forces zeroed and the accumulators sized after an update
     void finishUpdate(std::size_t nSpheres);
 
     FluidLattice& lattice_;
     LatticeUnits units_;
     SolidCollision collision_;
-    Eigen::Vector3d origin_;
 
     std::size_t nParticles_ = 0;
-    //- Per lattice cell: its slot in cells_, -1 when not marked
-    std::vector<std::int32_t> slot_;
-    //- Per slot: the cell index, eps, B_n and its shares
-    std::vector<std::int64_t> cellIndex_;
-    std::vector<double> eps_;
-    std::vector<detail::SolidCell> cells_;
-    std::vector<detail::SolidShare> shares_;
-
-    //- Per particle: the cells its sphere covered at the last update, with
-    //  their fractions. A sphere that has not moved (a fixed bed particle)
-    //  reuses them: the overlaps are most of an update's cost, and reuse is
-    //  exact (the same centre and radius give the same numbers).
-    struct CoveredCells
-    {
-        Eigen::Vector3d centre = Eigen::Vector3d::Constant(std::nan(""));
-        double radius = 0.0;
-        //- For the shares' rigid-body velocities: a sphere whose velocity
-        //  changed re-does its cells' shares
-        Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-        Eigen::Vector3d angularVelocity = Eigen::Vector3d::Zero();
-        std::vector<std::pair<std::int64_t, double>> cells;
-
-        //- Whether these cells were covered for sphere s as it is now
-        bool coveredFor(const ImmersedSphere& s) const
-        {
-            return centre == s.centre && radius == s.radius && velocity == s.velocity
-                && angularVelocity == s.angularVelocity;
-        }
-    };
-    std::vector<CoveredCells> covered_;
-
-    bool incremental_ = true;
-    //- Whether the slots describe the spheres of the last update
-    bool built_ = false;
-    std::size_t fullUpdates_ = 0, cellsRecomputed_ = 0;
-
-    //- The bucket of touches (cell, sphere, fraction): a slot's touches lie
-    //  at cells_[k].first, slotCount_[k] of them, sphere-major in sphere
-    //  order (a sphere's periodic images together), in room for
-    //  slotCapacity_[k]; its shares take the same places in shares_. An
-    //  incremental update that outgrows a slot's room moves it to the end;
-    //  the room left behind is counted in garbage_ and freed by a rebuild.
-    struct Touch
-    {
-        std::int64_t cell;
-        int particle;
-        double fraction;
-    };
-    std::vector<Touch> touches_;
-    std::vector<int> slotCount_, slotCapacity_;
-    std::size_t garbage_ = 0;
-
-    //- Scratch of update(), kept to spare the allocations
-    std::vector<std::size_t> movedSpheres_;
-    std::vector<int> slotFirst_, slotFill_;
-    std::vector<std::uint8_t> changed_;
-    std::vector<std::uint32_t> stamp_;
-    std::uint32_t epoch_ = 0;
-    std::vector<std::int64_t> dirtyCells_;
-    std::vector<Touch> changedTouches_, merged_;
+    SolidCells solid_;
+    //- Scratch of update(dem::Particles), kept to spare the allocations
     std::vector<ImmersedSphere> sphereScratch_;
 
     //- Per thread: 6 doubles per particle (force, torque), padded
@@ -316,7 +211,8 @@ public:
     void operator()(const MarkedCell& cell, double (&fPost)[d3q15::q]) const
     {
         using namespace d3q15;
-        const std::int32_t slot = ib_.slot_[std::size_t(cell.index)];
+        const SolidCells& solid = ib_.solid_;
+        const std::int32_t slot = solid.slotOf(cell.index);
         // Fluid part: (1 - B) times the BGK update with Guo's term
         double bgk[q];
         if (cell.forced)
@@ -328,7 +224,7 @@ public:
             for (int i = 0; i < q; ++i) fPost[i] = bgk[i];
             return;
         }
-        const detail::SolidCell& sc = ib_.cells_[std::size_t(slot)];
+        const detail::SolidCell& sc = solid.cell(slot);
         const double fluid = 1.0 - sc.B;
         for (int i = 0; i < q; ++i) fPost[i] = cell.f[i] + fluid*(bgk[i] - cell.f[i]);
 
@@ -342,7 +238,7 @@ public:
         double* acc = ib_.accumulators_.data() + std::size_t(thread)*ib_.threadStride_;
         for (int k = 0; k < sc.count; ++k)
         {
-            const detail::SolidShare& s = ib_.shares_[std::size_t(sc.first + k)];
+            const detail::SolidShare& s = solid.share(sc.first + k);
             double feqS[q];
             equilibrium(cell.rho, s.us, feqS);
             double m[3] = {0.0, 0.0, 0.0};

@@ -1,0 +1,221 @@
+// The cell bookkeeping of the immersed boundary (immersedBoundary.h): which
+// lattice cells each sphere covers, with what solid fraction eps_n, the
+// weight B_n of each covered cell and each sphere's share of it, and the
+// marks of those cells on the lattice. The sweep policy reads it and never
+// knows how the fractions were found (as waLBerla keeps
+// ParticleAndVolumeFractionMapping apart from PSMSweep).
+//
+// Per covered cell, with the exact sphere-box overlaps of src/geometry
+// (summed over a sphere's periodic images, then over the spheres in sphere
+// order, capped at 1):
+//     eps_n = min(1, eps_sum),  B_n = noblePartialWeight(eps_n, tau)
+// and per sphere p touching it one share: B_n eps_p / eps_sum, the rigid-body
+// velocity u_s,p = v_p + w_p x (x_n - X_p) at the cell centre and the lever
+// x_n - X_p (nearest periodic image), in lattice units.
+//
+// Storage: a slot per covered cell (slotOf(cell), -1 for none). A slot's
+// touches (cell, sphere, fraction) lie together in one bucket, sphere-major in
+// sphere order, in room that may exceed them; its shares take the same
+// places. update() is incremental (setIncremental): with the same number of
+// spheres as before, only the cells of the spheres that changed are worked
+// out again, a slot that outgrows its room moving to the end of the bucket;
+// many changes, or too much room left behind, make it a full rebuild. Either
+// way the numbers are bit for bit those of a full update (a cell's numbers
+// depend only on the spheres touching it, summed in sphere order).
+#pragma once
+
+#include "lbm/fluidLattice.h"
+#include "lbm/units.h"
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace fines::lbm
+{
+
+//- A sphere as the immersed boundary sees it (SI)
+struct ImmersedSphere
+{
+    //- Centre [m], any periodic image
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    //- Velocity [m/s] and angular velocity [rad/s]
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+    Eigen::Vector3d angularVelocity = Eigen::Vector3d::Zero();
+    //- Radius [m]
+    double radius = 0.0;
+};
+
+//- Noble and Torczynski's weighting of a cell of solid fraction eps
+inline double noblePartialWeight(double eps, double tau)
+{
+    const double t = tau - 0.5;
+    return eps*t/((1.0 - eps) + t);
+}
+
+namespace detail
+{
+
+//- One particle's part of a marked cell
+struct SolidShare
+{
+    int particle = 0;
+    //- B_n eps_p / eps_sum
+    double weight = 0.0;
+    //- Rigid-body velocity at the cell centre (lattice units)
+    double us[3] = {0.0, 0.0, 0.0};
+    //- x_n - X_p, nearest image (lattice units)
+    double lever[3] = {0.0, 0.0, 0.0};
+};
+
+//- What the policy needs of a marked cell: B_n and its shares
+//  (share(first) ... share(first + count - 1))
+struct SolidCell
+{
+    double B = 0.0;
+    int first = 0;
+    int count = 0;
+};
+
+} // namespace detail
+
+class SolidCells
+{
+public:
+    //- The cells of the lattice; origin: SI position of its lower corner
+    SolidCells(FluidLattice& lattice, const LatticeUnits& units, const Eigen::Vector3d& origin);
+
+    //- Fractions, weights, shares and marks from the spheres (SI), replacing
+    //  the old ones. Throws std::invalid_argument on a radius <= 0 or a
+    //  centre that is not finite.
+    void update(const std::vector<ImmersedSphere>& spheres);
+
+    void setIncremental(bool on) { incremental_ = on; }
+    bool incremental() const { return incremental_; }
+    //- Updates that were full ones, and the cells the last update worked out
+    std::size_t fullUpdates() const { return fullUpdates_; }
+    std::size_t cellsRecomputed() const { return cellsRecomputed_; }
+
+    //- The slot of lattice cell n (Domain::index), -1 when no sphere covers it
+    std::int32_t slotOf(std::int64_t n) const { return slot_[std::size_t(n)]; }
+    const detail::SolidCell& cell(std::int32_t slot) const { return cells_[std::size_t(slot)]; }
+    const detail::SolidShare& share(int k) const { return shares_[std::size_t(k)]; }
+    //- eps of a slot
+    double solidFraction(std::int32_t slot) const { return eps_[std::size_t(slot)]; }
+
+    //- Sum of eps and of B_n over the covered cells
+    double totalSolidFraction() const;
+    double totalWeight() const;
+    //- Covered (marked) cells, and the spheres of the last update
+    std::size_t cellCount() const { return cells_.size(); }
+    std::size_t sphereCount() const { return nSpheres_; }
+
+private:
+    //- A touch of a cell by a sphere (one periodic image)
+    struct Touch
+    {
+        std::int64_t cell;
+        int particle;
+        double fraction;
+    };
+
+    //- Per sphere: the cells it covered at the last update, with their
+    //  fractions. A sphere that has not moved (a fixed bed particle) reuses
+    //  them: the overlaps are most of an update's cost, and reuse is exact
+    //  (the same centre and radius give the same numbers).
+    struct CoveredCells
+    {
+        Eigen::Vector3d centre = Eigen::Vector3d::Constant(std::nan(""));
+        double radius = 0.0;
+        //- For the shares' rigid-body velocities: a sphere whose velocity
+        //  changed re-does its cells' shares
+        Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+        Eigen::Vector3d angularVelocity = Eigen::Vector3d::Zero();
+        std::vector<std::pair<std::int64_t, double>> cells;
+
+        //- Whether these cells were covered for sphere s as it is now
+        bool coveredFor(const ImmersedSphere& s) const
+        {
+            return centre == s.centre && radius == s.radius && velocity == s.velocity
+                && angularVelocity == s.angularVelocity;
+        }
+    };
+
+    // ---- The full update
+    void rebuild(const std::vector<ImmersedSphere>& spheres);
+    //- Every slot dropped and every mark of the lattice cleared
+    void forgetSlots();
+    //- A slot per covered cell in the order first touched, its touches counted
+    void countTouches();
+    //- The touches bucketed by slot, sphere-major within a slot
+    void bucketTouches();
+
+    // ---- The incremental update
+    //- The spheres that changed into movedSpheres_ (and changed_); returns
+    //  the touches they held
+    std::size_t findMoved(const std::vector<ImmersedSphere>& spheres);
+    //- The cells the moved spheres covered and cover now into dirtyCells_
+    //  (sorted), their new touches into changedTouches_ (by cell)
+    void collectDirtyCells(const std::vector<ImmersedSphere>& spheres);
+    //- One dirty cell worked out anew from changedTouches_ from ct on;
+    //  returns where the next cell's touches start
+    std::size_t updateDirtyCell(std::int64_t cell, std::size_t ct,
+                                const std::vector<ImmersedSphere>& spheres);
+    //- The kept touches of a cell's slot and its new ones, merged by sphere
+    //  into merged_; returns the end of the cell's new touches
+    std::size_t mergeTouches(std::int32_t slot, std::int64_t cell, std::size_t ct);
+
+    // ---- Both
+    //- Overlaps anew for the spheres listed in movedSpheres_
+    void coverMoved(const std::vector<ImmersedSphere>& spheres);
+    //- eps, B_n and the shares of slot k from its touches in the bucket
+    void computeSlot(std::size_t k, const std::vector<ImmersedSphere>& spheres);
+
+    // ---- The slot allocator
+    //- A new slot for a cell (marked), and the removal of an empty one
+    std::size_t addSlot(std::int64_t cell);
+    void removeSlot(std::size_t k);
+    //- merged_ as slot k's touches, moved to the end of the bucket if they
+    //  outgrow its room
+    void placeTouches(std::size_t k);
+
+    FluidLattice& lattice_;
+    LatticeUnits units_;
+    Eigen::Vector3d origin_;
+
+    std::size_t nSpheres_ = 0;
+    //- Per lattice cell: its slot, -1 when not covered
+    std::vector<std::int32_t> slot_;
+    //- Per slot: the cell index, eps, B_n with its shares' place, the
+    //  touches held and the room for them
+    std::vector<std::int64_t> cellIndex_;
+    std::vector<double> eps_;
+    std::vector<detail::SolidCell> cells_;
+    std::vector<int> slotCount_, slotCapacity_;
+    //- The bucket of touches, and the shares in the same places
+    std::vector<Touch> touches_;
+    std::vector<detail::SolidShare> shares_;
+    //- Room in the bucket left behind by slots that moved or went
+    std::size_t garbage_ = 0;
+
+    std::vector<CoveredCells> covered_;
+
+    bool incremental_ = true;
+    //- Whether the slots describe the spheres of the last update
+    bool built_ = false;
+    std::size_t fullUpdates_ = 0, cellsRecomputed_ = 0;
+
+    //- Scratch of update(), kept to spare the allocations
+    std::vector<std::size_t> movedSpheres_;
+    std::vector<int> slotFirst_, slotFill_;
+    std::vector<std::uint8_t> changed_;
+    std::vector<std::uint32_t> stamp_;
+    std::uint32_t epoch_ = 0;
+    std::vector<std::int64_t> dirtyCells_;
+    std::vector<Touch> changedTouches_, merged_;
+};
+
+} // namespace fines::lbm
