@@ -29,6 +29,14 @@ add_test(NAME lbm.lbmDemDetectors
             ${CMAKE_CURRENT_BINARY_DIR}/lbmDemDetectors)
 set_tests_properties(lbm.lbmDemDetectors PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 
+# The command line, and the scenes refused at start-up because eq (14) asks
+# for more DEM sub-steps than an int holds (a huge lubrication viscosity, a
+# vanishing inner cut-off, a stiff contact)
+add_test(NAME lbm.lbmDemStartUp
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testLbmDemStartUp.sh $<TARGET_FILE:lbmDem>
+            ${CMAKE_CURRENT_BINARY_DIR}/lbmDemStartUp)
+set_tests_properties(lbm.lbmDemStartUp PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
 # Restart bit for bit: one thread, so that the sums of the immersed boundary's
 # forces are added in one order (the script sets OMP_NUM_THREADS=1 itself)
 add_test(NAME lbm.lbmDemRestart
