@@ -7,13 +7,10 @@
 set -u
 lbmDem="$1"
 work="$2"
-scene="$(cd "${0%/*}" && pwd)/scenes/fixedSphereChannel.json"
-rm -rf "$work"
-mkdir -p "$work"
-cd "$work" || exit 1
-failures=0
-passes=0
-check() { if eval "$2"; then echo "ok: $1"; passes=$((passes + 1)); else echo "FAILED: $1"; failures=$((failures + 1)); fi; }
+here="$(cd "${0%/*}" && pwd)"
+scene="$here/scenes/fixedSphereChannel.json"
+. "$here/checks.sh"
+freshWork "$work"
 
 cp "$scene" good.json
 "$lbmDem" good.json > good.log 2>&1
@@ -74,5 +71,4 @@ check "failure names the Mach number and fluid.maxMach" "grep -q 'exceeds fluid.
 check "last good state written" "[ \$(wc -l < runaway/lastGoodState.csv) -eq 2 ]"
 check "summary records the failure" "grep -q '\"completed\": false' runaway/summary.json"
 
-echo "$passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

@@ -8,14 +8,11 @@
 set -u
 lbmDem="$1"
 work="$2"
-scenes="$(cd "${0%/*}" && pwd)/scenes"
-rm -rf "$work"
-mkdir -p "$work"
-cd "$work" || exit 1
+here="$(cd "${0%/*}" && pwd)"
+scenes="$here/scenes"
+. "$here/checks.sh"
+freshWork "$work"
 export OMP_NUM_THREADS=1
-failures=0
-passes=0
-check() { if eval "$2"; then echo "ok: $1"; passes=$((passes + 1)); else echo "FAILED: $1"; failures=$((failures + 1)); fi; }
 
 cp "$scenes/detectorBox.json" good.json
 "$lbmDem" good.json > good.log 2>&1
@@ -76,5 +73,4 @@ sed 's/"material": {"density": 2650}/"material": {"density": 2650, "normalStiffn
 "$lbmDem" overlap.json > overlap.log 2>&1
 expectFailure overlap $? "contact overlap above the bound at t = [0-9.e-]* s (step [0-9]*): particles id 1 at (4e-06 4e-06 4e-06) m and id 9 at (.*) m (positions in the box) overlap by [0-9.e-]* m, [0-9.]*% of the smaller radius 1e-06 m, above the limit of 5%" 2
 
-echo "$passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

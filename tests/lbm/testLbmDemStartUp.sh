@@ -9,14 +9,11 @@
 set -u
 lbmDem="$1"
 work="$2"
-scenes="$(cd "${0%/*}" && pwd)/scenes"
-rm -rf "$work"
-mkdir -p "$work"
-cd "$work" || exit 1
+here="$(cd "${0%/*}" && pwd)"
+scenes="$here/scenes"
+. "$here/checks.sh"
+freshWork "$work"
 export OMP_NUM_THREADS=1
-failures=0
-passes=0
-check() { if eval "$2"; then echo "ok: $1"; passes=$((passes + 1)); else echo "FAILED: $1"; failures=$((failures + 1)); fi; }
 
 # detectorBox with a free sphere beside the fixed one and the given forces
 # and material
@@ -68,5 +65,4 @@ scene stiff '{"contact": true}' '{"density": 2650, "normalStiffness": 1e30}'
 "$lbmDem" stiff.json > stiff.log 2> stiff.err
 expectRefusal stiff $? "material.normalStiffness, material.density, time.lambda"
 
-echo "$passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

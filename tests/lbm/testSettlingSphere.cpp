@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 using namespace fines::lbm;
@@ -105,6 +106,37 @@ TEST(CoupledSystem, StepBookkeepingAndSubSteps)
                  std::invalid_argument);
     EXPECT_THROW(CoupledSystem(lattice, ib, system, testUnits(0.6)),
                  std::invalid_argument);
+}
+
+// eq (14) asking for more sub-steps than an int holds (a contact far too stiff
+// for the particle's mass: lambda sqrt(m / k_n) about 1e-24 s against a fluid
+// step of about 1e-7 s) is a std::range_error of the step, which counts no
+// step, rather than a wrapped count: lbmDem refuses such a scene at start-up
+// and stops a run that meets it as a failure, from the last good state
+TEST(CoupledSystem, SubStepsPastAnIntAreARangeError)
+{
+    const LatticeUnits units = testUnits(1.0);
+    const int L = 10;
+    FluidLattice lattice(periodicBox(L), units.tau);
+    lattice.initialiseUniform(1.0, {0.0, 0.0, 0.0});
+    ImmersedBoundary ib(lattice, units);
+    dem::ForceLaws laws;
+    dem::ContactLaw contact;
+    contact.normalStiffness = 1e30;
+    contact.tangentialStiffness = 1e30;
+    laws.contact = contact;
+    dem::DemSystem system(demBox(L, units), laws, false, 0.2 * units.dx);
+    dem::ParticleSpec free;
+    free.id = 1;
+    free.radius = 2.0 * units.dx;
+    free.density = 2000.0;
+    free.position = Eigen::Vector3d::Constant(5.0) * units.dx;
+    system.addParticle(free);
+    CoupledSystem coupled(lattice, ib, system, units, {0, 0.1});
+    EXPECT_THROW(coupled.subStepsFor(), std::range_error);
+    EXPECT_THROW(coupled.step(), std::range_error);
+    EXPECT_EQ(coupled.stepCount(), 0);
+    EXPECT_EQ(system.stepCount(), 0);
 }
 
 // A free sphere released from rest in quiescent fluid in a periodic box.
