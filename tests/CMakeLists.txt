@@ -9,6 +9,7 @@ add_subdirectory(lbm)
 add_subdirectory(geometry)
 add_subdirectory(tutorials)
 add_subdirectory(sceneCheck)
+add_subdirectory(golden)
 
 # The OpenFOAM part is built by wmake (Allwmake) into the same platform folder;
 # its tests run from there, in the environment of etc/bashrc.
@@ -49,6 +50,17 @@ if(FINES_OPENFOAM_TESTS)
             ENVIRONMENT "WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
     endforeach()
 
+    # Golden reference of resolvedDemFoam (tests/reference/README.md): a fixed
+    # bed and two free fines, 20 steps on one process, particles.csv against
+    # tests/reference/resolvedDemFoam.bedAndFines.json
+    add_test(NAME golden.resolvedDemFoam.bedAndFines
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/golden/runGolden.sh
+                ${CMAKE_CURRENT_BINARY_DIR}/openfoam/golden)
+    set_tests_properties(golden.resolvedDemFoam.bedAndFines PROPERTIES
+        TIMEOUT 300
+        FAIL_REGULAR_EXPRESSION "FAILED"
+        ENVIRONMENT "WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
+
     # The dislodgement scene (tutorials/dislodgement/openfoam) run by both
     # methods at 8 cells per diameter (compareMethods.py): the lattice side
     # through caseToScene against the lbmDem tutorial's own scene, and
@@ -76,3 +88,10 @@ if(FINES_OPENFOAM_TESTS)
             ENVIRONMENT "FINES_DIR=${PROJECT_SOURCE_DIR};WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
     endforeach()
 endif()
+
+# bin/caseEdit.py and bin/loggedRun.py, the scripts' one way to edit a case
+# file and to run a solver into its log showing its progress
+add_test(NAME scripts.caseEdit
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testCaseEdit.py)
+add_test(NAME scripts.loggedRun
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testLoggedRun.py)

@@ -18,4 +18,5 @@ gtest_discover_tests(demTests TEST_PREFIX "dem." DISCOVERY_TIMEOUT 60)
 
 add_test(NAME dem.demRunEndToEnd
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testDemRun.sh $<TARGET_FILE:demRun>
+            ${PROJECT_SOURCE_DIR}/tutorials/dlvoVerification/scenes/twoParticleAttractive.json
             ${CMAKE_CURRENT_BINARY_DIR}/demRunEndToEnd)

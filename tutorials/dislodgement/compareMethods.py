@@ -52,7 +52,10 @@ TEMPLATE = os.path.join(HERE, "openfoam")
 TOP_ID = 0
 
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(PROJECT, "bin"))
 import makeScenes as tutorial  # noqa: E402  (the scene's one definition)
+from caseEdit import set_entry  # noqa: E402  (bin/caseEdit.py)
+import loggedRun  # noqa: E402  (bin/loggedRun.py)
 
 
 def foam_environment():
@@ -63,21 +66,12 @@ def foam_environment():
     return dict(item.split("=", 1) for item in out.split("\0") if "=" in item)
 
 
-def set_entry(path, entry, value):
-    """Replace the value of the first 'entry value;' line of a dictionary."""
-    text, count = re.subn(rf"^(\s*{re.escape(entry)}\s+)[^;]*;", rf"\g<1>{value};",
-                          open(path).read(), count=1, flags=re.M)
-    if count != 1:
-        sys.exit(f"{path}: no entry '{entry}' to set")
-    open(path, "w").write(text)
-
-
 def run(app, case, env, args=(), cwd=None):
-    """Run an application with its log in the case (log.<app>); wall time [s]."""
+    """Run an application with its log in the case (log.<app>) and its progress
+    lines on the terminal; wall time [s]."""
     start = time.time()
-    with open(os.path.join(case, f"log.{app}"), "w") as log:
-        rc = subprocess.run([app, *args], cwd=cwd or case, env=env,
-                            stdout=log, stderr=subprocess.STDOUT).returncode
+    rc = loggedRun.run([app, *args], os.path.join(case, f"log.{app}"),
+                       f"{os.path.basename(case)}: {app}", cwd=cwd or case, env=env)
     wall = time.time() - start
     if rc:
         tail = open(os.path.join(case, f"log.{app}")).read().splitlines()[-15:]
