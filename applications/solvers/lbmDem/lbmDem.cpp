@@ -23,59 +23,44 @@
 // 2 the run failed.
 #include "lbmDemRun.h"
 
+#include "cli/commandLine.h"
 #include "cli/guardedMain.h"
 
-#include <CLI/CLI.hpp>
-
+#include <iostream>
 #include <optional>
-#include <string>
-#include <vector>
 
 namespace
 {
-
-//- The command line as CLI11 reads it: OpenFOAM's single-dash -restart and
-//  -help, which the project's scripts use, as --restart and --help
-std::vector<std::string> cliArguments(int argc, char* argv[])
-{
-    std::vector<std::string> args;
-    for (int i = argc - 1; i > 0; --i)
-    {
-        const std::string a = argv[i];
-        args.push_back(a == "-restart" || a == "-help" ? "-" + a : a);
-    }
-    return args;
-}
 
 //- Empty when the command line is not a run (help: status 0; a usage error:
 //  status 1, with the error on one line)
 std::optional<fines::lbmDem::Arguments> parseArguments(int argc, char* argv[], int* status)
 {
+    namespace cli = fines::cli;
     fines::lbmDem::Arguments a;
     CLI::App app("Runs a coupled lattice Boltzmann - DEM scene (the DEM alone without a\n"
                  "fluid section); the scene format, every key with its unit, the fluid\n"
                  "section included, is documented in src/dem/sceneFormat.md.",
                  "lbmDem");
-    app.add_option("scene", a.scene, "the scene file (JSON)")->required();
+    cli::setUsage(app, "Usage: lbmDem <scene.json> [-restart]");
+    app.add_option("scene", a.scene, "the scene file")->type_name("<scene.json>")->required();
     app.add_flag("--restart", a.restart,
-                 "continue from <output>/checkpoint.bin (also -restart, or\n"
-                 "\"restart\": true in the scene)");
-    app.set_help_flag("-h,--help", "print this help (also -help) and exit");
+                 "continue from <output>/checkpoint.bin (also \"restart\": true\n"
+                 "in the scene)");
     try
     {
-        std::vector<std::string> args = cliArguments(argc, argv);
-        app.parse(args);
+        cli::parse(app, argc, argv);
     }
     catch (const CLI::CallForHelp&)
     {
         std::cout << app.help();
-        *status = fines::cli::exitDone;
+        *status = cli::exitDone;
         return std::nullopt;
     }
     catch (const CLI::ParseError& e)
     {
-        std::cerr << "lbmDem: " << e.what() << " (lbmDem --help lists the options)\n";
-        *status = fines::cli::exitBadInput;
+        std::cerr << "lbmDem: " << e.what() << " (see --help)\n";
+        *status = cli::exitBadInput;
         return std::nullopt;
     }
     return a;
