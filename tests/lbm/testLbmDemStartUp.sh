@@ -5,7 +5,7 @@
 # a vanishing inner cut-off, a stiff contact): exit status 1, one line on
 # stderr naming the scene file and the keys that set the count, no run.
 # The scene is scenes/detectorBox.json with a free sphere and the law edited in.
-# Usage: testLbmDemSubSteps.sh <lbmDem> <work folder>
+# Usage: testLbmDemStartUp.sh <lbmDem> <work folder>
 set -u
 lbmDem="$1"
 work="$2"
