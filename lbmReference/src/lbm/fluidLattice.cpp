@@ -203,12 +203,11 @@ const detail::SweepTables& FluidLattice::tables(StepKind kind) const
 
 std::int64_t FluidLattice::storedAt(StepKind kind, std::int64_t n, int i) const
 {
-    const int nx = domain_.nx, ny = domain_.ny, nz = domain_.nz;
-    const int ix = int(n % nx), iy = int((n/nx) % ny), iz = int(n/(std::int64_t(nx)*ny));
+    const CellCoordinates at = domain_.coordinates(n);
     const detail::CellOffsets& o =
         tables(kind)
-            .rows[detail::positionClass(iz, nz)][detail::positionClass(iy, ny)]
-            .x[detail::positionClass(ix, nx)];
+            .rows[detail::positionClass(at.iz, domain_.nz)][detail::positionClass(at.iy, domain_.ny)]
+            .x[detail::positionClass(at.ix, domain_.nx)];
     return n + o.read[i];
 }
 
@@ -346,7 +345,7 @@ void FluidLattice::writeState(std::ostream& out) const
     forEachStored([&](std::int64_t n, const std::int64_t (&at)[q]) {
         for (int i = 0; i < q; ++i) f[std::size_t(n*q + i)] = d[at[i]];
     });
-    out.write(reinterpret_cast<const char*>(f.data()), std::streamsize(f.size()*sizeof(double)));
+    binary::putBytes(out, f.data(), f.size()*sizeof(double));
     if (!out) throw std::runtime_error("lbm::FluidLattice: writing the lattice state failed");
 }
 
@@ -371,11 +370,8 @@ void FluidLattice::readState(std::istream& in)
     if (time < 0) throw std::runtime_error("the lattice state has a negative step count");
     const std::int64_t cells = domain_.cells();
     std::vector<double> f(std::size_t(cells)*q);
-    if (!in.read(reinterpret_cast<char*>(f.data()), std::streamsize(f.size()*sizeof(double))))
-    {
-        throw std::runtime_error("the state ends early, reading the lattice's populations ("
-                                 + std::to_string(cells) + " cells)");
-    }
+    binary::getBytes(in, f.data(), f.size()*sizeof(double),
+                     "the lattice's populations (" + std::to_string(cells) + " cells)");
     // Where the populations lie depends on the parity of the next step
     time_ = time;
     double* d = data_[0].get();
@@ -440,9 +436,8 @@ MacroscopicFields FluidLattice::fields() const
 #pragma omp parallel for schedule(static) if (cells >= detail::parallelCells)
     for (std::int64_t n = 0; n < cells; ++n)
     {
-        const int nx = domain_.nx, ny = domain_.ny;
-        const CellState s =
-            cell(int(n % nx), int((n/nx) % ny), int(n/(std::int64_t(nx)*ny)));
+        const CellCoordinates at = domain_.coordinates(n);
+        const CellState s = cell(at.ix, at.iy, at.iz);
         out.rho[std::size_t(n)] = s.rho;
         out.u[std::size_t(n)] = s.u;
     }
