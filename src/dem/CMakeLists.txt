@@ -5,6 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(finesDem SHARED
     demSystem.cpp
     demSystemState.cpp
+    memoryBudget.cpp
     neighbourList.cpp
     particleTimeSeries.cpp
     scene.cpp

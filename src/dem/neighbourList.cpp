@@ -1,5 +1,7 @@
 #include "dem/neighbourList.h"
 
+#include "dem/memoryBudget.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -100,6 +102,8 @@ void NeighbourList::rebuild(Particles& particles, const Box& box)
         const int a = int(std::max_element(cells.begin(), cells.end()) - cells.begin());
         cells[a] = (cells[a] + 1)/2;
     }
+    checkMemory(demMemoryBytes(n, double(cells[0])*cells[1]*cells[2]),
+                "the DEM of " + std::to_string(n) + " particles");
     const auto cellOf = [&](const Vector3& x) {
         std::array<int, 3> c;
         for (int a = 0; a < 3; ++a)

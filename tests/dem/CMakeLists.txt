@@ -3,6 +3,7 @@ add_executable(demTests
     testDetectors.cpp
     testDlvoApproach.cpp
     testForceLaws.cpp
+    testMemoryBudget.cpp
     testNeighbourList.cpp
     testRestart.cpp
     testScene.cpp

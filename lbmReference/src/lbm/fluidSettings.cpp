@@ -1,5 +1,6 @@
 #include "lbm/fluidSettings.h"
 
+#include "dem/memoryBudget.h"
 #include "dem/sceneFile.h"
 
 #include <algorithm>
@@ -126,6 +127,16 @@ FluidSettings readFluid(const dem::Scene& scene)
         }
         *cells[a] = int(whole);
         s.domain.boundary[a] = scene.box.periodic(a) ? Boundary::periodic : Boundary::wall;
+    }
+    const double cellCount = double(s.domain.nx)*s.domain.ny*s.domain.nz;
+    try
+    {
+        dem::checkMemory(dem::latticeMemoryBytes(cellCount),
+                         "the lattice of " + format(cellCount) + " cells");
+    }
+    catch (const std::invalid_argument& e)
+    {
+        throw SceneError(scene.file + ": box, fluid.spacing: " + e.what());
     }
 
     if (f.has("bodyForce") && f.has("pressureGradient"))
