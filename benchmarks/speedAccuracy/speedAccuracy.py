@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Speed against accuracy of the two methods (issue 7, item 1).
+"""Speed against accuracy of the two methods.
 
 Runs the lattice Boltzmann reference (lbmDem) and the resolved CFD-DEM solver
 (resolvedDemFoam) on two fixed-particle cases, each over its settings, and

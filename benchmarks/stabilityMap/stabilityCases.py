@@ -211,7 +211,7 @@ boundaryField
 
 # What fired, from the failure text and the exit status; the first pattern that matches names
 # it. The patterns are the messages of DemSystem::check, lbmDem's checkFluid, the scene checks and
-# resolvedDemFoam's FatalErrors (the detectors of issue 7 included by their key words).
+# resolvedDemFoam's FatalErrors (its run-time detectors included by their key words).
 STARTUP = [
     ("startup: Mach estimate", r"Poiseuille estimate"),
     ("startup: step bound", r"exceeds (the bound of eq \(14\)|the lubrication bound)|demSubSteps|time\.step"),

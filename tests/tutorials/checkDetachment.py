@@ -7,7 +7,7 @@ For every method that ran:
   and out of their pockets (positive vertical displacement): the 500 m/s^2
   drive (drag ~2e-10 N) overwhelms the DLVO attraction (~1e-12 N per
   contact) and the buoyant weight (5e-13 N);
-- lubrication shortens the migration (issue 6, the paper's Fig 14): the
+- lubrication shortens the migration (the paper's Fig 14): the
   distance without it is larger than with it;
 - the repulsive brine lets the particles migrate further than the attractive
   one (less attraction to the bed and to each other).

@@ -10,7 +10,7 @@ For every run and method:
   the top of the sparse layer is at 9.66 um, the plane at 9.75 um) and the
   rate is finite.
 On a set with both ends of the pressure range, both brines and the random
-bed (the default and -full), the expected physics of issue 6: the erosion rate
+bed (the default and -full), the expected physics: the erosion rate
 grows with the pressure difference, the repulsive brine erodes more than the
 attractive one in total, the random-radius bed less than the uniform one.
 """

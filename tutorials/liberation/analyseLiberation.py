@@ -146,7 +146,7 @@ def main():
                         "paperRepulsive_kg_m2_s"])
             w.writerows(rows7)
 
-    # The expected physics (issue 6), as numbers
+    # The expected physics, as numbers
     physics = {}
     for method in METHODS:
         a = {dp: rate("attractive", dp, method) for dp in TABLE6}
