@@ -76,3 +76,6 @@ if(FINES_OPENFOAM_TESTS)
             ENVIRONMENT "FINES_DIR=${PROJECT_SOURCE_DIR};WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
     endforeach()
 endif()
+
+# The mutation fuzzer: its short pass and regression cases (tests/fuzz)
+add_subdirectory(fuzz)
