@@ -181,7 +181,7 @@ def write_scene(text, mutation, path):
         root = mu.parse_json(mutated)
     except ValueError:
         root = None
-    if root is not None and mutation["op"] != "truncate":
+    if root is not None:
         inputs.cap_scene(root)
         mutated = mu.dump_json(root)
     with open(path, "w") as f:
@@ -205,7 +205,7 @@ def prepare_dict_case(seeds, case, folder):
     with open(path) as f:
         text = f.read()
     text = mu.apply_foam(text, case.mutation)
-    if rel == "system/controlDict" and case.mutation["op"] != "truncate":
+    if rel == "system/controlDict":
         text = inputs.cap_control(text)
     with open(path, "w") as f:
         f.write(text)

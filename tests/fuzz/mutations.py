@@ -235,9 +235,11 @@ def random_json_mutation(rng, root, text):
 
 
 def apply_json(root, text, m):
-    """The mutated scene, as text (root is changed in place)"""
+    """The mutated scene, as text (root is changed in place). A truncation
+    always cuts: at the end of a text shorter than the seed's, its last
+    character"""
     if m["op"] == "truncate":
-        return text[:m["at"]]
+        return text[:min(m["at"], len(text) - 1)]
     value = parse_value(m.get("value"))
     if m["op"] == "add":
         json_add(root, m["path"], value)
@@ -445,13 +447,14 @@ def random_foam_mutation(rng, text, optional_keys):
 
 def apply_foam(text, m):
     if m["op"] == "truncate":
-        return text[:m["at"]]
+        return text[:min(m["at"], len(text) - 1)]
     entries, ends = parse_foam(text)
     if m["op"] == "add":
         parent, _, key = m["path"].rpartition(".")
         at = ends.get(parent)
         if at is None:
-            raise KeyError("the dictionary has no %s" % parent)
+            # A sub-dictionary the seed leaves out: added with the entry
+            return text + "\n%s\n{\n    %s %s;\n}\n" % (parent, key, m["value"])
         return text[:at] + "\n%s %s;\n" % (key, m["value"]) + text[at:]
     e = foam_entry(entries, m["path"])
     if e is None:
