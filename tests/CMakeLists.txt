@@ -92,6 +92,12 @@ endif()
 # bin/caseEdit.py and bin/loggedRun.py, the scripts' one way to edit a case
 # file and to run a solver into its log showing its progress
 add_test(NAME scripts.caseEdit
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testCaseEdit.py)
+    COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testCaseEdit.py)
 add_test(NAME scripts.loggedRun
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testLoggedRun.py)
+    COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testLoggedRun.py)
+
+# The mutation fuzzer: its short pass and regression cases (tests/fuzz)
+add_subdirectory(fuzz)
+
+# The layout and size rules of the sources (tests/style)
+add_subdirectory(style)
