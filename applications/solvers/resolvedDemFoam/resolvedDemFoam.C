@@ -48,6 +48,7 @@ Description
 #include "dem/progress.h"
 
 #include "sigFpe.H"
+#include "inputErrors.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -67,129 +68,138 @@ int main(int argc, char *argv[])
     // failure detectors, which name the cell or particle and write the last
     // good state first
     sigFpe::unset(true);
-    #include "createTime.H"
-    #include "createMesh.H"
-    #include "createControl.H"
-    #include "createTimeControls.H"
-    #include "createFields.H"
-    #include "initContinuityErrs.H"
-
-    demCloud cloud(mesh);
-    resolvedCoupling coupling(mesh, cloud, rho.value(), nu.value());
-
-    Info<< "Solid volume " << coupling.solidVolume() << " m^3, "
-        << coupling.solidVolume()/gSum(mesh.V()) << " of the box" << nl << endl;
-
-    // At the start (not a restart) the fluid inside the particles moves
-    // with them: the force on a particle (the momentum exchange plus the
-    // internal fluid's inertia, the change of its momentum) takes the fluid
-    // inside as part of the particle, and a
-    // particle launched with a velocity into fluid at rest inside it would
-    // otherwise pay for the internal fluid's acceleration as if it were
-    // drag (measured: the velocity reversed, -0.23 v0 at rho_p/rho_f = 1;
-    // benchmarks/stabilityMap, density sweep). The first pressure solve
-    // makes the flow divergence-free again.
-    if (!cloud.restarted())
+    inputErrors::throwWhileReading();
+    try
     {
-        U += coupling.epsilonSolid()*(coupling.Urigid() - U);
-        U.correctBoundaryConditions();
-        phi = fvc::flux(U);
-    }
+        #include "createTime.H"
+        #include "createMesh.H"
+        #include "createControl.H"
+        #include "createTimeControls.H"
+        #include "createFields.H"
+        #include "initContinuityErrs.H"
 
-    #include "CourantNo.H"
-    #include "setInitialDeltaT.H"
+        demCloud cloud(mesh);
+        resolvedCoupling coupling(mesh, cloud, rho.value(), nu.value());
 
-    if (runTime.timeIndex() == 0)
-    {
-        cloud.write();
-    }
+        Info<< "Solid volume " << coupling.solidVolume() << " m^3, "
+            << coupling.solidVolume()/gSum(mesh.V()) << " of the box" << nl << endl;
 
-    // Run-time failure detection; the start is the first good state
-    failureDetectors detectors
-    (
-        runTime, U, p, phi, cloud, coupling, rho.value(), nu.value()
-    );
-
-    // The smallest cell edge, for the diffusion bound of the time step
-    scalar smallestCellEdge = GREAT;
-    forAll(mesh.cells(), celli)
-    {
-        const boundBox bb(mesh.points(), mesh.cellPoints()[celli], false);
-        smallestCellEdge = min(smallestCellEdge, cmptMin(bb.span()));
-    }
-    reduce(smallestCellEdge, minOp<scalar>());
-    bool diffusionWarned = false;
-
-    const auto start = fines::dem::ProgressClock::now();
-    const scalar startTime = runTime.value();
-    const scalar nCells = returnReduce(mesh.nCells(), sumOp<label>());
-    label steps = 0;
-
-    Info<< "\nStarting time loop\n" << endl;
-
-    while (runTime.run())
-    {
-        #include "readTimeControls.H"
-        #include "CourantNo.H"
-        #include "setDeltaT.H"
-        #include "diffusionLimit.H"
-        detectors.checkBeforeStep(adjustTimeStep, maxCo);
-
-        ++runTime;
-
-        Info<< "Time = " << runTime.timeName() << nl << endl;
-
-        // --- Pressure-velocity PIMPLE corrector loop
-        while (pimple.loop())
+        // At the start (not a restart) the fluid inside the particles moves
+        // with them: the force on a particle (the momentum exchange plus the
+        // internal fluid's inertia, the change of its momentum) takes the fluid
+        // inside as part of the particle, and a
+        // particle launched with a velocity into fluid at rest inside it would
+        // otherwise pay for the internal fluid's acceleration as if it were
+        // drag (measured: the velocity reversed, -0.23 v0 at rho_p/rho_f = 1;
+        // benchmarks/stabilityMap, density sweep). The first pressure solve
+        // makes the flow divergence-free again.
+        if (!cloud.restarted())
         {
-            #include "UEqn.H"
-
-            // --- Pressure corrector loop
-            while (pimple.correct())
-            {
-                #include "pEqn.H"
-            }
+            U += coupling.epsilonSolid()*(coupling.Urigid() - U);
+            U.correctBoundaryConditions();
+            phi = fvc::flux(U);
         }
 
-        detectors.checkFluidEnergy(fvOptions(U) & U);
+        #include "CourantNo.H"
+        #include "setInitialDeltaT.H"
 
-        // --- The particles: forces from the flow, DEM sub-steps, new cover
-        coupling.setForces(U);
-        detectors.evolveCloud(runTime.deltaTValue());
-        coupling.update();
-        detectors.keep();
-        ++steps;
-
-        Info<< "demCloud: " << cloud.lastSubSteps() << " DEM sub-steps" << endl;
-
-        runTime.write();
-
-        if (runTime.writeTime())
+        if (runTime.timeIndex() == 0)
         {
             cloud.write();
-            coupling.writeState();
-            detectors.written();
-            if (Pstream::master())
-            {
-                const scalar wall = fines::dem::secondsSince(start);
-                const scalar endTime = runTime.endTime().value();
-                fines::dem::printProgress
-                (
-                    runTime.value() - startTime,
-                    endTime - startTime,
-                    wall,
-                    wall > 0 ? nCells*steps/wall : 0,
-                    "cell-steps/s"
-                );
-            }
         }
 
-        runTime.printExecutionTime(Info);
+        // Run-time failure detection; the start is the first good state
+        failureDetectors detectors
+        (
+            runTime, U, p, phi, cloud, coupling, rho.value(), nu.value()
+        );
+
+        // The smallest cell edge, for the diffusion bound of the time step
+        scalar smallestCellEdge = GREAT;
+        forAll(mesh.cells(), celli)
+        {
+            const boundBox bb(mesh.points(), mesh.cellPoints()[celli], false);
+            smallestCellEdge = min(smallestCellEdge, cmptMin(bb.span()));
+        }
+        reduce(smallestCellEdge, minOp<scalar>());
+        bool diffusionWarned = false;
+
+        const auto start = fines::dem::ProgressClock::now();
+        const scalar startTime = runTime.value();
+        const scalar nCells = returnReduce(mesh.nCells(), sumOp<label>());
+        label steps = 0;
+
+        Info<< "\nStarting time loop\n" << endl;
+
+        inputErrors::exitWhileRunning();
+        while (runTime.run())
+        {
+            #include "readTimeControls.H"
+            #include "CourantNo.H"
+            #include "setDeltaT.H"
+            #include "diffusionLimit.H"
+            detectors.checkBeforeStep(adjustTimeStep, maxCo);
+
+            ++runTime;
+
+            Info<< "Time = " << runTime.timeName() << nl << endl;
+
+            // --- Pressure-velocity PIMPLE corrector loop
+            while (pimple.loop())
+            {
+                #include "UEqn.H"
+
+                // --- Pressure corrector loop
+                while (pimple.correct())
+                {
+                    #include "pEqn.H"
+                }
+            }
+
+            detectors.checkFluidEnergy(fvOptions(U) & U);
+
+            // --- The particles: forces from the flow, DEM sub-steps, new cover
+            coupling.setForces(U);
+            detectors.evolveCloud(runTime.deltaTValue());
+            coupling.update();
+            detectors.keep();
+            ++steps;
+
+            Info<< "demCloud: " << cloud.lastSubSteps() << " DEM sub-steps" << endl;
+
+            runTime.write();
+
+            if (runTime.writeTime())
+            {
+                cloud.write();
+                coupling.writeState();
+                detectors.written();
+                if (Pstream::master())
+                {
+                    const scalar wall = fines::dem::secondsSince(start);
+                    const scalar endTime = runTime.endTime().value();
+                    fines::dem::printProgress
+                    (
+                        runTime.value() - startTime,
+                        endTime - startTime,
+                        wall,
+                        wall > 0 ? nCells*steps/wall : 0,
+                        "cell-steps/s"
+                    );
+                }
+            }
+
+            runTime.printExecutionTime(Info);
+        }
+
+        Info<< "End\n" << endl;
+
+        return 0;
     }
-
-    Info<< "End\n" << endl;
-
-    return 0;
+    catch (Foam::error& err)
+    {
+        inputErrors::exitWith(err);
+    }
 }
 
 

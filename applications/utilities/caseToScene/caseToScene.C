@@ -42,6 +42,7 @@ Description
 #include "demCloudScene.H"
 #include "demCloudDictionary.H"
 #include "sigFpe.H"
+#include "inputErrors.H"
 #include "dem/sceneWriter.h"
 
 #include <nlohmann/json.hpp>
@@ -174,7 +175,8 @@ vector bodyForce(const fvMesh& mesh, const scalar endTime)
                     << exit(FatalIOError);
             }
         }
-        const dictionary& rates = coeffs.subDict("injectionRateSuSp");
+        const dictionary& rates =
+            demCloudDictionary::subDict(coeffs, "injectionRateSuSp");
         if (!rates.found("U"))
         {
             FatalIOErrorInFunction(rates)
@@ -302,56 +304,64 @@ int main(int argc, char *argv[])
     // the parser refuses it as an ill-defined entry naming the keyword, and
     // the readers check every number before any arithmetic on it
     sigFpe::unset(false);
-    #include "createTime.H"
-    #include "createMesh.H"
-
-    fines::dem::Scene scene = Foam::demCloudScene(mesh);
-
-    const fileName output = args.getOrDefault<fileName>
-    (
-        "output", runTime.path()/"scene.json"
-    );
-
-    // Run control: the lattice takes its own step (eq (19)); end and output
-    // times are the case's
-    const dictionary& control = runTime.controlDict();
-    const scalar endTime = runTime.endTime().value();
-    const word writeControl = control.get<word>("writeControl");
-    if (writeControl != "runTime" && writeControl != "adjustableRunTime")
-    {
-        FatalIOErrorInFunction(control)
-            << "writeControl: expected runTime or adjustableRunTime (the output "
-            << "interval in seconds, the same for both methods), got "
-            << writeControl << exit(FatalIOError);
-    }
-    scene.run.timeStep = 0;
-    scene.run.endTime = endTime;
-    scene.run.outputInterval = demCloudDictionary::positive
-    (
-        control, "writeInterval", "output interval [s]"
-    );
-
-    const nlohmann::json fluid(fluidSection(mesh, endTime, scene.run));
-
-    scene.document = {{"description", "from the OpenFOAM case " + runTime.path()}};
+    inputErrors::throwWhileReading();
     try
     {
-        fines::dem::writeScene(scene, output, fluid);
-        // The written file must read back: the DEM checks of the reader
-        fines::dem::readScene(output);
+        #include "createTime.H"
+        #include "createMesh.H"
+
+        fines::dem::Scene scene = Foam::demCloudScene(mesh);
+
+        const fileName output = args.getOrDefault<fileName>
+        (
+            "output", runTime.path()/"scene.json"
+        );
+
+        // Run control: the lattice takes its own step (eq (19)); end and output
+        // times are the case's
+        const dictionary& control = runTime.controlDict();
+        const scalar endTime = runTime.endTime().value();
+        const word writeControl = control.get<word>("writeControl");
+        if (writeControl != "runTime" && writeControl != "adjustableRunTime")
+        {
+            FatalIOErrorInFunction(control)
+                << "writeControl: expected runTime or adjustableRunTime (the output "
+                << "interval in seconds, the same for both methods), got "
+                << writeControl << exit(FatalIOError);
+        }
+        scene.run.timeStep = 0;
+        scene.run.endTime = endTime;
+        scene.run.outputInterval = demCloudDictionary::positive
+        (
+            control, "writeInterval", "output interval [s]"
+        );
+
+        const nlohmann::json fluid(fluidSection(mesh, endTime, scene.run));
+
+        scene.document = {{"description", "from the OpenFOAM case " + runTime.path()}};
+        try
+        {
+            fines::dem::writeScene(scene, output, fluid);
+            // The written file must read back: the DEM checks of the reader
+            fines::dem::readScene(output);
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction
+                << e.what() << exit(FatalError);
+        }
+
+        Info<< "Wrote " << output << ": " << scene.particles.size() << " particles, "
+            << "lattice spacing " << fluid["spacing"].get<double>() << " m, tau "
+            << fluid["tau"].get<double>() << ", body force " << fluid["bodyForce"].dump()
+            << " m/s^2" << nl << nl << "End" << nl << endl;
+
+        return 0;
     }
-    catch (const std::exception& e)
+    catch (Foam::error& err)
     {
-        FatalErrorInFunction
-            << e.what() << exit(FatalError);
+        inputErrors::exitWith(err);
     }
-
-    Info<< "Wrote " << output << ": " << scene.particles.size() << " particles, "
-        << "lattice spacing " << fluid["spacing"].get<double>() << " m, tau "
-        << fluid["tau"].get<double>() << ", body force " << fluid["bodyForce"].dump()
-        << " m/s^2" << nl << nl << "End" << nl << endl;
-
-    return 0;
 }
 
 // ************************************************************************* //

@@ -46,6 +46,7 @@ Usage
 #include "IOdictionary.H"
 #include "OFstream.H"
 #include "sigFpe.H"
+#include "inputErrors.H"
 
 #include "particleLayer.H"
 
@@ -239,24 +240,40 @@ int main(int argc, char *argv[])
     // overflows (1e999) with a bare SIGFPE; untrapped, the reader refuses it
     // and the layers check every value before they compute with it
     sigFpe::unset();
-    #include "createTime.H"
-    #include "createPolyMesh.H"
+    inputErrors::throwWhileReading();
+    try
+    {
+        #include "createTime.H"
+        #include "createPolyMesh.H"
 
-    const word dictName("placeParticlesDict");
-    #include "setSystemRunTimeDictionaryIO.H"
-    const IOdictionary placeDict(dictIO);
+        const word dictName("placeParticlesDict");
+        #include "setSystemRunTimeDictionaryIO.H"
+        const IOdictionary placeDict(dictIO);
 
-    const placementBox box(mesh);
-    Info<< "Mesh bounds " << box.bounds << ", periodic (x y z) "
-        << box.periodic << nl;
+        const placementBox box(mesh);
+        Info<< "Mesh bounds " << box.bounds << ", periodic (x y z) "
+            << box.periodic << nl;
 
-    const dictionary& layersDict = placeDict.subDict("layers");
-    const DynamicList<placedParticle> particles = placeLayers(layersDict, box);
-    checkInside(particles, box, layersDict);
-    checkOverlaps(particles, box, layersDict);
-    writeParticles(particles, runTime);
+        // OpenFOAM's subDict aborts on a value: refuse it by name instead
+        if (!placeDict.isDict("layers"))
+        {
+            FatalIOErrorInFunction(placeDict)
+                << "entry 'layers' in " << placeDict.name() << " must be a "
+                << "sub-dictionary of layers { name { type ...; } ... }"
+                << exit(FatalIOError);
+        }
+        const dictionary& layersDict = placeDict.subDict("layers");
+        const DynamicList<placedParticle> particles = placeLayers(layersDict, box);
+        checkInside(particles, box, layersDict);
+        checkOverlaps(particles, box, layersDict);
+        writeParticles(particles, runTime);
 
-    return 0;
+        return 0;
+    }
+    catch (Foam::error& err)
+    {
+        inputErrors::exitWith(err);
+    }
 }
 
 // ************************************************************************* //

@@ -31,6 +31,7 @@ Description
 #include "error.H"
 #include "runTimeSelectionTables.H"
 #include "demCloudModelInputs.H"
+#include "demCloudDictionary.H"
 
 #include "dem/forceLaws.h"
 
@@ -77,7 +78,7 @@ public:
         coeffDict_
         (
             hasCoeffs
-          ? cloudProperties.subDict(modelType + "Coeffs")
+          ? demCloudDictionary::subDict(cloudProperties, modelType + "Coeffs")
           : dictionary::null
         )
     {}

@@ -1,0 +1,7 @@
+# The size rules of the sources: no function longer than 150 lines
+add_test(NAME style.functionLengths
+    COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/functionLengths.py ${PROJECT_SOURCE_DIR})
+add_test(NAME style.functionLengthsChecker
+    COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/testFunctionLengths.py)
+set_tests_properties(style.functionLengths style.functionLengthsChecker
+    PROPERTIES FAIL_REGULAR_EXPRESSION "FAILED")
