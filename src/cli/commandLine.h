@@ -21,16 +21,16 @@ namespace fines::cli
 //  long option: CLI11 declares long options with two dashes only, and the
 //  project's tools take OpenFOAM's single dash as well. Anything else (a
 //  negative number, a short option, an unknown name) is left for CLI11.
-inline std::vector<std::string> withDoubleDashes(const CLI::App& app,
-                                                 std::vector<std::string> args)
+inline std::vector<std::string> withDoubleDashes(const CLI::App& app, std::vector<std::string> args)
 {
     for (std::string& arg : args)
     {
         if (arg.size() < 3 || arg[0] != '-' || arg[1] == '-') continue;
         const std::string name = arg.substr(1, arg.find('=') - 1);
         const CLI::Option* option = app.get_option_no_throw("--" + name);
-        if (option && std::find(option->get_lnames().begin(), option->get_lnames().end(), name)
-                          != option->get_lnames().end())
+        if (option
+            && std::find(option->get_lnames().begin(), option->get_lnames().end(), name)
+                   != option->get_lnames().end())
         {
             arg = "-" + arg;
         }
@@ -42,7 +42,7 @@ inline std::vector<std::string> withDoubleDashes(const CLI::App& app,
 //  (CLI11 puts its generated usage after the description)
 class UsageFirst : public CLI::Formatter
 {
-public:
+  public:
     explicit UsageFirst(std::string usage) : usage_(std::move(usage)) {}
 
     std::string make_description(const CLI::App* app) const override
@@ -52,7 +52,7 @@ public:
 
     std::string make_usage(const CLI::App*, std::string) const override { return "\n"; }
 
-private:
+  private:
     std::string usage_;
 };
 
@@ -116,7 +116,7 @@ inline CLI::Validator positiveNumber(const std::string& what)
         [what](std::string& text) {
             double x = 0.0;
             return readNumber(text, x) && std::isfinite(x) && x > 0.0 ? std::string()
-                                                                       : expected(what, text);
+                                                                      : expected(what, text);
         },
         "");
 }

@@ -14,8 +14,7 @@ double heleShawDrag(double omega, double mu, double rs, double v, double H);
 
 //- Hele-Shaw lift [N], eq (9): chi r_s^3 sqrt(rho mu v^3 / H^3), fluid
 //  density rho [kg/m^3]
-double heleShawLift(double chi, double rho, double mu, double rs, double v,
-                    double H);
+double heleShawLift(double chi, double rho, double mu, double rs, double v, double H);
 
 //- Stokes drag coefficient of a sphere [kg/s]: 6 pi mu r_s, the drag per unit
 //  slip velocity in unbounded creeping flow; a particle's relaxation time is
@@ -44,8 +43,7 @@ double pecletNumber(double mu, double shearRate, double rs, double temperature);
 
 //- Dislodgement number, eq (27): mu r_s^2 u / (H F_N), F_N [N] the normal
 //  (retaining) force
-double dislodgementNumber(double mu, double rs, double u, double H,
-                          double normalForce);
+double dislodgementNumber(double mu, double rs, double u, double H, double normalForce);
 
 //- Erosion rate [kg/(m^2 s)], eq (28): mass change dm [kg] above the erosion
 //  plane of area A [m^2] over the interval dt [s]

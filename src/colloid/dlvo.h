@@ -53,21 +53,21 @@ struct DlvoForce
 
 //- Force between two spheres of radii r1, r2 [m] with surface potentials
 //  psi1, psi2 [V] at surface separation h [m]
-DlvoForce dlvoForceSphereSphere(const DlvoParameters& p, double r1, double r2,
-                                double psi1, double psi2, double h);
+DlvoForce dlvoForceSphereSphere(const DlvoParameters& p, double r1, double r2, double psi1,
+                                double psi2, double h);
 
 //- Force between a sphere of radius r [m] and a plate
-DlvoForce dlvoForceSpherePlate(const DlvoParameters& p, double r,
-                               double psiSphere, double psiPlate, double h);
+DlvoForce dlvoForceSpherePlate(const DlvoParameters& p, double r, double psiSphere, double psiPlate,
+                               double h);
 
 //- Interaction energy [J] consistent with dlvoForceSphereSphere: the energy of
 //  eqs (1) and (7a) or (8) above h_c, continued linearly below it so that
 //  F = -dV/dh holds at every separation.
-double dlvoEnergySphereSphere(const DlvoParameters& p, double r1, double r2,
-                              double psi1, double psi2, double h);
+double dlvoEnergySphereSphere(const DlvoParameters& p, double r1, double r2, double psi1,
+                              double psi2, double h);
 
 //- Energy [J] consistent with dlvoForceSpherePlate
-double dlvoEnergySpherePlate(const DlvoParameters& p, double r,
-                             double psiSphere, double psiPlate, double h);
+double dlvoEnergySpherePlate(const DlvoParameters& p, double r, double psiSphere, double psiPlate,
+                             double h);
 
 } // namespace fines::colloid

@@ -41,29 +41,29 @@ double inverseDebyeLengthSymmetricSalt(double concentration, double valence);
 double derjaguinRadius(double r1, double r2);
 
 //- Eq (8) force [N] between two spheres; psi1 psi2 replaces psi^2.
-double edlForceZhangSphereSphere(double permittivity, double kappa, double r1,
-                                 double r2, double psi1, double psi2, double h);
+double edlForceZhangSphereSphere(double permittivity, double kappa, double r1, double r2,
+                                 double psi1, double psi2, double h);
 
 //- Energy [J] whose -dV/dh is eq (8): 4 pi epsilon R psi1 psi2 exp(-kappa h).
-double edlEnergyZhangSphereSphere(double permittivity, double kappa, double r1,
-                                  double r2, double psi1, double psi2, double h);
+double edlEnergyZhangSphereSphere(double permittivity, double kappa, double r1, double r2,
+                                  double psi1, double psi2, double h);
 
 //- Eq (8) in its limit r2 -> infinity: sphere of radius r against a plate.
-double edlForceZhangSpherePlate(double permittivity, double kappa, double r,
-                                double psiSphere, double psiPlate, double h);
+double edlForceZhangSpherePlate(double permittivity, double kappa, double r, double psiSphere,
+                                double psiPlate, double h);
 
-double edlEnergyZhangSpherePlate(double permittivity, double kappa, double r,
-                                 double psiSphere, double psiPlate, double h);
+double edlEnergyZhangSpherePlate(double permittivity, double kappa, double r, double psiSphere,
+                                 double psiPlate, double h);
 
 //- Eq (7a) energy [J] with effective radius rs [m] (sphere radius against a
 //  plate, Derjaguin radius for two spheres).
-double edlEnergyHHF(double permittivity, double kappa, double rs, double psi1,
-                    double psi2, double h);
+double edlEnergyHHF(double permittivity, double kappa, double rs, double psi1, double psi2,
+                    double h);
 
 //- Force [N] of eq (7a), -dV/dh:
 //  F = epsilon rs kappa E / (2 (1 - E^2)) (2 psi1 psi2 + (psi1^2 + psi2^2) E),
 //  E = exp(-kappa h).
-double edlForceHHF(double permittivity, double kappa, double rs, double psi1,
-                   double psi2, double h);
+double edlForceHHF(double permittivity, double kappa, double rs, double psi1, double psi2,
+                   double h);
 
 } // namespace fines::colloid

@@ -29,11 +29,11 @@ struct LubricationParameters
 
 //- Eq (23) [N] between spheres of radii a1, a2 [m] at surface separation h [m]
 //  approaching at speed approachVelocity [m/s]
-double lubricationForceSphereSphere(const LubricationParameters& p, double a1,
-                                    double a2, double h, double approachVelocity);
+double lubricationForceSphereSphere(const LubricationParameters& p, double a1, double a2, double h,
+                                    double approachVelocity);
 
 //- Eq (23) [N] between a sphere of radius a [m] and a plate
-double lubricationForceSpherePlate(const LubricationParameters& p, double a,
-                                   double h, double approachVelocity);
+double lubricationForceSpherePlate(const LubricationParameters& p, double a, double h,
+                                   double approachVelocity);
 
 } // namespace fines::colloid

@@ -20,12 +20,12 @@ struct SurfaceGap
 };
 
 //- Gap between spheres centred at c1, c2 [m] with radii r1, r2 [m]
-inline SurfaceGap sphereSphereGap(const Eigen::Vector3d& c1, double r1,
-                                  const Eigen::Vector3d& c2, double r2)
+inline SurfaceGap sphereSphereGap(const Eigen::Vector3d& c1, double r1, const Eigen::Vector3d& c2,
+                                  double r2)
 {
     const Eigen::Vector3d d = c2 - c1;
     const double distance = d.norm();
-    return {d/distance, distance - r1 - r2};
+    return {d / distance, distance - r1 - r2};
 }
 
 //- Gap between a sphere centred at c [m] with radius r [m] and the plane
@@ -48,7 +48,7 @@ inline double approachVelocity(const SurfaceGap& gap, const Eigen::Vector3d& u1,
 //  the second body feels its opposite
 inline Eigen::Vector3d forceOnFirst(const SurfaceGap& gap, double normalForce)
 {
-    return -normalForce*gap.normal;
+    return -normalForce * gap.normal;
 }
 
 } // namespace fines::colloid

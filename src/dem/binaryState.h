@@ -51,7 +51,7 @@ template<class T>
 void putArray(std::ostream& out, const std::vector<T>& v)
 {
     put<std::uint64_t>(out, v.size());
-    putBytes(out, v.data(), v.size()*sizeof(T));
+    putBytes(out, v.data(), v.size() * sizeof(T));
 }
 
 inline void getBytes(std::istream& in, void* data, std::size_t bytes, const std::string& what)
@@ -84,13 +84,13 @@ void getArray(std::istream& in, std::vector<T>& v, std::size_t expected, const s
         throw std::runtime_error(what + " has " + std::to_string(n) + " entries, expected "
                                  + std::to_string(expected) + " (a corrupt file)");
     }
-    if (n > (std::uint64_t(1) << 40)/sizeof(T))
+    if (n > (std::uint64_t(1) << 40) / sizeof(T))
     {
         throw std::runtime_error(what + " claims " + std::to_string(n)
                                  + " entries: a corrupt file or not a state of this kind");
     }
     v.resize(std::size_t(n));
-    getBytes(in, v.data(), v.size()*sizeof(T), what);
+    getBytes(in, v.data(), v.size() * sizeof(T), what);
 }
 
 //- The opening of a tagged block: tag, version, byte-order mark, sizeof(double)
@@ -124,14 +124,14 @@ inline std::uint32_t getTag(std::istream& in, const std::string& tag, std::uint3
     const auto doubleSize = get<std::uint32_t>(in, tag + " size of a double");
     if (mark != byteOrderMark || doubleSize != sizeof(double))
     {
-        throw std::runtime_error(expected + " written on a machine of another byte order or "
-                                            "double size; restart on the machine that wrote it");
+        throw std::runtime_error(expected
+                                 + " written on a machine of another byte order or "
+                                   "double size; restart on the machine that wrote it");
     }
     if (version < 1 || version > newest)
     {
         throw std::runtime_error(expected + " of version " + std::to_string(version)
-                                 + ", this build reads versions 1 to "
-                                 + std::to_string(newest));
+                                 + ", this build reads versions 1 to " + std::to_string(newest));
     }
     return version;
 }

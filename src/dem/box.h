@@ -20,8 +20,7 @@ struct Box
     //- Lower and upper corners [m]
     Eigen::Vector3d lo = Eigen::Vector3d::Zero();
     Eigen::Vector3d hi = Eigen::Vector3d::Ones();
-    std::array<Boundary, 3> boundary{Boundary::periodic, Boundary::periodic,
-                                     Boundary::periodic};
+    std::array<Boundary, 3> boundary{Boundary::periodic, Boundary::periodic, Boundary::periodic};
 
     Eigen::Vector3d length() const { return hi - lo; }
 

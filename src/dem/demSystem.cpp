@@ -29,53 +29,51 @@ std::string vectorText(const Vector3& v)
 // first body's contact point relative to the second's. Returns the force on
 // the first body, sets its tangential part and advances the spring history;
 // gamma [kg/s] is the pair's dashpot.
-inline Vector3 contactForce(const ContactLaw& law, double gamma, double overlap,
-                            const Vector3& n, const Vector3& relativeVelocity, double dt,
-                            bool advanceHistory, Vector3& history, Vector3& tangentialForce)
+inline Vector3 contactForce(const ContactLaw& law, double gamma, double overlap, const Vector3& n,
+                            const Vector3& relativeVelocity, double dt, bool advanceHistory,
+                            Vector3& history, Vector3& tangentialForce)
 {
     // Normal: positive pushes the bodies apart
     const double approach = relativeVelocity.dot(n);
-    const double normal = law.normalStiffness*overlap + gamma*approach;
+    const double normal = law.normalStiffness * overlap + gamma * approach;
 
     // Tangential: the spring displacement grows with the slip and is then
     // projected onto the current tangent plane (as LIGGGHTS does: no rescaling)
-    const Vector3 vt = relativeVelocity - approach*n;
+    const Vector3 vt = relativeVelocity - approach * n;
     if (advanceHistory)
     {
-        history += vt*dt;
-        history -= history.dot(n)*n;
+        history += vt * dt;
+        history -= history.dot(n) * n;
     }
-    Vector3 ft = -law.tangentialStiffness*history;
-    const double limit = law.friction*std::abs(normal);
+    Vector3 ft = -law.tangentialStiffness * history;
+    const double limit = law.friction * std::abs(normal);
     const double spring2 = ft.squaredNorm();
-    if (spring2 > limit*limit)
+    if (spring2 > limit * limit)
     {
         // Sliding: the spring is shortened to the Coulomb limit, no dashpot
-        ft *= limit/std::sqrt(spring2);
-        history = -ft/law.tangentialStiffness;
+        ft *= limit / std::sqrt(spring2);
+        history = -ft / law.tangentialStiffness;
     }
     else
     {
-        ft -= gamma*vt;
+        ft -= gamma * vt;
     }
     tangentialForce = ft;
-    return -normal*n + ft;
+    return -normal * n + ft;
 }
 
 } // namespace
 
-DemSystem::DemSystem(const Box& box, const ForceLaws& laws, bool lockRotation,
-                     double neighbourSkin)
-    : box_(box), laws_(laws), lockRotation_(lockRotation),
-      neighbours_(0.0, neighbourSkin)
+DemSystem::DemSystem(const Box& box, const ForceLaws& laws, bool lockRotation, double neighbourSkin)
+    : box_(box), laws_(laws), lockRotation_(lockRotation), neighbours_(0.0, neighbourSkin)
 {
     neighbours_ = NeighbourList(pairRange(), neighbourSkin);
     if (laws_.contact && laws_.contact->restitution < 1.0)
     {
         const double lnE = std::log(laws_.contact->restitution);
         const double beta =
-            -lnE/std::sqrt(colloid::constants::pi*colloid::constants::pi + lnE*lnE);
-        dashpotGammaScale_ = 2.0*beta*std::sqrt(laws_.contact->normalStiffness);
+            -lnE / std::sqrt(colloid::constants::pi * colloid::constants::pi + lnE * lnE);
+        dashpotGammaScale_ = 2.0 * beta * std::sqrt(laws_.contact->normalStiffness);
     }
 }
 
@@ -89,34 +87,35 @@ double DemSystem::pairRange() const
 
 void DemSystem::addParticle(const ParticleSpec& spec)
 {
-    const double mass = spec.density*4.0/3.0*colloid::constants::pi*std::pow(spec.radius, 3);
+    const double mass =
+        spec.density * 4.0 / 3.0 * colloid::constants::pi * std::pow(spec.radius, 3);
     particles_.id.push_back(spec.id);
     particles_.radius.push_back(spec.radius);
     particles_.mass.push_back(mass);
-    particles_.inertia.push_back(0.4*mass*spec.radius*spec.radius);
+    particles_.inertia.push_back(0.4 * mass * spec.radius * spec.radius);
     particles_.fixed.push_back(spec.fixed ? 1 : 0);
     particles_.position.push_back(spec.position);
     particles_.velocity.push_back(spec.fixed ? Vector3::Zero() : spec.velocity);
-    particles_.angularVelocity.push_back(
-        spec.fixed || lockRotation_ ? Vector3::Zero() : spec.angularVelocity);
+    particles_.angularVelocity.push_back(spec.fixed || lockRotation_ ? Vector3::Zero()
+                                                                     : spec.angularVelocity);
     particles_.image.push_back(Eigen::Vector3i::Zero());
-    for (auto* field : {&particles_.contactForce, &particles_.dlvoForce,
-                        &particles_.lubricationForce, &particles_.externalForce,
-                        &particles_.externalTorque, &particles_.contactTorque,
-                        &internalForce_, &internalTorque_})
+    for (auto* field :
+         {&particles_.contactForce, &particles_.dlvoForce, &particles_.lubricationForce,
+          &particles_.externalForce, &particles_.externalTorque, &particles_.contactTorque,
+          &internalForce_, &internalTorque_})
     {
         field->push_back(Vector3::Zero());
     }
-    wallHistory_.resize(6*particles_.size(), Vector3::Zero());
-    inverseMass_.push_back(spec.fixed ? 0.0 : 1.0/mass);
-    inverseInertia_.push_back(spec.fixed ? 0.0 : 1.0/particles_.inertia.back());
+    wallHistory_.resize(6 * particles_.size(), Vector3::Zero());
+    inverseMass_.push_back(spec.fixed ? 0.0 : 1.0 / mass);
+    inverseInertia_.push_back(spec.fixed ? 0.0 : 1.0 / particles_.inertia.back());
     // Gravity less buoyancy, eq (10): (rho_p - rho_f) V g
     buoyantWeight_.push_back(Vector3::Zero());
     if (laws_.gravity)
     {
-        const double volume = mass/spec.density;
+        const double volume = mass / spec.density;
         buoyantWeight_.back() =
-            (mass - laws_.gravity->fluidDensity*volume)*laws_.gravity->acceleration;
+            (mass - laws_.gravity->fluidDensity * volume) * laws_.gravity->acceleration;
     }
     forcesReady_ = false;
 }
@@ -137,7 +136,7 @@ double DemSystem::contactStepBound(double lambda) const
     {
         return std::numeric_limits<double>::infinity();
     }
-    return lambda*std::sqrt(minMass/laws_.contact->normalStiffness);
+    return lambda * std::sqrt(minMass / laws_.contact->normalStiffness);
 }
 
 double DemSystem::lubricationStepBound() const
@@ -158,9 +157,9 @@ double DemSystem::lubricationStepBound() const
         // The dashpot coefficients are eq (23)'s force per unit approach
         // speed at the inner cut-off
         const double sumC =
-            kissingNumber*colloid::lubricationForceSphereSphere(lp, r, rMax, lp.innerCutoff, 1.0)
-            + wallAxes*colloid::lubricationForceSpherePlate(lp, r, lp.innerCutoff, 1.0);
-        bound = std::min(bound, particles_.mass[p]/sumC);
+            kissingNumber * colloid::lubricationForceSphereSphere(lp, r, rMax, lp.innerCutoff, 1.0)
+            + wallAxes * colloid::lubricationForceSpherePlate(lp, r, lp.innerCutoff, 1.0);
+        bound = std::min(bound, particles_.mass[p] / sumC);
     }
     return bound;
 }
@@ -177,8 +176,7 @@ std::string DemSystem::stepBoundText(double lambda) const
     else
     {
         s << "the lubrication bound, min m / sum c(h_min) = " << lub
-          << " s (eq (23) as a dashpot at the inner cut-off; eq (14) gives " << contact
-          << " s)";
+          << " s (eq (23) as a dashpot at the inner cut-off; eq (14) gives " << contact << " s)";
     }
     return s.str();
 }
@@ -191,7 +189,7 @@ Vector3 DemSystem::wrappedPosition(std::size_t p) const
     {
         if (box_.periodic(a))
         {
-            x[a] -= std::floor((x[a] - box_.lo[a])/length[a])*length[a];
+            x[a] -= std::floor((x[a] - box_.lo[a]) / length[a]) * length[a];
         }
     }
     return x;
@@ -202,7 +200,7 @@ Vector3 DemSystem::unwrappedPosition(std::size_t p) const
     const Vector3 length = box_.length();
     const Eigen::Vector3i& image = particles_.image[p];
     return particles_.position[p]
-         + Vector3(image.x()*length.x(), image.y()*length.y(), image.z()*length.z());
+           + Vector3(image.x() * length.x(), image.y() * length.y(), image.z() * length.z());
 }
 
 Vector3 DemSystem::totalForce(std::size_t p) const
@@ -216,8 +214,8 @@ double DemSystem::kineticEnergy() const
     for (std::size_t p = 0; p < particles_.size(); ++p)
     {
         if (particles_.fixed[p]) continue;
-        energy += 0.5*particles_.mass[p]*particles_.velocity[p].squaredNorm()
-                + 0.5*particles_.inertia[p]*particles_.angularVelocity[p].squaredNorm();
+        energy += 0.5 * particles_.mass[p] * particles_.velocity[p].squaredNorm()
+                  + 0.5 * particles_.inertia[p] * particles_.angularVelocity[p].squaredNorm();
     }
     return energy;
 }
@@ -250,17 +248,17 @@ void DemSystem::step(double dt)
     // The kicks without the ledger's terms of absent laws (no loads of
     // arrays that stay zero)
     const bool gravity = laws_.gravity.has_value(), dlvo = laws_.dlvo.has_value();
-    const double moved2 = gravity ? (dlvo ? firstKick<true, true>(0.5*dt, dt)
-                                          : firstKick<true, false>(0.5*dt, dt))
-                                  : (dlvo ? firstKick<false, true>(0.5*dt, dt)
-                                          : firstKick<false, false>(0.5*dt, dt));
-    if (moved2 > 0.25*neighbours_.skin()*neighbours_.skin())
+    const double moved2 =
+        gravity
+            ? (dlvo ? firstKick<true, true>(0.5 * dt, dt) : firstKick<true, false>(0.5 * dt, dt))
+            : (dlvo ? firstKick<false, true>(0.5 * dt, dt) : firstKick<false, false>(0.5 * dt, dt));
+    if (moved2 > 0.25 * neighbours_.skin() * neighbours_.skin())
     {
         rebuildNeighbours();
     }
     computeForces(dt, true);
-    if (dlvo) secondKick<true>(0.5*dt, dt);
-    else secondKick<false>(0.5*dt, dt);
+    if (dlvo) secondKick<true>(0.5 * dt, dt);
+    else secondKick<false>(0.5 * dt, dt);
 
     ledger_.sourceWork += stepWork_;
     ledger_.grossWork += stepGrossWork_;
@@ -290,41 +288,42 @@ void DemSystem::measureContacts()
     {
         const double ri = P.radius[pair.i], rj = P.radius[pair.j];
         const Vector3 d = pair.shifted
-            ? Vector3(P.position[pair.j] + NeighbourList::shift(pair, length) - P.position[pair.i])
-            : Vector3(P.position[pair.j] - P.position[pair.i]);
+                              ? Vector3(P.position[pair.j] + NeighbourList::shift(pair, length)
+                                        - P.position[pair.i])
+                              : Vector3(P.position[pair.j] - P.position[pair.i]);
         const double sum = ri + rj;
-        if (d.squaredNorm() >= sum*sum) continue;
+        if (d.squaredNorm() >= sum * sum) continue;
         const double overlap = sum - d.norm();
-        energy += law.normalStiffness*overlap*overlap
-                + law.tangentialStiffness*pair.tangentialDisplacement.squaredNorm();
+        energy += law.normalStiffness * overlap * overlap
+                  + law.tangentialStiffness * pair.tangentialDisplacement.squaredNorm();
     }
     for (const WallCandidate& candidate : wallCandidates_)
     {
         const std::size_t p = candidate.particle;
-        const int a = candidate.wall/2;
+        const int a = candidate.wall / 2;
         const double r = P.radius[p];
         const double overlap = candidate.wall % 2 == 0 ? box_.lo[a] + r - P.position[p][a]
                                                        : P.position[p][a] + r - box_.hi[a];
         if (overlap <= 0.0) continue;
-        energy += law.normalStiffness*overlap*overlap
-                + law.tangentialStiffness
-                  *wallHistory_[6*p + std::size_t(candidate.wall)].squaredNorm();
+        energy += law.normalStiffness * overlap * overlap
+                  + law.tangentialStiffness
+                        * wallHistory_[6 * p + std::size_t(candidate.wall)].squaredNorm();
     }
-    springEnergy_ = 0.5*energy;
+    springEnergy_ = 0.5 * energy;
 }
 
 double DemSystem::dashpot(std::size_t i, std::size_t j) const
 {
     const Particles& P = particles_;
-    const double effectiveMass = P.fixed[i] ? P.mass[j]
-                               : P.fixed[j] ? P.mass[i]
-                               : P.mass[i]*P.mass[j]/(P.mass[i] + P.mass[j]);
-    return dashpotGammaScale_*std::sqrt(effectiveMass);
+    const double effectiveMass = P.fixed[i]   ? P.mass[j]
+                                 : P.fixed[j] ? P.mass[i]
+                                              : P.mass[i] * P.mass[j] / (P.mass[i] + P.mass[j]);
+    return dashpotGammaScale_ * std::sqrt(effectiveMass);
 }
 
 double DemSystem::wallDashpot(std::size_t p) const
 {
-    return dashpotGammaScale_*std::sqrt(particles_.mass[p]);
+    return dashpotGammaScale_ * std::sqrt(particles_.mass[p]);
 }
 
 void DemSystem::rebuildNeighbours()
@@ -348,10 +347,9 @@ void DemSystem::rebuildNeighbours()
         {
             if (box_.periodic(a)) continue;
             const double r = P.radius[p];
-            if (P.position[p][a] - box_.lo[a] - r < reach)
-                wallCandidates_.push_back({p, 2*a});
+            if (P.position[p][a] - box_.lo[a] - r < reach) wallCandidates_.push_back({p, 2 * a});
             if (box_.hi[a] - P.position[p][a] - r < reach)
-                wallCandidates_.push_back({p, 2*a + 1});
+                wallCandidates_.push_back({p, 2 * a + 1});
         }
     }
 }
@@ -375,15 +373,15 @@ double DemSystem::firstKick(double dt, double drift)
     double moved2 = 0.0, work = 0.0, gross = 0.0;
     for (std::size_t p = 0; p < P.size(); ++p)
     {
-        if (inverseMass_[p] == 0.0) continue;   // fixed
+        if (inverseMass_[p] == 0.0) continue; // fixed
         Vector3& v = P.velocity[p];
-        v += dt*inverseMass_[p]*(internalForce_[p] + P.externalForce[p] - ct*v);
-        P.position[p] += drift*v;
+        v += dt * inverseMass_[p] * (internalForce_[p] + P.externalForce[p] - ct * v);
+        P.position[p] += drift * v;
         moved2 = std::max(moved2, (P.position[p] - built[p]).squaredNorm());
         Vector3 source = P.externalForce[p];
         if constexpr (Gravity) source += buoyantWeight_[p];
-        if constexpr (Dlvo) source += 0.5*P.dlvoForce[p];
-        const double w = drift*source.dot(v);
+        if constexpr (Dlvo) source += 0.5 * P.dlvoForce[p];
+        const double w = drift * source.dot(v);
         work += w;
         gross += std::abs(w);
     }
@@ -391,10 +389,10 @@ double DemSystem::firstKick(double dt, double drift)
     {
         for (std::size_t p = 0; p < P.size(); ++p)
         {
-            if (inverseInertia_[p] == 0.0) continue;   // fixed
+            if (inverseInertia_[p] == 0.0) continue; // fixed
             Vector3& w = P.angularVelocity[p];
-            w += dt*inverseInertia_[p]*(internalTorque_[p] + P.externalTorque[p] - cr*w);
-            const double torqueWork = drift*P.externalTorque[p].dot(w);
+            w += dt * inverseInertia_[p] * (internalTorque_[p] + P.externalTorque[p] - cr * w);
+            const double torqueWork = drift * P.externalTorque[p].dot(w);
             work += torqueWork;
             gross += std::abs(torqueWork);
         }
@@ -415,23 +413,23 @@ void DemSystem::secondKick(double dt, double fullStep)
     double work = 0.0, gross = 0.0;
     for (std::size_t p = 0; p < P.size(); ++p)
     {
-        if (inverseMass_[p] == 0.0) continue;   // fixed
+        if (inverseMass_[p] == 0.0) continue; // fixed
         Vector3& v = P.velocity[p];
         if constexpr (Dlvo)
         {
-            const double w = 0.5*fullStep*P.dlvoForce[p].dot(v);
+            const double w = 0.5 * fullStep * P.dlvoForce[p].dot(v);
             work += w;
             gross += std::abs(w);
         }
-        v += dt*inverseMass_[p]*(internalForce_[p] + P.externalForce[p] - ct*v);
+        v += dt * inverseMass_[p] * (internalForce_[p] + P.externalForce[p] - ct * v);
     }
     if (!lockRotation_)
     {
         for (std::size_t p = 0; p < P.size(); ++p)
         {
-            if (inverseInertia_[p] == 0.0) continue;   // fixed
+            if (inverseInertia_[p] == 0.0) continue; // fixed
             Vector3& w = P.angularVelocity[p];
-            w += dt*inverseInertia_[p]*(internalTorque_[p] + P.externalTorque[p] - cr*w);
+            w += dt * inverseInertia_[p] * (internalTorque_[p] + P.externalTorque[p] - cr * w);
         }
     }
     stepWork_ += work;
@@ -455,26 +453,42 @@ void DemSystem::computeForces(double dt, bool advanceHistory)
     }
 
     // Choose the pair-loop variant once: a law that is off costs nothing
-    const int variant = (laws_.contact ? 4 : 0) | (laws_.dlvo ? 2 : 0)
-                      | (laws_.lubrication ? 1 : 0);
+    const int variant =
+        (laws_.contact ? 4 : 0) | (laws_.dlvo ? 2 : 0) | (laws_.lubrication ? 1 : 0);
     switch (variant)
     {
-        case 0: pairForces<false, false, false>(dt, advanceHistory);
-                wallForces<false, false, false>(dt, advanceHistory); break;
-        case 1: pairForces<false, false, true>(dt, advanceHistory);
-                wallForces<false, false, true>(dt, advanceHistory); break;
-        case 2: pairForces<false, true, false>(dt, advanceHistory);
-                wallForces<false, true, false>(dt, advanceHistory); break;
-        case 3: pairForces<false, true, true>(dt, advanceHistory);
-                wallForces<false, true, true>(dt, advanceHistory); break;
-        case 4: pairForces<true, false, false>(dt, advanceHistory);
-                wallForces<true, false, false>(dt, advanceHistory); break;
-        case 5: pairForces<true, false, true>(dt, advanceHistory);
-                wallForces<true, false, true>(dt, advanceHistory); break;
-        case 6: pairForces<true, true, false>(dt, advanceHistory);
-                wallForces<true, true, false>(dt, advanceHistory); break;
-        default: pairForces<true, true, true>(dt, advanceHistory);
-                 wallForces<true, true, true>(dt, advanceHistory); break;
+    case 0:
+        pairForces<false, false, false>(dt, advanceHistory);
+        wallForces<false, false, false>(dt, advanceHistory);
+        break;
+    case 1:
+        pairForces<false, false, true>(dt, advanceHistory);
+        wallForces<false, false, true>(dt, advanceHistory);
+        break;
+    case 2:
+        pairForces<false, true, false>(dt, advanceHistory);
+        wallForces<false, true, false>(dt, advanceHistory);
+        break;
+    case 3:
+        pairForces<false, true, true>(dt, advanceHistory);
+        wallForces<false, true, true>(dt, advanceHistory);
+        break;
+    case 4:
+        pairForces<true, false, false>(dt, advanceHistory);
+        wallForces<true, false, false>(dt, advanceHistory);
+        break;
+    case 5:
+        pairForces<true, false, true>(dt, advanceHistory);
+        wallForces<true, false, true>(dt, advanceHistory);
+        break;
+    case 6:
+        pairForces<true, true, false>(dt, advanceHistory);
+        wallForces<true, true, false>(dt, advanceHistory);
+        break;
+    default:
+        pairForces<true, true, true>(dt, advanceHistory);
+        wallForces<true, true, true>(dt, advanceHistory);
+        break;
     }
 
     // Sum only the forces of the laws that are on
@@ -509,8 +523,8 @@ void DemSystem::pairForces(double dt, bool advanceHistory)
     // The overlap bound, every step: the largest ratio is kept locally (a
     // member store in the loop would make the compiler reload the arrays)
     const double overlapFraction = checks_.maxOverlapFraction > 0.0
-                                 ? checks_.maxOverlapFraction
-                                 : std::numeric_limits<double>::infinity();
+                                       ? checks_.maxOverlapFraction
+                                       : std::numeric_limits<double>::infinity();
     OverlapRecord worst;
 
     for (NeighbourPair& pair : neighbours_.pairs())
@@ -519,18 +533,18 @@ void DemSystem::pairForces(double dt, bool advanceHistory)
         const int j = pair.j;
         const double ri = radius[i];
         const double rj = radius[j];
-        const Vector3 d = pair.shifted
-            ? Vector3(position[j] + NeighbourList::shift(pair, length) - position[i])
-            : Vector3(position[j] - position[i]);
+        const Vector3 d =
+            pair.shifted ? Vector3(position[j] + NeighbourList::shift(pair, length) - position[i])
+                         : Vector3(position[j] - position[i]);
         const double reach = ri + rj + range;
         const double distance2 = d.squaredNorm();
-        if (distance2 >= reach*reach)
+        if (distance2 >= reach * reach)
         {
             if constexpr (Contact) pair.tangentialDisplacement.setZero();
             continue;
         }
         const double distance = std::sqrt(distance2);
-        const Vector3 n = d*(1.0/distance);
+        const Vector3 n = d * (1.0 / distance);
         const double h = distance - ri - rj;
 
         if constexpr (Contact)
@@ -540,22 +554,22 @@ void DemSystem::pairForces(double dt, bool advanceHistory)
                 // The contact point is the middle of the overlap: lever arms
                 // r - overlap/2, so that the contact torques conserve angular
                 // momentum exactly; velocity of i's contact point relative to j's
-                const double ci = ri + 0.5*h, cj = rj + 0.5*h;
-                const Vector3 relative = velocity[i] - velocity[j]
-                    + (ci*angularVelocity[i] + cj*angularVelocity[j]).cross(n);
+                const double ci = ri + 0.5 * h, cj = rj + 0.5 * h;
+                const Vector3 relative =
+                    velocity[i] - velocity[j]
+                    + (ci * angularVelocity[i] + cj * angularVelocity[j]).cross(n);
                 Vector3 ft;
                 const Vector3 f = contactForce(contactLaw, pair.dashpot, -h, n, relative, dt,
-                                               advanceHistory, pair.tangentialDisplacement,
-                                               ft);
+                                               advanceHistory, pair.tangentialDisplacement, ft);
                 contactForce_[i] += f;
                 contactForce_[j] -= f;
                 const Vector3 arm = n.cross(ft);
-                contactTorque[i] += ci*arm;
-                contactTorque[j] += cj*arm;
-                const double allowed = overlapFraction*std::min(ri, rj);
-                if (-h > allowed && -h > worst.ratio*allowed)
+                contactTorque[i] += ci * arm;
+                contactTorque[j] += cj * arm;
+                const double allowed = overlapFraction * std::min(ri, rj);
+                if (-h > allowed && -h > worst.ratio * allowed)
                 {
-                    worst = {-h/allowed, -h, std::size_t(i), std::size_t(j), -1};
+                    worst = {-h / allowed, -h, std::size_t(i), std::size_t(j), -1};
                 }
             }
             else
@@ -568,11 +582,12 @@ void DemSystem::pairForces(double dt, bool advanceHistory)
             const DlvoLaw& law = *laws_.dlvo;
             if (h < law.range)
             {
-                const double F = colloid::dlvoForceSphereSphere(
-                    law.parameters, ri, rj, law.particlePotential, law.particlePotential,
-                    h).total();
-                P.dlvoForce[i] -= F*n;
-                P.dlvoForce[j] += F*n;
+                const double F =
+                    colloid::dlvoForceSphereSphere(law.parameters, ri, rj, law.particlePotential,
+                                                   law.particlePotential, h)
+                        .total();
+                P.dlvoForce[i] -= F * n;
+                P.dlvoForce[j] += F * n;
             }
         }
         if constexpr (Lubrication)
@@ -581,10 +596,10 @@ void DemSystem::pairForces(double dt, bool advanceHistory)
             if (h < law.parameters.outerRange)
             {
                 const double approach = (P.velocity[i] - P.velocity[j]).dot(n);
-                const double F = colloid::lubricationForceSphereSphere(law.parameters, ri, rj,
-                                                                       h, approach);
-                P.lubricationForce[i] -= F*n;
-                P.lubricationForce[j] += F*n;
+                const double F =
+                    colloid::lubricationForceSphereSphere(law.parameters, ri, rj, h, approach);
+                P.lubricationForce[i] -= F * n;
+                P.lubricationForce[j] += F * n;
             }
         }
     }
@@ -601,21 +616,21 @@ void DemSystem::wallForces(double dt, bool advanceHistory)
     const double range = neighbours_.range();
     Particles& P = particles_;
     const double overlapFraction = checks_.maxOverlapFraction > 0.0
-                                 ? checks_.maxOverlapFraction
-                                 : std::numeric_limits<double>::infinity();
+                                       ? checks_.maxOverlapFraction
+                                       : std::numeric_limits<double>::infinity();
 
     for (const WallCandidate& candidate : wallCandidates_)
     {
         const std::size_t p = candidate.particle;
-        const int a = candidate.wall/2;
+        const int a = candidate.wall / 2;
         const bool lower = candidate.wall % 2 == 0;
         // n: unit normal from the particle towards the wall
         Vector3 n = Vector3::Zero();
         n[a] = lower ? -1.0 : 1.0;
         const double r = P.radius[p];
-        const double h = lower ? P.position[p][a] - box_.lo[a] - r
-                               : box_.hi[a] - P.position[p][a] - r;
-        Vector3& history = wallHistory_[6*p + std::size_t(candidate.wall)];
+        const double h =
+            lower ? P.position[p][a] - box_.lo[a] - r : box_.hi[a] - P.position[p][a] - r;
+        Vector3& history = wallHistory_[6 * p + std::size_t(candidate.wall)];
         if (h >= range && h >= 0.0)
         {
             if constexpr (Contact) history.setZero();
@@ -625,17 +640,14 @@ void DemSystem::wallForces(double dt, bool advanceHistory)
         {
             if (h < 0.0)
             {
-                const double c = r + 0.5*h;
-                const Vector3 relative =
-                    P.velocity[p] + (c*P.angularVelocity[p]).cross(n);
+                const double c = r + 0.5 * h;
+                const Vector3 relative = P.velocity[p] + (c * P.angularVelocity[p]).cross(n);
                 Vector3 ft;
-                P.contactForce[p] += contactForce(*laws_.contact,
-                                                  wallDashpot(p), -h, n,
-                                                  relative, dt, advanceHistory,
-                                                  history, ft);
-                P.contactTorque[p] += c*n.cross(ft);
-                const double allowed = overlapFraction*r;
-                if (-h > allowed) recordOverlap(-h/allowed, -h, p, p, candidate.wall);
+                P.contactForce[p] += contactForce(*laws_.contact, wallDashpot(p), -h, n, relative,
+                                                  dt, advanceHistory, history, ft);
+                P.contactTorque[p] += c * n.cross(ft);
+                const double allowed = overlapFraction * r;
+                if (-h > allowed) recordOverlap(-h / allowed, -h, p, p, candidate.wall);
             }
             else
             {
@@ -648,9 +660,9 @@ void DemSystem::wallForces(double dt, bool advanceHistory)
             if (h < law.range)
             {
                 const double F = colloid::dlvoForceSpherePlate(
-                    law.parameters, r, law.particlePotential, law.wallPotential,
-                    h).total();
-                P.dlvoForce[p] -= F*n;
+                                     law.parameters, r, law.particlePotential, law.wallPotential, h)
+                                     .total();
+                P.dlvoForce[p] -= F * n;
             }
         }
         if constexpr (Lubrication)
@@ -658,9 +670,9 @@ void DemSystem::wallForces(double dt, bool advanceHistory)
             const LubricationLaw& law = *laws_.lubrication;
             if (h < law.parameters.outerRange)
             {
-                const double F = colloid::lubricationForceSpherePlate(
-                    law.parameters, r, h, P.velocity[p].dot(n));
-                P.lubricationForce[p] -= F*n;
+                const double F = colloid::lubricationForceSpherePlate(law.parameters, r, h,
+                                                                      P.velocity[p].dot(n));
+                P.lubricationForce[p] -= F * n;
             }
         }
     }
@@ -683,8 +695,8 @@ void DemSystem::check(double dt, bool measured) const
     bool outside = false;
     for (int a = 0; a < 3; ++a)
     {
-        outside = outside || (!box_.periodic(a) && (lowest[a] < box_.lo[a]
-                                                     || highest[a] > box_.hi[a]));
+        outside =
+            outside || (!box_.periodic(a) && (lowest[a] < box_.lo[a] || highest[a] > box_.hi[a]));
     }
     if (!std::isfinite(sum) || outside)
     {
@@ -696,10 +708,11 @@ void DemSystem::check(double dt, bool measured) const
             if (!x.allFinite() || !v.allFinite() || !particles_.angularVelocity[p].allFinite())
             {
                 std::ostringstream msg;
-                msg << "particle id " << particles_.id[p] << " has a non-finite state at t = "
-                    << time_ << " s (step " << steps_ << "): position " << vectorText(x)
-                    << " m, velocity " << vectorText(v) << " m/s, external force "
-                    << vectorText(particles_.externalForce[p]) << " N; " << stepText(dt);
+                msg << "particle id " << particles_.id[p]
+                    << " has a non-finite state at t = " << time_ << " s (step " << steps_
+                    << "): position " << vectorText(x) << " m, velocity " << vectorText(v)
+                    << " m/s, external force " << vectorText(particles_.externalForce[p]) << " N; "
+                    << stepText(dt);
                 throw SimulationError(msg.str());
             }
             for (int a = 0; a < 3; ++a)
@@ -721,7 +734,7 @@ void DemSystem::check(double dt, bool measured) const
     }
     if (worstOverlap_.ratio > 1.0) throwOverlap(dt);
     if (!measured) return;
-    if (checks_.energy && ledger_.excess() > checks_.energyTolerance*ledger_.scale())
+    if (checks_.energy && ledger_.excess() > checks_.energyTolerance * ledger_.scale())
     {
         throwEnergy(dt);
     }
@@ -734,13 +747,13 @@ std::string DemSystem::stepText(double dt) const
     const double period = contactStepBound(1.0);
     if (std::isfinite(period))
     {
-        s << " is lambda = " << dt/period << " times sqrt(min m / k_n) = " << period
+        s << " is lambda = " << dt / period << " times sqrt(min m / k_n) = " << period
           << " s (eq (14) asks lambda <= 0.1-0.3)";
     }
     const double lubrication = lubricationStepBound();
     if (std::isfinite(lubrication))
     {
-        s << (std::isfinite(period) ? " and " : " is ") << dt/lubrication
+        s << (std::isfinite(period) ? " and " : " is ") << dt / lubrication
           << " times the lubrication bound min m / sum c(h_min) = " << lubrication << " s";
     }
     return s.str();
@@ -752,24 +765,24 @@ void DemSystem::throwOverlap(double dt) const
     const Particles& P = particles_;
     std::ostringstream msg;
     msg << "contact overlap above the bound at t = " << time_ << " s (step " << steps_ << "): ";
-    const double smaller =
-        o.wall >= 0 ? P.radius[o.i] : std::min(P.radius[o.i], P.radius[o.j]);
+    const double smaller = o.wall >= 0 ? P.radius[o.i] : std::min(P.radius[o.i], P.radius[o.j]);
     if (o.wall >= 0)
     {
-        const int a = o.wall/2;
+        const int a = o.wall / 2;
         msg << "particle id " << P.id[o.i] << " at " << vectorText(P.position[o.i])
             << " m overlaps the " << (o.wall % 2 == 0 ? "lower " : "upper ") << "xyz"[a]
-            << " wall (" << "xyz"[a] << " = " << (o.wall % 2 == 0 ? box_.lo[a] : box_.hi[a])
-            << " m) by " << o.overlap << " m, ";
+            << " wall ("
+            << "xyz"[a] << " = " << (o.wall % 2 == 0 ? box_.lo[a] : box_.hi[a]) << " m) by "
+            << o.overlap << " m, ";
     }
     else
     {
-        msg << "particles id " << P.id[o.i] << " at " << vectorText(P.position[o.i])
-            << " m and id " << P.id[o.j] << " at " << vectorText(P.position[o.j])
+        msg << "particles id " << P.id[o.i] << " at " << vectorText(P.position[o.i]) << " m and id "
+            << P.id[o.j] << " at " << vectorText(P.position[o.j])
             << " m (positions in the box) overlap by " << o.overlap << " m, ";
     }
-    msg << 100.0*o.overlap/smaller << "% of the " << (o.wall >= 0 ? "" : "smaller ")
-        << "radius " << smaller << " m, above the limit of " << 100.0*checks_.maxOverlapFraction
+    msg << 100.0 * o.overlap / smaller << "% of the " << (o.wall >= 0 ? "" : "smaller ")
+        << "radius " << smaller << " m, above the limit of " << 100.0 * checks_.maxOverlapFraction
         << "% (DemChecks::maxOverlapFraction): the particles pass through each other. The "
            "contact is too soft for the load (k_n = "
         << (laws_.contact ? laws_.contact->normalStiffness : 0.0)
@@ -786,8 +799,8 @@ void DemSystem::throwEnergy(double dt) const
     for (std::size_t p = 0; p < P.size(); ++p)
     {
         if (P.fixed[p]) continue;
-        const double e = P.mass[p]*P.velocity[p].squaredNorm()
-                       + P.inertia[p]*P.angularVelocity[p].squaredNorm();
+        const double e = P.mass[p] * P.velocity[p].squaredNorm()
+                         + P.inertia[p] * P.angularVelocity[p].squaredNorm();
         if (e > largest)
         {
             largest = e;
@@ -797,8 +810,8 @@ void DemSystem::throwEnergy(double dt) const
     const EnergyLedger& l = ledger_;
     std::ostringstream msg;
     msg << "energy grew without a source at t = " << time_ << " s (step " << steps_
-        << "): the free particles' mechanical energy (kinetic + contact springs) is "
-        << l.energy << " J, its start value plus the work of the external, gravity and DLVO "
+        << "): the free particles' mechanical energy (kinetic + contact springs) is " << l.energy
+        << " J, its start value plus the work of the external, gravity and DLVO "
            "forces "
         << l.startEnergy + l.sourceWork << " J; the excess " << l.excess()
         << " J is above the tolerance " << checks_.energyTolerance

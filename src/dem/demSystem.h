@@ -80,10 +80,9 @@ struct DemStateCodec;
 
 class DemSystem
 {
-public:
+  public:
     //- neighbourSkin [m]: extra listing distance of the Verlet list
-    DemSystem(const Box& box, const ForceLaws& laws, bool lockRotation,
-              double neighbourSkin);
+    DemSystem(const Box& box, const ForceLaws& laws, bool lockRotation, double neighbourSkin);
 
     void addParticle(const ParticleSpec& spec);
 
@@ -172,7 +171,7 @@ public:
     void writeState(std::ostream& out) const;
     void readState(std::istream& in, const std::string& source = "DEM state");
 
-private:
+  private:
     friend struct DemStateCodec;
 
     //- Reach beyond contact of the pair forces [m]

@@ -46,8 +46,8 @@ constexpr std::uint32_t stateVersion = 1;
 constexpr std::uint32_t maxConfigurationItems = 10000, maxConfigurationName = 1000;
 constexpr std::uint64_t maxNeighbourPairs = std::uint64_t(1) << 36;
 
-static_assert(sizeof(Vector3) == 3*sizeof(double), "Vector3 must be three packed doubles");
-static_assert(sizeof(Eigen::Vector3i) == 3*sizeof(std::int32_t),
+static_assert(sizeof(Vector3) == 3 * sizeof(double), "Vector3 must be three packed doubles");
+static_assert(sizeof(Eigen::Vector3i) == 3 * sizeof(std::int32_t),
               "Eigen::Vector3i must be three packed 32-bit ints");
 
 [[noreturn]] void fail(const std::string& what)
@@ -219,7 +219,7 @@ struct DemStateCodec
             binary::put(out, std::int32_t(pair.j));
             binary::put(out, pair.image);
             binary::put(out, std::uint8_t(pair.shifted ? 1 : 0));
-            binary::putBytes(out, pair.tangentialDisplacement.data(), 3*sizeof(double));
+            binary::putBytes(out, pair.tangentialDisplacement.data(), 3 * sizeof(double));
             binary::put(out, pair.dashpot);
         }
         binary::putArray(out, s.neighbours_.positionsAtBuild());
@@ -349,9 +349,9 @@ struct DemStateCodec
 
     static void readWallContacts(std::istream& in, std::size_t n, Saved& s)
     {
-        binary::getArray(in, s.wallHistory, 6*n, "the wall contact histories");
+        binary::getArray(in, s.wallHistory, 6 * n, "the wall contact histories");
         const auto count = binary::get<std::uint64_t>(in, "the wall candidate count");
-        if (count > 6*n) fail("a corrupt wall candidate count");
+        if (count > 6 * n) fail("a corrupt wall candidate count");
         s.wallCandidates.resize(count);
         for (DemSystem::WallCandidate& c : s.wallCandidates)
         {
@@ -368,7 +368,7 @@ struct DemStateCodec
         pair.j = binary::get<std::int32_t>(in, "a neighbour pair");
         pair.image = binary::get<std::array<std::int8_t, 3>>(in, "a neighbour pair image");
         pair.shifted = binary::get<std::uint8_t>(in, "a neighbour pair") != 0;
-        binary::getBytes(in, pair.tangentialDisplacement.data(), 3*sizeof(double),
+        binary::getBytes(in, pair.tangentialDisplacement.data(), 3 * sizeof(double),
                          "a neighbour pair history");
         pair.dashpot = binary::get<double>(in, "a neighbour pair dashpot");
         if (pair.i < 0 || pair.j < 0 || std::size_t(pair.i) >= n || std::size_t(pair.j) >= n)

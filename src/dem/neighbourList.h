@@ -36,7 +36,7 @@ struct NeighbourPair
 
 class NeighbourList
 {
-public:
+  public:
     //- Pairs are listed when their surfaces are closer than range + skin [m]
     NeighbourList(double range, double skin);
 
@@ -68,11 +68,11 @@ public:
     //- Shift [m] of periodic image of a pair
     static Vector3 shift(const NeighbourPair& pair, const Vector3& length)
     {
-        return Vector3(pair.image[0]*length.x(), pair.image[1]*length.y(),
-                       pair.image[2]*length.z());
+        return Vector3(pair.image[0] * length.x(), pair.image[1] * length.y(),
+                       pair.image[2] * length.z());
     }
 
-private:
+  private:
     double range_;
     double skin_;
     std::vector<NeighbourPair> pairs_;

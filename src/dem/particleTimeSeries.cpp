@@ -26,8 +26,7 @@ ParticleTimeSeriesWriter::ParticleTimeSeriesWriter(const std::string& path)
     out_.precision(12);
 }
 
-ParticleTimeSeriesWriter::ParticleTimeSeriesWriter(const std::string& path,
-                                                   double continueAfter)
+ParticleTimeSeriesWriter::ParticleTimeSeriesWriter(const std::string& path, double continueAfter)
     : path_(path)
 {
     std::ifstream in(path, std::ios::binary);
@@ -53,13 +52,13 @@ ParticleTimeSeriesWriter::ParticleTimeSeriesWriter(const std::string& path,
     }
     // Rows are in time order: keep the bytes up to the first row after the
     // restart time (or the first line without its end, cut off by a stop)
-    const double limit = continueAfter + 1e-9*std::abs(continueAfter);
+    const double limit = continueAfter + 1e-9 * std::abs(continueAfter);
     std::streamoff keep = in.tellg();
     long lineNumber = 1;
     while (std::getline(in, line))
     {
         ++lineNumber;
-        if (in.eof()) break;   // no newline: a line cut off when the run stopped
+        if (in.eof()) break; // no newline: a line cut off when the run stopped
         std::size_t used = 0;
         double t = 0.0;
         try
@@ -74,8 +73,7 @@ ParticleTimeSeriesWriter::ParticleTimeSeriesWriter(const std::string& path,
         {
             throw std::runtime_error("cannot continue the particle time series '" + path
                                      + "': line " + std::to_string(lineNumber)
-                                     + " does not start with a time: '" + line.substr(0, 60)
-                                     + "'");
+                                     + " does not start with a time: '" + line.substr(0, 60) + "'");
         }
         if (t > limit) break;
         keep = in.tellg();
@@ -107,10 +105,8 @@ void ParticleTimeSeriesWriter::write(const DemSystem& system)
     {
         const Vector3 x = system.wrappedPosition(p);
         // images crossed up to now, including wraps since the last rebuild
-        const Vector3 images =
-            ((system.unwrappedPosition(p) - x).array()/length.array()).round();
-        out_ << system.time() << ',' << P.id[p] << ',' << int(P.fixed[p]) << ','
-             << P.radius[p];
+        const Vector3 images = ((system.unwrappedPosition(p) - x).array() / length.array()).round();
+        out_ << system.time() << ',' << P.id[p] << ',' << int(P.fixed[p]) << ',' << P.radius[p];
         put(x);
         put(P.velocity[p]);
         put(P.angularVelocity[p]);
@@ -118,8 +114,8 @@ void ParticleTimeSeriesWriter::write(const DemSystem& system)
         put(P.dlvoForce[p]);
         put(P.lubricationForce[p]);
         put(P.contactForce[p]);
-        out_ << ',' << long(images.x()) << ',' << long(images.y()) << ','
-             << long(images.z()) << '\n';
+        out_ << ',' << long(images.x()) << ',' << long(images.y()) << ',' << long(images.z())
+             << '\n';
     }
     out_.flush();
     if (!out_)

@@ -20,7 +20,7 @@ namespace fines::dem
 
 class ParticleTimeSeriesWriter
 {
-public:
+  public:
     //- Opens (truncates) the file and writes the header; throws
     //  std::runtime_error naming the file when it cannot be written
     explicit ParticleTimeSeriesWriter(const std::string& path);
@@ -41,7 +41,7 @@ public:
 
     static const char* header();
 
-private:
+  private:
     std::string path_;
     std::ofstream out_;
 };

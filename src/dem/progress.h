@@ -24,12 +24,12 @@ inline double secondsSince(ProgressClock::time_point since)
 inline void printProgress(double time, double endTime, double wall, double rate,
                           const char* rateUnit)
 {
-    const double fraction = time/endTime;
+    const double fraction = time / endTime;
     // At the end the last step's time may pass endTime by a rounding, which
     // must not print as "-0.0 s left"
-    const double left = fraction > 0.0 ? std::max(0.0, wall*(1.0 - fraction)/fraction) : 0.0;
+    const double left = fraction > 0.0 ? std::max(0.0, wall * (1.0 - fraction) / fraction) : 0.0;
     std::printf("t = %.6g s (%5.1f%%), %.1f s elapsed, %.1f s left, %.3g %s\n", time,
-                100.0*fraction, wall, left, rate, rateUnit);
+                100.0 * fraction, wall, left, rate, rateUnit);
     std::fflush(stdout);
 }
 

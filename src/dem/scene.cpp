@@ -47,9 +47,9 @@ ContactLaw readContact(const SceneSection& material)
 {
     ContactLaw c;
     c.normalStiffness = material.positive("normalStiffness", "normal stiffness k_n [N/m]");
-    c.tangentialStiffness = material.nonNegative(
-        "tangentialStiffness", "tangential stiffness k_t [N/m]",
-        defaults::tangentialStiffness(c.normalStiffness));
+    c.tangentialStiffness =
+        material.nonNegative("tangentialStiffness", "tangential stiffness k_t [N/m]",
+                             defaults::tangentialStiffness(c.normalStiffness));
     c.friction = material.nonNegative("friction", "Coulomb friction coefficient [-]", 0.0);
     c.restitution = material.number("restitution", "coefficient of restitution [-]", 1.0);
     if (!(c.restitution > 0.0 && c.restitution <= 1.0))
@@ -63,7 +63,7 @@ ContactLaw readContact(const SceneSection& material)
 //  and messages ("file: path.key: message")
 class JsonLookup : public SectionLookup
 {
-public:
+  public:
     explicit JsonLookup(const SceneSection& s) : s_(s) {}
 
     void allowOnly(std::initializer_list<const char*> keys) const override { s_.allowOnly(keys); }
@@ -78,7 +78,7 @@ public:
     }
     double nonNegative(const std::string& key, const std::string& what) const override
     {
-        s_.number(key, what);  // the message for a missing key
+        s_.number(key, what); // the message for a missing key
         return s_.nonNegative(key, what, 0.0);
     }
     std::string oneOf(std::initializer_list<const char*> keys) const override
@@ -95,7 +95,7 @@ public:
         s_.fail(key, message);
     }
 
-private:
+  private:
     const SceneSection& s_;
 };
 
@@ -104,9 +104,8 @@ LubricationLaw readLubrication(const SceneSection& s, double smallestRadius)
     s.allowOnly({"viscosity", "innerCutoff", "outerRange"});
     LubricationLaw l;
     l.parameters.viscosity = s.positive("viscosity", "dynamic viscosity [Pa s]");
-    l.parameters.innerCutoff =
-        s.nonNegative("innerCutoff", "inner cut-off h_min [m]",
-                      defaults::lubricationInnerCutoff(smallestRadius));
+    l.parameters.innerCutoff = s.nonNegative("innerCutoff", "inner cut-off h_min [m]",
+                                             defaults::lubricationInnerCutoff(smallestRadius));
     l.parameters.outerRange = s.positive("outerRange", "outer range h_N [m]");
     if (!(l.parameters.outerRange > l.parameters.innerCutoff))
     {
@@ -124,13 +123,13 @@ std::vector<ParticleSpec> readParticles(const SceneSection& root, double default
     for (std::size_t k = 0; k < n; ++k)
     {
         const SceneSection p = root.element("particles", k);
-        p.allowOnly({"id", "radius", "density", "position", "velocity", "angularVelocity",
-                     "fixed"});
+        p.allowOnly(
+            {"id", "radius", "density", "position", "velocity", "angularVelocity", "fixed"});
         ParticleSpec spec;
         spec.id = p.has("id") ? p.integer("id", "particle id") : long(k);
         spec.radius = p.positive("radius", "radius [m]");
-        spec.density = p.has("density") ? p.positive("density", "density [kg/m^3]")
-                                        : defaultDensity;
+        spec.density =
+            p.has("density") ? p.positive("density", "density [kg/m^3]") : defaultDensity;
         if (!(spec.density > 0.0))
         {
             p.fail("density", "no density: give one here or material.density [kg/m^3]");
@@ -152,12 +151,11 @@ RunControl readRun(const SceneSection& time, const std::optional<SceneSection>& 
     RunControl r;
     // With a fluid section the step may follow from the lattice (eq (19));
     // 0 then means "not given"
-    r.timeStep = hasFluid && !time.has("step") ? 0.0
-                                               : time.positive("step", "DEM time step [s]");
+    r.timeStep = hasFluid && !time.has("step") ? 0.0 : time.positive("step", "DEM time step [s]");
     r.endTime = time.positive("end", "end time [s]");
     r.lambda = time.positive("lambda", "lambda of eq (14) [-]", defaults::lambda);
     r.allowStepAboveBound = time.boolean("allowStepAboveBound", false);
-    r.outputInterval = r.endTime/100.0;
+    r.outputInterval = r.endTime / 100.0;
     if (output)
     {
         // checkpointInterval [s] is lbmDem's (checked here, read by lbmDem
@@ -174,8 +172,8 @@ RunControl readRun(const SceneSection& time, const std::optional<SceneSection>& 
             if (!d.is_string()) output->fail("directory", "expected a folder name");
             r.outputDirectory = d.get<std::string>();
         }
-        r.progressInterval = output->positive(
-            "progressInterval", "wall-clock seconds between progress lines", 5.0);
+        r.progressInterval =
+            output->positive("progressInterval", "wall-clock seconds between progress lines", 5.0);
     }
     return r;
 }
@@ -199,7 +197,7 @@ DemChecks readChecks(const SceneSection& checks)
 std::string particleName(const Scene& scene, std::size_t k)
 {
     return "particles[" + std::to_string(k) + "] (id " + std::to_string(scene.particles[k].id)
-         + ")";
+           + ")";
 }
 
 } // namespace
@@ -212,7 +210,7 @@ DlvoLaw readDlvoLaw(const SectionLookup& s, double smallestRadius)
     d.parameters.hamaker = s.positive("hamaker", "Hamaker constant A132 [J]");
     if (s.oneOf({"debyeLength", "salinity"}) == "debyeLength")
     {
-        d.parameters.inverseDebyeLength = 1.0/s.positive("debyeLength", "Debye length [m]");
+        d.parameters.inverseDebyeLength = 1.0 / s.positive("debyeLength", "Debye length [m]");
     }
     else
     {
@@ -220,18 +218,16 @@ DlvoLaw readDlvoLaw(const SectionLookup& s, double smallestRadius)
             s.positive("salinity", "salt concentration [mol/m^3]"),
             s.positive("valence", "valence of the symmetric salt [-]", 1.0));
     }
-    d.parameters.permittivity =
-        colloid::constants::vacuumPermittivity
-        *s.positive("relativePermittivity", "relative permittivity [-]",
-                    colloid::constants::waterRelativePermittivity);
+    d.parameters.permittivity = colloid::constants::vacuumPermittivity
+                                * s.positive("relativePermittivity", "relative permittivity [-]",
+                                             colloid::constants::waterRelativePermittivity);
     d.parameters.edlModel = s.has("edlModel") && s.word("edlModel", {"zhang", "hhf"}) == "hhf"
-        ? colloid::EdlModel::hhf : colloid::EdlModel::zhang;
+                                ? colloid::EdlModel::hhf
+                                : colloid::EdlModel::zhang;
     d.particlePotential = s.number("particlePotential", "particle surface potential [V]");
-    d.wallPotential = s.number("wallPotential", "wall surface potential [V]",
-                               d.particlePotential);
-    d.parameters.cutoff =
-        s.nonNegative("cutoff", "DLVO cut-off separation [m]",
-                      defaults::dlvoCutoff(smallestRadius));
+    d.wallPotential = s.number("wallPotential", "wall surface potential [V]", d.particlePotential);
+    d.parameters.cutoff = s.nonNegative("cutoff", "DLVO cut-off separation [m]",
+                                        defaults::dlvoCutoff(smallestRadius));
     d.range = s.positive("range", "separation beyond which DLVO is neglected [m]",
                          defaults::dlvoRange(smallestRadius));
     // At or beyond the range the law is cut off everywhere it would act
@@ -244,7 +240,6 @@ DlvoLaw readDlvoLaw(const SectionLookup& s, double smallestRadius)
     }
     return d;
 }
-
 
 Scene readScene(const std::string& file)
 {
@@ -262,8 +257,8 @@ Scene readScene(const std::string& file)
 
     scene.box = readBox(root.section("box"));
     const SceneSection material = root.section("material");
-    material.allowOnly({"density", "normalStiffness", "tangentialStiffness", "friction",
-                        "restitution"});
+    material.allowOnly(
+        {"density", "normalStiffness", "tangentialStiffness", "friction", "restitution"});
     const double density =
         material.has("density") ? material.positive("density", "particle density [kg/m^3]") : 0.0;
     scene.particles = readParticles(root, density);
@@ -303,8 +298,8 @@ Scene readScene(const std::string& file)
     }
 
     scene.lockRotation = root.boolean("lockRotation", false);
-    scene.neighbourSkin = root.positive("neighbourSkin", "Verlet skin [m]",
-                                        defaults::neighbourSkin(smallest));
+    scene.neighbourSkin =
+        root.positive("neighbourSkin", "Verlet skin [m]", defaults::neighbourSkin(smallest));
     scene.run = readRun(root.section("time"), root.optionalSection("output"), root.has("fluid"));
     return scene;
 }
@@ -318,17 +313,16 @@ DemSystem buildSystem(const Scene& scene)
         for (int a = 0; a < 3; ++a)
         {
             const double x = p.position[a];
-            const bool outside = box.periodic(a)
-                ? (x < box.lo[a] || x >= box.hi[a])
-                : (x - p.radius < box.lo[a] - 0.01*p.radius
-                   || x + p.radius > box.hi[a] + 0.01*p.radius);
+            const bool outside = box.periodic(a) ? (x < box.lo[a] || x >= box.hi[a])
+                                                 : (x - p.radius < box.lo[a] - 0.01 * p.radius
+                                                    || x + p.radius > box.hi[a] + 0.01 * p.radius);
             if (outside)
             {
                 std::ostringstream msg;
                 msg << scene.file << ": " << particleName(scene, k) << ": "
                     << (box.periodic(a) ? "centre" : "sphere") << " outside the box along "
-                    << "xyz"[a] << " (position " << x << " m, radius " << p.radius
-                    << " m, box " << box.lo[a] << " to " << box.hi[a] << " m)";
+                    << "xyz"[a] << " (position " << x << " m, radius " << p.radius << " m, box "
+                    << box.lo[a] << " to " << box.hi[a] << " m)";
                 throw SceneError(msg.str());
             }
         }
@@ -357,12 +351,12 @@ DemSystem buildSystem(const Scene& scene)
     for (const NeighbourPair& pair : overlaps.pairs())
     {
         const double ri = copy.radius[pair.i], rj = copy.radius[pair.j];
-        const double distance = (copy.position[pair.j]
-                                 + NeighbourList::shift(pair, box.length())
-                                 - copy.position[pair.i]).norm();
+        const double distance = (copy.position[pair.j] + NeighbourList::shift(pair, box.length())
+                                 - copy.position[pair.i])
+                                    .norm();
         const double overlap = ri + rj - distance;
-        if (overlap > 0.01*std::min(ri, rj) && !(scene.particles[pair.i].fixed
-                                                  && scene.particles[pair.j].fixed))
+        if (overlap > 0.01 * std::min(ri, rj)
+            && !(scene.particles[pair.i].fixed && scene.particles[pair.j].fixed))
         {
             std::ostringstream msg;
             msg << scene.file << ": " << particleName(scene, std::size_t(pair.i)) << " and "

@@ -59,7 +59,7 @@ struct Scene
 //  both.
 class SectionLookup
 {
-public:
+  public:
     virtual ~SectionLookup() = default;
 
     //- Rejects keys that are not in the list (misspellings)

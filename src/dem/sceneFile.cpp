@@ -88,8 +88,7 @@ double SceneSection::number(const std::string& key, const std::string& what) con
     return v.get<double>();
 }
 
-double SceneSection::number(const std::string& key, const std::string& what,
-                            double fallback) const
+double SceneSection::number(const std::string& key, const std::string& what, double fallback) const
 {
     return has(key) ? number(key, what) : fallback;
 }
@@ -129,7 +128,8 @@ double SceneSection::nonNegative(const std::string& key, const std::string& what
 long SceneSection::integer(const std::string& key, const std::string& what) const
 {
     const nlohmann::json& v = value(key);
-    if (!v.is_number_integer()) fail(key, "expected a whole number (" + what + "), got " + typeName(v));
+    if (!v.is_number_integer())
+        fail(key, "expected a whole number (" + what + "), got " + typeName(v));
     return v.get<long>();
 }
 
@@ -186,8 +186,7 @@ SceneSection SceneSection::element(const std::string& key, std::size_t index) co
     const std::string path = keyPath(key) + "[" + std::to_string(index) + "]";
     if (!v.is_object())
     {
-        throw SceneError(file_ + ": " + path + ": expected an object { ... }, got "
-                         + typeName(v));
+        throw SceneError(file_ + ": " + path + ": expected an object { ... }, got " + typeName(v));
     }
     return SceneSection(file_, path, v);
 }
@@ -201,15 +200,14 @@ std::string SceneSection::oneOf(std::initializer_list<const char*> keys) const
         if (!has(k)) continue;
         if (!found.empty())
         {
-            throw SceneError(file_ + ": " + (path_.empty() ? "" : path_ + ": ") + "give "
-                             + found + " or " + k + ", not both");
+            throw SceneError(file_ + ": " + (path_.empty() ? "" : path_ + ": ") + "give " + found
+                             + " or " + k + ", not both");
         }
         found = k;
     }
     if (found.empty())
     {
-        throw SceneError(file_ + ": " + (path_.empty() ? "" : path_ + ": ") + "missing "
-                         + list);
+        throw SceneError(file_ + ": " + (path_.empty() ? "" : path_ + ": ") + "missing " + list);
     }
     return found;
 }

@@ -23,7 +23,7 @@ struct SceneError : std::runtime_error
 //- A JSON object of a scene file together with where it is, for messages
 class SceneSection
 {
-public:
+  public:
     SceneSection(std::string file, std::string path, const nlohmann::json& object);
 
     //- The whole file, parsed; throws SceneError when it cannot be read
@@ -67,7 +67,7 @@ public:
     const std::string& path() const { return path_; }
     const nlohmann::json& json() const { return *object_; }
 
-private:
+  private:
     std::string keyPath(const std::string& key) const;
     const nlohmann::json& value(const std::string& key) const;
 

@@ -53,8 +53,8 @@ json dlvoToJson(const DlvoLaw& d)
         {"hamaker", p.hamaker},
         {"debyeLength", preimage(1.0 / p.inverseDebyeLength, p.inverseDebyeLength,
                                  [](double x) { return 1.0 / x; })},
-        {"relativePermittivity", preimage(p.permittivity / eps0, p.permittivity,
-                                          [eps0](double x) { return eps0 * x; })},
+        {"relativePermittivity",
+         preimage(p.permittivity / eps0, p.permittivity, [eps0](double x) { return eps0 * x; })},
         {"edlModel", colloid::edlModelName(p.edlModel)},
         {"particlePotential", d.particlePotential},
         {"wallPotential", d.wallPotential},
@@ -85,14 +85,12 @@ json sceneToJson(const Scene& scene)
 
     const Box& box = scene.box;
     json boundaries = json::array();
-    for (int a = 0; a < 3; ++a)
-        boundaries.push_back(box.periodic(a) ? "periodic" : "wall");
+    for (int a = 0; a < 3; ++a) boundaries.push_back(box.periodic(a) ? "periodic" : "wall");
     j["box"] = {{"lo", vec(box.lo)}, {"hi", vec(box.hi)}, {"boundaries", boundaries}};
 
     // The reader gives each particle the material density unless it has its
     // own: the first particle's density is the material's, the others differ
-    const double density =
-        scene.particles.empty() ? 0.0 : scene.particles.front().density;
+    const double density = scene.particles.empty() ? 0.0 : scene.particles.front().density;
     json material = json::object();
     if (density > 0.0) material["density"] = density;
 
@@ -125,8 +123,7 @@ json sceneToJson(const Scene& scene)
     j["forces"] = forces;
 
     json particles = json::array();
-    for (const ParticleSpec& p : scene.particles)
-        particles.push_back(particleToJson(p, density));
+    for (const ParticleSpec& p : scene.particles) particles.push_back(particleToJson(p, density));
     j["particles"] = particles;
 
     j["lockRotation"] = scene.lockRotation;

@@ -23,7 +23,6 @@ nlohmann::json sceneToJson(const Scene& scene, const nlohmann::json& fluid);
 
 //- Writes sceneToJson(scene, fluid) to file; throws SceneError naming the
 //  file when it cannot be written
-void writeScene(const Scene& scene, const std::string& file,
-                const nlohmann::json& fluid = nullptr);
+void writeScene(const Scene& scene, const std::string& file, const nlohmann::json& fluid = nullptr);
 
 } // namespace fines::dem

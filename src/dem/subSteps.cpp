@@ -11,8 +11,8 @@ namespace fines::dem
 double demSubStepCount(double dt, double bound)
 {
     if (!std::isfinite(bound) || dt <= bound) return 1.0;
-    double n = std::ceil(dt/bound);
-    if (std::isfinite(n) && dt/n > bound) n += 1.0;
+    double n = std::ceil(dt / bound);
+    if (std::isfinite(n) && dt / n > bound) n += 1.0;
     return n;
 }
 

@@ -19,21 +19,21 @@ inline double atan2NonNegative(double y, double x)
     constexpr double quarterPi = 0.78539816339744830962;
     constexpr double halfPi = 1.57079632679489661923;
     constexpr double c[11] = {
-        -0.3333333333333333016,   0.19999999999995520678,  -0.14285714284666542922,
+        -0.3333333333333333016,   0.19999999999995520678,   -0.14285714284666542922,
         0.11111111015256361727,   -0.090909045781239018905, 0.076921831908260865637,
         -0.066645114473819480001, 0.058581489128022098816,  -0.050854497379402598613,
         0.039231658295587191303,  -0.019176887119062258989};
     const bool swap = y > x;
     const double small = swap ? x : y;
     const double large = swap ? y : x;
-    const bool reduce = small > tanPi8*large;
+    const bool reduce = small > tanPi8 * large;
     const double num = reduce ? small - large : small;
     const double den = reduce ? small + large : large;
-    const double u = num/(den > 0.0 ? den : 1.0);
-    const double s = u*u;
+    const double u = num / (den > 0.0 ? den : 1.0);
+    const double s = u * u;
     double p = c[10];
-    for (int i = 9; i >= 0; --i) p = p*s + c[i];
-    double a = u + (u*s)*p;
+    for (int i = 9; i >= 0; --i) p = p * s + c[i];
+    double a = u + (u * s) * p;
     a = reduce ? a + quarterPi : a;
     return swap ? halfPi - a : a;
 }

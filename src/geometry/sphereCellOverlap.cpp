@@ -15,23 +15,23 @@ constexpr double pi = 3.14159265358979323846;
 //- phi(t) = t (3 - t^2)/6: the pi/2 phi(a) term is the quarter cap beyond x = a
 inline double phi(double t)
 {
-    return t*(3.0 - t*t)*(1.0/6.0);
+    return t * (3.0 - t * t) * (1.0 / 6.0);
 }
 
 //- P(p, q) of an edge {x = p, y = q} (or any two axes) that crosses the unit
 //  sphere, p, q >= 0, p^2 + q^2 < 1
 inline double edgeTerm(double p, double q)
 {
-    const double pq = p*q;
-    const double w = std::sqrt(std::max(0.0, 1.0 - p*p - q*q));
-    return phi(p)*detail::atan2NonNegative(q, w) + phi(q)*detail::atan2NonNegative(p, w)
-         + (pq*w - detail::atan2NonNegative(pq, w))*(1.0/3.0);
+    const double pq = p * q;
+    const double w = std::sqrt(std::max(0.0, 1.0 - p * p - q * q));
+    return phi(p) * detail::atan2NonNegative(q, w) + phi(q) * detail::atan2NonNegative(p, w)
+           + (pq * w - detail::atan2NonNegative(pq, w)) * (1.0 / 3.0);
 }
 
 //- The cut edges of up to eight octant boxes, evaluated together
 struct EdgeBatch
 {
-    static constexpr int capacity = 8*12 + 4;
+    static constexpr int capacity = 8 * 12 + 4;
     double p[capacity], q[capacity], sign[capacity];
     int n = 0;
 
@@ -52,7 +52,7 @@ struct EdgeBatch
         const int padded = (n + 3) & ~3;
         for (int e = n; e < padded; ++e) p[e] = q[e] = sign[e] = 0.0;
         double term[capacity];
-        for (int e = 0; e < padded; ++e) term[e] = sign[e]*edgeTerm(p[e], q[e]);
+        for (int e = 0; e < padded; ++e) term[e] = sign[e] * edgeTerm(p[e], q[e]);
         double total = 0.0;
         for (int e = 0; e < n; ++e) total += term[e];
         return total;
@@ -62,12 +62,11 @@ struct EdgeBatch
 //- Volume of the unit ball in [x0,x1]x[y0,y1]x[z0,z1] with 0 <= x0 <= x1 etc.:
 //  inclusion-exclusion over the corners, the corner terms summed with integer
 //  weights and returned, the edges that cross the sphere added to the batch
-double octantBoxCorners(const double x[2], const double y[2], const double z[2],
-                        EdgeBatch& edges)
+double octantBoxCorners(const double x[2], const double y[2], const double z[2], EdgeBatch& edges)
 {
-    const double x2[2] = {x[0]*x[0], x[1]*x[1]};
-    const double y2[2] = {y[0]*y[0], y[1]*y[1]};
-    const double z2[2] = {z[0]*z[0], z[1]*z[1]};
+    const double x2[2] = {x[0] * x[0], x[1] * x[1]};
+    const double y2[2] = {y[0] * y[0], y[1] * y[1]};
+    const double z2[2] = {z[0] * z[0], z[1] * z[1]};
     // The lowest corner is the one nearest the centre
     if (x2[0] + y2[0] + z2[0] >= 1.0) return 0.0;
 
@@ -82,12 +81,12 @@ double octantBoxCorners(const double x[2], const double y[2], const double z[2],
             for (int k = 0; k < 2; ++k)
             {
                 in[i][j][k] = x2[i] + y2[j] + z2[k] < 1.0;
-                const int s = in[i][j][k]*(((i + j + k) & 1) ? -1 : 1);
+                const int s = in[i][j][k] * (((i + j + k) & 1) ? -1 : 1);
                 n0 += s;
                 nx[i] += s;
                 ny[j] += s;
                 nz[k] += s;
-                xyz += s*(x[i]*y[j]*z[k]);
+                xyz += s * (x[i] * y[j] * z[k]);
             }
         }
     }
@@ -98,15 +97,16 @@ double octantBoxCorners(const double x[2], const double y[2], const double z[2],
         for (int j = 0; j < 2; ++j)
         {
             const double s = ((i + j) & 1) ? -1.0 : 1.0;
-            edges.add(in[i][j][0] && !in[i][j][1], s, x[i], y[j]);   // along z
-            edges.add(in[i][0][j] && !in[i][1][j], s, x[i], z[j]);   // along y
-            edges.add(in[0][i][j] && !in[1][i][j], s, y[i], z[j]);   // along x
+            edges.add(in[i][j][0] && !in[i][j][1], s, x[i], y[j]); // along z
+            edges.add(in[i][0][j] && !in[i][1][j], s, x[i], z[j]); // along y
+            edges.add(in[0][i][j] && !in[1][i][j], s, y[i], z[j]); // along x
         }
     }
-    return n0*(pi/6.0)
-         - (pi/2.0)*(nx[0]*phi(x[0]) + nx[1]*phi(x[1]) + ny[0]*phi(y[0])
-                     + ny[1]*phi(y[1]) + nz[0]*phi(z[0]) + nz[1]*phi(z[1]))
-         - xyz;
+    return n0 * (pi / 6.0)
+           - (pi / 2.0)
+                 * (nx[0] * phi(x[0]) + nx[1] * phi(x[1]) + ny[0] * phi(y[0]) + ny[1] * phi(y[1])
+                    + nz[0] * phi(z[0]) + nz[1] * phi(z[1]))
+           - xyz;
 }
 
 //- Where the box lies relative to the sphere
@@ -134,11 +134,11 @@ Placement classify(const Eigen::Vector3d& centre, double radius, const Eigen::Ve
         volume *= b - a;
         const double nearest = a > 0.0 ? a : (b < 0.0 ? -b : 0.0);
         const double farthest = std::max(-a, b);
-        near2 += nearest*nearest;
-        far2 += farthest*farthest;
+        near2 += nearest * nearest;
+        far2 += farthest * farthest;
     }
     boxVolume = volume;
-    const double r2 = radius*radius;
+    const double r2 = radius * radius;
     if (near2 >= r2) return Placement::outside;
     if (far2 <= r2) return Placement::inside;
     return Placement::cut;
@@ -150,13 +150,13 @@ double cutVolumeUnit(const Eigen::Vector3d& centre, double radius, const Eigen::
 {
     // Each axis mirrored into [0, 1]: one interval, or two where the box
     // contains the centre plane
-    const double invR = 1.0/radius;
+    const double invR = 1.0 / radius;
     double iv[3][2][2];
     int count[3];
     for (int d = 0; d < 3; ++d)
     {
-        const double a = (lo[d] - centre[d])*invR;
-        const double b = (hi[d] - centre[d])*invR;
+        const double a = (lo[d] - centre[d]) * invR;
+        const double b = (hi[d] - centre[d]) * invR;
         if (a >= 0.0)
         {
             iv[d][0][0] = a;
@@ -202,11 +202,11 @@ double sphereBoxOverlapVolume(const Eigen::Vector3d& centre, double radius,
     case Placement::cut:
         break;
     }
-    const double r3 = radius*radius*radius;
-    const double sphereVolume = (4.0/3.0)*pi*r3;
+    const double r3 = radius * radius * radius;
+    const double sphereVolume = (4.0 / 3.0) * pi * r3;
     if (((lo - centre).array() <= -radius).all() && ((hi - centre).array() >= radius).all())
         return sphereVolume;
-    const double v = r3*cutVolumeUnit(centre, radius, lo, hi);
+    const double v = r3 * cutVolumeUnit(centre, radius, lo, hi);
     return std::clamp(v, 0.0, std::min(boxVolume, sphereVolume));
 }
 
@@ -223,8 +223,8 @@ double solidFraction(const Eigen::Vector3d& centre, double radius, const Eigen::
     case Placement::cut:
         break;
     }
-    const double v = radius*radius*radius*cutVolumeUnit(centre, radius, lo, hi);
-    return std::clamp(v/boxVolume, 0.0, 1.0);
+    const double v = radius * radius * radius * cutVolumeUnit(centre, radius, lo, hi);
+    return std::clamp(v / boxVolume, 0.0, 1.0);
 }
 
 } // namespace fines::geometry

@@ -56,8 +56,8 @@ double sphereBoxOverlapVolume(const Eigen::Vector3d& centre, double radius,
 //- Fraction [-] of the box [lo, hi] inside the sphere: the volume above divided
 //  by the box volume, in [0, 1]. 1 exactly when the farthest box point is within
 //  the radius, 0 exactly when the nearest one is not closer than the radius.
-double solidFraction(const Eigen::Vector3d& centre, double radius,
-                     const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+double solidFraction(const Eigen::Vector3d& centre, double radius, const Eigen::Vector3d& lo,
+                     const Eigen::Vector3d& hi);
 
 //- A uniform grid of boxes: cell (i, j, k) is
 //  [origin + (i, j, k) * spacing, origin + (i+1, j+1, k+1) * spacing]
@@ -88,8 +88,8 @@ struct UniformGrid
 //  should add fractions (eps += fraction, clamped at 1 with several spheres)
 //  rather than assign them. The order of visits is k, then j, then i fastest.
 template<class F>
-void forEachCellTouched(const Eigen::Vector3d& centre, double radius,
-                        const UniformGrid& grid, F&& f);
+void forEachCellTouched(const Eigen::Vector3d& centre, double radius, const UniformGrid& grid,
+                        F&& f);
 
 } // namespace fines::geometry
 
@@ -100,7 +100,7 @@ namespace fines::geometry::detail
 //- Index of the cell that holds coordinate x on an axis with origin o, spacing h
 inline long cellIndex(double x, double o, double h)
 {
-    return static_cast<long>(std::floor((x - o)/h));
+    return static_cast<long>(std::floor((x - o) / h));
 }
 
 //- i wrapped into [0, n)
@@ -114,13 +114,13 @@ inline int wrapIndex(long i, int n)
 inline double intervalDistance2(double x, double a, double b)
 {
     const double d = x < a ? a - x : (x > b ? x - b : 0.0);
-    return d*d;
+    return d * d;
 }
 
 //- Index range [first, last] of the cells within [lo, hi] on an axis; false
 //  when it is empty (non-periodic axis, interval outside the domain)
-inline bool cellRange(double lo, double hi, double o, double h, int n, bool periodic,
-                      long& first, long& last)
+inline bool cellRange(double lo, double hi, double o, double h, int n, bool periodic, long& first,
+                      long& last)
 {
     first = cellIndex(lo, o, h);
     last = cellIndex(hi, o, h);
@@ -143,43 +143,43 @@ void fines::geometry::forEachCellTouched(const Eigen::Vector3d& centre, double r
     const Eigen::Vector3d& o = grid.origin;
     const Eigen::Vector3d& h = grid.spacing;
     const Eigen::Vector3i& n = grid.cells;
-    const double r2 = radius*radius;
+    const double r2 = radius * radius;
 
     long k0, k1;
-    if (!cellRange(centre.z() - radius, centre.z() + radius, o.z(), h.z(), n.z(),
-                   grid.periodic[2], k0, k1))
+    if (!cellRange(centre.z() - radius, centre.z() + radius, o.z(), h.z(), n.z(), grid.periodic[2],
+                   k0, k1))
         return;
     for (long k = k0; k <= k1; ++k)
     {
-        const double zLo = o.z() + double(k)*h.z();
-        const double zHi = o.z() + double(k + 1)*h.z();
+        const double zLo = o.z() + double(k) * h.z();
+        const double zHi = o.z() + double(k + 1) * h.z();
         const double dz2 = intervalDistance2(centre.z(), zLo, zHi);
         if (dz2 >= r2) continue;
         // The sphere's extent in y within this layer of cells
         const double ry = std::sqrt(r2 - dz2);
         long j0, j1;
-        if (!cellRange(centre.y() - ry, centre.y() + ry, o.y(), h.y(), n.y(),
-                       grid.periodic[1], j0, j1))
+        if (!cellRange(centre.y() - ry, centre.y() + ry, o.y(), h.y(), n.y(), grid.periodic[1], j0,
+                       j1))
             continue;
         const int kw = wrapIndex(k, n.z());
         for (long j = j0; j <= j1; ++j)
         {
-            const double yLo = o.y() + double(j)*h.y();
-            const double yHi = o.y() + double(j + 1)*h.y();
+            const double yLo = o.y() + double(j) * h.y();
+            const double yHi = o.y() + double(j + 1) * h.y();
             const double dyz2 = dz2 + intervalDistance2(centre.y(), yLo, yHi);
             if (dyz2 >= r2) continue;
             // ... and in x within this row
             const double rx = std::sqrt(r2 - dyz2);
             long i0, i1;
-            if (!cellRange(centre.x() - rx, centre.x() + rx, o.x(), h.x(), n.x(),
-                           grid.periodic[0], i0, i1))
+            if (!cellRange(centre.x() - rx, centre.x() + rx, o.x(), h.x(), n.x(), grid.periodic[0],
+                           i0, i1))
                 continue;
             const int jw = wrapIndex(j, n.y());
             for (long i = i0; i <= i1; ++i)
             {
                 // Faces from the same expression on both sides: no gaps
-                const Eigen::Vector3d lo(o.x() + double(i)*h.x(), yLo, zLo);
-                const Eigen::Vector3d hi(o.x() + double(i + 1)*h.x(), yHi, zHi);
+                const Eigen::Vector3d lo(o.x() + double(i) * h.x(), yLo, zLo);
+                const Eigen::Vector3d hi(o.x() + double(i + 1) * h.x(), yHi, zHi);
                 const double fraction = solidFraction(centre, radius, lo, hi);
                 if (fraction > 0.0) f(wrapIndex(i, n.x()), jw, kw, fraction);
             }

@@ -146,19 +146,19 @@ std::optional<Run> readRun(const std::string& file)
 
 void progressLine(const DemSystem& system, double endTime, double wall)
 {
-    const double particleSteps = double(system.stepCount())*double(system.particles().size());
-    printProgress(system.time(), endTime, wall, wall > 0.0 ? particleSteps/wall : 0.0,
+    const double particleSteps = double(system.stepCount()) * double(system.particles().size());
+    printProgress(system.time(), endTime, wall, wall > 0.0 ? particleSteps / wall : 0.0,
                   "particle-steps/s");
 }
 
 long stepsOf(const RunControl& run)
 {
-    return std::lround(run.endTime/run.timeStep);
+    return std::lround(run.endTime / run.timeStep);
 }
 
 long outputEveryOf(const RunControl& run)
 {
-    return std::max(1L, std::lround(run.outputInterval/run.timeStep));
+    return std::max(1L, std::lround(run.outputInterval / run.timeStep));
 }
 
 void printStart(const Run& r)
@@ -234,7 +234,7 @@ void writeSummary(const std::string& sceneFile, const Run& r, const Outcome& out
     summary["simulatedTime_s"] = system.time();
     summary["wallTime_s"] = wall;
     summary["particleStepsPerSecond"] =
-        wall > 0.0 ? double(system.stepCount())*double(system.particles().size())/wall : 0.0;
+        wall > 0.0 ? double(system.stepCount()) * double(system.particles().size()) / wall : 0.0;
     summary["neighbourListBuilds"] = system.neighbours().builds();
     summary["kineticEnergy_J"] = system.kineticEnergy();
     summary["completed"] = outcome.failure.empty();
@@ -258,8 +258,8 @@ int demRun(int argc, char* argv[])
         const fs::path lastGood = run->output / "lastGoodState.csv";
         writeParticleState(outcome.lastGood, lastGood.string());
         std::cerr << "demRun: the run failed: " << outcome.failure << "\n"
-                  << "demRun: the last good state (t = " << outcome.lastGood.time()
-                  << " s) is in " << lastGood.string() << '\n';
+                  << "demRun: the last good state (t = " << outcome.lastGood.time() << " s) is in "
+                  << lastGood.string() << '\n';
         return cli::exitRunFailed;
     }
     progressLine(run->system, run->scene.run.endTime, outcome.wall);

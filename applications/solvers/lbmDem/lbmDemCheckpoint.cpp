@@ -19,8 +19,8 @@ namespace
 const char* const checkpointTag = "fines::lbmDem::checkpoint";
 constexpr std::uint32_t checkpointVersion = 1;
 
-void putCheckpoint(std::ostream& out, const CheckpointHeader& h,
-                   const lbm::FluidLattice* lattice, const dem::DemSystem& system)
+void putCheckpoint(std::ostream& out, const CheckpointHeader& h, const lbm::FluidLattice* lattice,
+                   const dem::DemSystem& system)
 {
     binary::putTag(out, checkpointTag, checkpointVersion);
     binary::put(out, h.step);
@@ -66,8 +66,7 @@ std::string mismatch(const CheckpointHeader& h, const CheckpointHeader& expected
     }
     else if (h.cells != expected.cells)
     {
-        m << "it was written for " << h.cells << " lattice cells, the scene has "
-          << expected.cells;
+        m << "it was written for " << h.cells << " lattice cells, the scene has " << expected.cells;
     }
     else if (h.particles != expected.particles)
     {
@@ -76,9 +75,9 @@ std::string mismatch(const CheckpointHeader& h, const CheckpointHeader& expected
     else if (h.dt != expected.dt)
     {
         m.precision(12);
-        m << "it was written with a step of " << h.dt << " s, the scene now gives "
-          << expected.dt << " s ("
-          << (h.hasFluid ? "fluid.tau, spacing or viscosity" : "time.step") << " changed)";
+        m << "it was written with a step of " << h.dt << " s, the scene now gives " << expected.dt
+          << " s (" << (h.hasFluid ? "fluid.tau, spacing or viscosity" : "time.step")
+          << " changed)";
     }
     return m.str();
 }
@@ -105,9 +104,10 @@ CheckpointHeader readCheckpoint(const fs::path& path, const CheckpointHeader& ex
     std::ifstream in(path, std::ios::binary);
     if (!in)
     {
-        throw InputError(name + ": no checkpoint to restart from (lbmDem writes it at "
-                                "output.checkpointInterval, at the end of a run and when "
-                                "a run fails)");
+        throw InputError(name
+                         + ": no checkpoint to restart from (lbmDem writes it at "
+                           "output.checkpointInterval, at the end of a run and when "
+                           "a run fails)");
     }
     CheckpointHeader h;
     try
@@ -135,11 +135,11 @@ void cutSeries(const fs::path& path, std::uint64_t bytes)
     const auto size = fs::file_size(path, error);
     if (error || size < bytes)
     {
-        throw InputError(path.string() + ": the particle time series of the checkpoint ("
-                         + std::to_string(bytes) + " bytes) is "
-                         + (error ? std::string("missing")
-                                  : "cut short (" + std::to_string(size) + " bytes)")
-                         + "; restart needs the series the checkpoint was written with");
+        throw InputError(
+            path.string() + ": the particle time series of the checkpoint (" + std::to_string(bytes)
+            + " bytes) is "
+            + (error ? std::string("missing") : "cut short (" + std::to_string(size) + " bytes)")
+            + "; restart needs the series the checkpoint was written with");
     }
     fs::resize_file(path, bytes);
 }

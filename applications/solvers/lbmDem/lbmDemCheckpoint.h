@@ -57,9 +57,8 @@ void writeCheckpointFile(const std::filesystem::path& path, const CheckpointHead
 //- Reads checkpoint.bin into the lattice (with fluid) and the system, and
 //  checks that it belongs to this scene (expected: its dt, hasFluid, cells
 //  and particles). Throws InputError naming the file.
-CheckpointHeader readCheckpoint(const std::filesystem::path& path,
-                                const CheckpointHeader& expected, lbm::FluidLattice* lattice,
-                                dem::DemSystem& system);
+CheckpointHeader readCheckpoint(const std::filesystem::path& path, const CheckpointHeader& expected,
+                                lbm::FluidLattice* lattice, dem::DemSystem& system);
 
 //- particles.csv cut back to what belongs to the checkpoint, to be continued.
 //  Throws InputError when it is missing or shorter.

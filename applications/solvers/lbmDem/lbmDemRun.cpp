@@ -43,7 +43,7 @@ std::string whereInFluid(const lbm::FluidLattice& lattice, const lbm::LatticeUni
     for (std::int64_t n = 0; n < d.cells(); ++n)
     {
         const auto& u = f.u[std::size_t(n)];
-        const double speed = std::sqrt(u[0]*u[0] + u[1]*u[1] + u[2]*u[2]);
+        const double speed = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
         if (!std::isfinite(speed) || !std::isfinite(f.rho[std::size_t(n)]))
         {
             at = n;
@@ -58,8 +58,8 @@ std::string whereInFluid(const lbm::FluidLattice& lattice, const lbm::LatticeUni
     const lbm::CellCoordinates c = d.coordinates(at);
     std::ostringstream s;
     s << "cell (" << c.ix << ", " << c.iy << ", " << c.iz << ") at ("
-      << origin[0] + (c.ix + 0.5)*units.dx << ", " << origin[1] + (c.iy + 0.5)*units.dx << ", "
-      << origin[2] + (c.iz + 0.5)*units.dx << ") m";
+      << origin[0] + (c.ix + 0.5) * units.dx << ", " << origin[1] + (c.iy + 0.5) * units.dx << ", "
+      << origin[2] + (c.iz + 0.5) * units.dx << ") m";
     return s.str();
 }
 
@@ -82,10 +82,11 @@ std::string checkFluid(const lbm::FluidLattice& lattice, const lbm::LatticeUnits
     *machSeen = std::max(*machSeen, ma);
     if (ma > maxMach)
     {
-        msg << "the lattice Mach number of the fastest cell, " << ma << " (u = "
-            << units.velocityToSI(umax) << " m/s in " << whereInFluid(lattice, units, origin)
-            << "), exceeds fluid.maxMach = " << maxMach << " at t = " << time << " s (step "
-            << step << "): lower the driving force, or lower tau or the spacing";
+        msg << "the lattice Mach number of the fastest cell, " << ma
+            << " (u = " << units.velocityToSI(umax) << " m/s in "
+            << whereInFluid(lattice, units, origin) << "), exceeds fluid.maxMach = " << maxMach
+            << " at t = " << time << " s (step " << step
+            << "): lower the driving force, or lower tau or the spacing";
         return msg.str();
     }
     return {};
@@ -93,7 +94,7 @@ std::string checkFluid(const lbm::FluidLattice& lattice, const lbm::LatticeUnits
 
 long stepsIn(double interval, double dt)
 {
-    return std::max(1L, std::lround(interval/dt));
+    return std::max(1L, std::lround(interval / dt));
 }
 
 } // namespace
@@ -156,13 +157,13 @@ void Run::checkGivenSubSteps(const SceneSection& root) const
     const double lambda = scene_->run.lambda;
     const double bound = system_->timeStepBound(lambda);
     const int n = settings_->demSubSteps;
-    if (dt/n > bound && !scene_->run.allowStepAboveBound)
+    if (dt / n > bound && !scene_->run.allowStepAboveBound)
     {
-        root.section("fluid").fail(
-            "demSubSteps", "the DEM sub-step dt/n = " + format(dt/n) + " s exceeds "
-                               + system_->stepBoundText(lambda)
-                               + "; raise demSubSteps, leave it out (then from that "
-                                 "bound) or set time.allowStepAboveBound to true");
+        root.section("fluid").fail("demSubSteps",
+                                   "the DEM sub-step dt/n = " + format(dt / n) + " s exceeds "
+                                       + system_->stepBoundText(lambda)
+                                       + "; raise demSubSteps, leave it out (then from that "
+                                         "bound) or set time.allowStepAboveBound to true");
     }
 }
 
@@ -252,9 +253,8 @@ void Run::continueFrom(const CheckpointHeader& saved)
     {
         throw InputError(checkpointPath_.string() + ": the checkpoint is at t = "
                          + format(saved.time) + " s (step " + std::to_string(saved.step)
-                         + "), at or after time.end = " + format(scene_->run.endTime)
-                         + " s (step " + std::to_string(steps_)
-                         + "): nothing to continue; raise time.end");
+                         + "), at or after time.end = " + format(scene_->run.endTime) + " s (step "
+                         + std::to_string(steps_) + "): nothing to continue; raise time.end");
     }
     cutSeries(seriesPath_, saved.seriesBytes);
     state_.seriesBytes = saved.seriesBytes;
@@ -293,16 +293,16 @@ void Run::printStart() const
     if (fluid_)
     {
         const lbm::LatticeUnits& units = settings_->units;
-        std::printf("lbmDem: %d x %d x %d cells, %s\n", settings_->domain.nx,
-                    settings_->domain.ny, settings_->domain.nz, units.summary().c_str());
-        for (const std::string& note : units.warnings())
-            std::printf("lbmDem: %s\n", note.c_str());
+        std::printf("lbmDem: %d x %d x %d cells, %s\n", settings_->domain.nx, settings_->domain.ny,
+                    settings_->domain.nz, units.summary().c_str());
+        for (const std::string& note : units.warnings()) std::printf("lbmDem: %s\n", note.c_str());
         std::printf("lbmDem: %zu particles, %ld steps of %.4g s, %d DEM sub-steps per step "
                     "(%s), output every %ld steps to %s\n",
                     system.particles().size(), steps_, dt_, coupled_->subStepsFor(),
                     subSteps_ > 0 ? "fluid.demSubSteps"
                     : system.lubricationStepBound() < system.contactStepBound(run.lambda)
-                        ? "the lubrication bound" : "eq (14)",
+                        ? "the lubrication bound"
+                        : "eq (14)",
                     outputEvery_, output_.string().c_str());
     }
     else
@@ -387,10 +387,9 @@ std::string Run::stepFailure(const std::exception& e, long s) const
         what += " (in step " + std::to_string(s) + ", from t = " + format(now()) + " s)";
     }
     double ignored = 0.0;
-    const std::string fluidState =
-        fluid_ ? checkFluid(*lattice_, settings_->units, scene_->box.lo, 1e300, coupled_->time(),
-                            s, &ignored)
-               : std::string();
+    const std::string fluidState = fluid_ ? checkFluid(*lattice_, settings_->units, scene_->box.lo,
+                                                       1e300, coupled_->time(), s, &ignored)
+                                          : std::string();
     return fluidState.empty() ? what : fluidState + "; then: " + what;
 }
 
@@ -435,11 +434,12 @@ double Run::now() const
 
 double Run::rate(double wall) const
 {
-    const double done = double(
-        (fluid_ ? std::int64_t(coupled_->stepCount()) : std::int64_t(system_->stepCount()))
-        - (first_ - 1));
+    const double done =
+        double((fluid_ ? std::int64_t(coupled_->stepCount()) : std::int64_t(system_->stepCount()))
+               - (first_ - 1));
     if (!(wall > 0.0)) return 0.0;
-    return fluid_ ? double(cells_)*done/wall/1e6 : double(system_->particles().size())*done/wall;
+    return fluid_ ? double(cells_) * done / wall / 1e6
+                  : double(system_->particles().size()) * done / wall;
 }
 
 void Run::progress(double wall) const

@@ -34,7 +34,7 @@ struct Arguments
 
 class Run
 {
-public:
+  public:
     //- Throws InputError (a std::invalid_argument) naming the scene or the
     //  checkpoint and the key when the input cannot be run
     explicit Run(const Arguments& args);
@@ -44,7 +44,7 @@ public:
     //  check failed (the last good state then written out).
     int execute();
 
-private:
+  private:
     // ---- Read and check
     void readScene();
     //- A given fluid.demSubSteps checked against eq (14)

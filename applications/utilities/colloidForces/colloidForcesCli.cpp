@@ -27,7 +27,8 @@ namespace
 
 //- What --help says above the options (CLI11 lists the options below it,
 //  in the groups of optionSpecs())
-const char* const description = R"(Print the DLVO and lubrication normal forces between two spheres, or a sphere
+const char* const description =
+    R"(Print the DLVO and lubrication normal forces between two spheres, or a sphere
 and a plate, as CSV over a range of surface separations. Positive forces push
 the surfaces apart (repulsion). All values are SI.
 
@@ -59,7 +60,8 @@ struct OptionSpec
 };
 
 const char* const geometryGroup = "Geometry";
-const char* const vanDerWaalsGroup = "van der Waals (exactly one of --hamaker or --A11 --A22 --A33)";
+const char* const vanDerWaalsGroup =
+    "van der Waals (exactly one of --hamaker or --A11 --A22 --A33)";
 const char* const edlGroup = "Electric double layer";
 const char* const lubricationGroup = "Lubrication (eq 23; only with --viscosity)";
 const char* const separationGroup = "Separations";
@@ -113,7 +115,8 @@ const std::vector<OptionSpec>& optionSpecs()
          "largest separation [m] (default 1e-7)"},
         {"n", "N", Kind::integer, "a whole number of separations", separationGroup,
          "number of separations (default 100)"},
-        {"log", "", Kind::flag, "", separationGroup, "space them geometrically (default: linearly)"},
+        {"log", "", Kind::flag, "", separationGroup,
+         "space them geometrically (default: linearly)"},
     };
     return specs;
 }
@@ -129,7 +132,7 @@ struct InputError : std::runtime_error
 //  theirs (CLI11 reads a double through long double)
 class Arguments
 {
-public:
+  public:
     explicit Arguments(CLI::App& app) : app_(app)
     {
         for (const OptionSpec& spec : optionSpecs())
@@ -160,7 +163,7 @@ public:
         return has(name) ? text_.at(name) : fallback;
     }
 
-private:
+  private:
     const CLI::App& app_;
     std::map<std::string, std::string> text_;
 };
@@ -263,7 +266,7 @@ double inverseDebyeLengthFrom(const Arguments& a)
             throw InputError("option --valence applies to --salinity only");
         }
         requirePositive("debye-length", a.number("debye-length", 0.0));
-        return 1.0/a.number("debye-length", 0.0);
+        return 1.0 / a.number("debye-length", 0.0);
     }
     requirePositive("salinity", a.number("salinity", 0.0));
     requirePositive("valence", a.number("valence", 1.0));
@@ -283,7 +286,8 @@ void readGeometry(const Arguments& a, Settings& s)
     else if (geometry != "sphere-sphere")
     {
         throw InputError("option --geometry expects sphere-sphere or "
-                         "sphere-plate, got '" + geometry + "'");
+                         "sphere-plate, got '"
+                         + geometry + "'");
     }
 
     s.r1 = a.number("r1", s.r1);
@@ -301,7 +305,7 @@ void readDlvo(const Arguments& a, Settings& s)
     s.dlvo.inverseDebyeLength = inverseDebyeLengthFrom(a);
     const double epsR = a.number("eps-r", colloid::constants::waterRelativePermittivity);
     requirePositive("eps-r", epsR);
-    s.dlvo.permittivity = colloid::constants::vacuumPermittivity*epsR;
+    s.dlvo.permittivity = colloid::constants::vacuumPermittivity * epsR;
 
     const std::string edl = a.word("edl", "zhang");
     const auto model = colloid::edlModelFromName(edl);
@@ -310,7 +314,7 @@ void readDlvo(const Arguments& a, Settings& s)
         throw InputError("option --edl expects zhang or hhf, got '" + edl + "'");
     }
     s.dlvo.edlModel = *model;
-    s.dlvo.cutoff = a.number("cutoff", 0.01*smallerRadius(s));
+    s.dlvo.cutoff = a.number("cutoff", 0.01 * smallerRadius(s));
     requireNonNegative("cutoff", s.dlvo.cutoff);
 }
 
@@ -319,9 +323,8 @@ void readLubrication(const Arguments& a, Settings& s)
     const bool viscosity = a.has("viscosity");
     if (viscosity != a.has("approach-velocity"))
     {
-        throw InputError(viscosity
-            ? "option --viscosity needs --approach-velocity [m/s]"
-            : "option --approach-velocity needs --viscosity [Pa s]");
+        throw InputError(viscosity ? "option --viscosity needs --approach-velocity [m/s]"
+                                   : "option --approach-velocity needs --viscosity [Pa s]");
     }
     if (!viscosity)
     {
@@ -338,14 +341,14 @@ void readLubrication(const Arguments& a, Settings& s)
     colloid::LubricationParameters lub;
     lub.viscosity = a.number("viscosity", 0.0);
     requirePositive("viscosity", lub.viscosity);
-    lub.innerCutoff = a.number("lub-inner", 0.01*smallerRadius(s));
+    lub.innerCutoff = a.number("lub-inner", 0.01 * smallerRadius(s));
     requireNonNegative("lub-inner", lub.innerCutoff);
-    lub.outerRange = a.number("lub-outer", 0.25*smallerRadius(s));
+    lub.outerRange = a.number("lub-outer", 0.25 * smallerRadius(s));
     if (!(lub.outerRange > lub.innerCutoff))
     {
         std::ostringstream msg;
-        msg << "option --lub-outer must exceed --lub-inner (" << lub.innerCutoff
-            << " m), got " << lub.outerRange;
+        msg << "option --lub-outer must exceed --lub-inner (" << lub.innerCutoff << " m), got "
+            << lub.outerRange;
         throw InputError(msg.str());
     }
     s.lubrication = lub;
@@ -360,15 +363,13 @@ void readSeparations(const Arguments& a, Settings& s)
     if (!(s.hMax > s.hMin))
     {
         std::ostringstream msg;
-        msg << "option --h-max must exceed --h-min (" << s.hMin << " m), got "
-            << s.hMax;
+        msg << "option --h-max must exceed --h-min (" << s.hMin << " m), got " << s.hMax;
         throw InputError(msg.str());
     }
     s.n = a.has("n") ? std::stol(a.word("n", "")) : s.n;
     if (s.n < 1)
     {
-        throw InputError("option --n expects at least 1 separation, got "
-                         + std::to_string(s.n));
+        throw InputError("option --n expects at least 1 separation, got " + std::to_string(s.n));
     }
     s.logSpacing = a.has("log");
 }
@@ -386,9 +387,8 @@ Settings settingsFrom(const Arguments& a)
 double separation(const Settings& s, long i)
 {
     if (s.n == 1) return s.hMin;
-    const double t = double(i)/double(s.n - 1);
-    return s.logSpacing ? s.hMin*std::pow(s.hMax/s.hMin, t)
-                        : s.hMin + t*(s.hMax - s.hMin);
+    const double t = double(i) / double(s.n - 1);
+    return s.logSpacing ? s.hMin * std::pow(s.hMax / s.hMin, t) : s.hMin + t * (s.hMax - s.hMin);
 }
 
 //- One line of the table: h_m,vdw_N,edl_N,dlvo_N,lubrication_N
@@ -407,8 +407,8 @@ TableRow tableRow(const Settings& s, double h)
         row.dlvo = colloid::dlvoForceSphereSphere(s.dlvo, s.r1, s.r2, s.psi1, s.psi2, h);
         if (s.lubrication)
         {
-            row.lubrication = colloid::lubricationForceSphereSphere(
-                *s.lubrication, s.r1, s.r2, h, s.approachVelocity);
+            row.lubrication = colloid::lubricationForceSphereSphere(*s.lubrication, s.r1, s.r2, h,
+                                                                    s.approachVelocity);
         }
     }
     else
@@ -416,8 +416,8 @@ TableRow tableRow(const Settings& s, double h)
         row.dlvo = colloid::dlvoForceSpherePlate(s.dlvo, s.r1, s.psi1, s.psi2, h);
         if (s.lubrication)
         {
-            row.lubrication = colloid::lubricationForceSpherePlate(
-                *s.lubrication, s.r1, h, s.approachVelocity);
+            row.lubrication =
+                colloid::lubricationForceSpherePlate(*s.lubrication, s.r1, h, s.approachVelocity);
         }
     }
     return row;
@@ -434,17 +434,16 @@ void requireFinite(const TableRow& row)
             << "): --h-min and --h-max span more than a double holds";
         throw InputError(msg.str());
     }
-    const std::pair<const char*, double> columns[] = {
-        {"vdw_N", row.dlvo.vanDerWaals},
-        {"edl_N", row.dlvo.electricDoubleLayer},
-        {"dlvo_N", row.dlvo.total()},
-        {"lubrication_N", row.lubrication}};
+    const std::pair<const char*, double> columns[] = {{"vdw_N", row.dlvo.vanDerWaals},
+                                                      {"edl_N", row.dlvo.electricDoubleLayer},
+                                                      {"dlvo_N", row.dlvo.total()},
+                                                      {"lubrication_N", row.lubrication}};
     for (const auto& [name, value] : columns)
     {
         if (std::isfinite(value)) continue;
         std::ostringstream msg;
-        msg << "the force " << name << " at h = " << row.h << " m is not a finite number ("
-            << value << "): the radii, potentials, Hamaker constant or separations are outside the "
+        msg << "the force " << name << " at h = " << row.h << " m is not a finite number (" << value
+            << "): the radii, potentials, Hamaker constant or separations are outside the "
                "range of a double";
         throw InputError(msg.str());
     }
@@ -462,8 +461,8 @@ void writeTable(const Settings& s, std::ostream& out)
     out << std::setprecision(17);
     for (const TableRow& row : rows)
     {
-        out << row.h << ',' << row.dlvo.vanDerWaals << ',' << row.dlvo.electricDoubleLayer
-            << ',' << row.dlvo.total() << ',' << row.lubrication << '\n';
+        out << row.h << ',' << row.dlvo.vanDerWaals << ',' << row.dlvo.electricDoubleLayer << ','
+            << row.dlvo.total() << ',' << row.lubrication << '\n';
     }
 }
 

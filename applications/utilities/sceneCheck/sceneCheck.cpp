@@ -13,9 +13,9 @@
 #include <limits>
 #include <map>
 #include <optional>
-#include <utility>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace fines::sceneCheck
 {
@@ -58,7 +58,6 @@ std::string num(double x, int digits = 3)
     return s.str();
 }
 
-
 //- Largest |F| and largest attraction -F over log-spaced separations from the
 //  cut-off to the range; f(h) returns the signed force (positive repulsive)
 template<class Force>
@@ -67,10 +66,10 @@ std::pair<double, double> dlvoExtremes(double cutoff, double range, Force f)
     double largest = std::abs(f(cutoff)), attraction = std::max(0.0, -f(cutoff));
     if (range > cutoff)
     {
-        const double ratio = std::log(range/cutoff);
+        const double ratio = std::log(range / cutoff);
         for (int k = 1; k <= dlvoSamples; ++k)
         {
-            const double h = cutoff*std::exp(ratio*k/dlvoSamples);
+            const double h = cutoff * std::exp(ratio * k / dlvoSamples);
             const double F = f(h);
             largest = std::max(largest, std::abs(F));
             attraction = std::max(attraction, -F);
@@ -100,7 +99,7 @@ double smallestFreeGap(const dem::Scene& scene)
             if (j == i) continue;
             Eigen::Vector3d d = ps[j].position - ps[i].position;
             for (int a = 0; a < 3; ++a)
-                if (scene.box.periodic(a)) d[a] -= L[a]*std::round(d[a]/L[a]);
+                if (scene.box.periodic(a)) d[a] -= L[a] * std::round(d[a] / L[a]);
             gap = std::min(gap, d.norm() - ps[i].radius - ps[j].radius);
         }
     }
@@ -206,7 +205,9 @@ struct AccuracyColumns
 std::optional<AccuracyPoint> accuracyPoint(const AccuracyColumns& col,
                                            const std::vector<std::string>& c)
 {
-    auto at = [&](int k) { return k >= 0 && k < int(c.size()) ? c[std::size_t(k)] : std::string(); };
+    auto at = [&](int k) {
+        return k >= 0 && k < int(c.size()) ? c[std::size_t(k)] : std::string();
+    };
     // Only the Zick & Homsy array when the table holds several cases, and
     // only runs that ended well
     if (col.kase >= 0 && at(col.kase).find("ick") == std::string::npos) return std::nullopt;
@@ -222,7 +223,7 @@ std::optional<AccuracyPoint> accuracyPoint(const AccuracyColumns& col,
         p.tau = col.tau >= 0 && !at(col.tau).empty() ? std::stod(at(col.tau)) : 0.0;
         p.solidFraction = col.phi >= 0 && !at(col.phi).empty() ? std::stod(at(col.phi)) : 0.0;
         p.cellsPerDiameter = std::stod(at(col.cpd));
-        p.error = col.err >= 0 ? std::stod(at(col.err)) : 0.01*std::stod(at(col.errPct));
+        p.error = col.err >= 0 ? std::stod(at(col.err)) : 0.01 * std::stod(at(col.errPct));
         if (!(std::isfinite(p.error) && p.cellsPerDiameter > 0.0)) return std::nullopt;
         return p;
     }
@@ -258,8 +259,9 @@ AccuracyTable readAccuracyTable(const std::string& file)
     const AccuracyColumns col(splitCsv(line));
     if (col.method < 0 || col.cpd < 0 || (col.err < 0 && col.errPct < 0))
     {
-        throw std::runtime_error(file + ": the accuracy table needs the columns method, "
-                                 "cellsPerDiameter (or cpd) and error (or errorPercent); header: "
+        throw std::runtime_error(file
+                                 + ": the accuracy table needs the columns method, "
+                                   "cellsPerDiameter (or cpd) and error (or errorPercent); header: "
                                  + line);
     }
     AccuracyTable t;
@@ -317,16 +319,16 @@ std::map<double, double> errorCurve(const std::vector<AccuracyPoint>& points, do
     if (hi == byTau.end()) return std::prev(hi)->second;
     if (hi->first == tau || hi == byTau.begin()) return hi->second;
     auto lo = std::prev(hi);
-    const double w = (tau - lo->first)/(hi->first - lo->first);
+    const double w = (tau - lo->first) / (hi->first - lo->first);
     for (const auto& [c, e] : lo->second)
-        if (hi->second.count(c)) curve[c] = e + w*(hi->second.at(c) - e);
+        if (hi->second.count(c)) curve[c] = e + w * (hi->second.at(c) - e);
     return curve;
 }
 
 //- The row used, in words; adds to note what the table cannot tell (no
 //  solid fraction, tau outside it)
-std::string rowText(const std::vector<AccuracyPoint>& points, const std::string& method,
-                    double phi, double solidFraction, double tau, std::string& note)
+std::string rowText(const std::vector<AccuracyPoint>& points, const std::string& method, double phi,
+                    double solidFraction, double tau, std::string& note)
 {
     std::ostringstream row;
     row << method << ", solid fraction ";
@@ -361,7 +363,7 @@ double convergenceOrder(const std::map<double, double>& curve, bool finest)
     if (curve.size() < 2) return nan;
     auto a = finest ? std::prev(std::prev(curve.end())) : curve.begin();
     auto b = std::next(a);
-    return std::log(std::abs(a->second)/std::abs(b->second))/std::log(b->first/a->first);
+    return std::log(std::abs(a->second) / std::abs(b->second)) / std::log(b->first / a->first);
 }
 
 //- The orders of convergence below and above the tabulated resolutions
@@ -425,11 +427,11 @@ double errorAt(const std::map<double, double>& curve, const ConvergenceOrders& p
 {
     const auto hi = curve.lower_bound(cpd);
     if (hi != curve.end() && hi->first == cpd) return hi->second;
-    if (hi == curve.begin()) return hi->second*std::pow(hi->first/cpd, p.first);
+    if (hi == curve.begin()) return hi->second * std::pow(hi->first / cpd, p.first);
     const auto lo = std::prev(hi);
-    if (hi == curve.end()) return lo->second*std::pow(lo->first/cpd, p.last);
-    const double w = std::log(cpd/lo->first)/std::log(hi->first/lo->first);
-    return std::exp(std::log(lo->second) + w*(std::log(hi->second) - std::log(lo->second)));
+    if (hi == curve.end()) return lo->second * std::pow(lo->first / cpd, p.last);
+    const double w = std::log(cpd / lo->first) / std::log(hi->first / lo->first);
+    return std::exp(std::log(lo->second) + w * (std::log(hi->second) - std::log(lo->second)));
 }
 
 //- The cells per diameter that meet the accuracy: the first tabulated
@@ -444,13 +446,13 @@ double resolutionNeeded(const std::map<double, double>& curve, const Convergence
     {
         if (it->second > accuracy) continue;
         if (it == curve.begin())
-            needed = p.first > 0.0 ? it->first*std::pow(it->second/accuracy, 1.0/p.first)
+            needed = p.first > 0.0 ? it->first * std::pow(it->second / accuracy, 1.0 / p.first)
                                    : it->first;
         else
         {
             const auto lo = std::prev(it);
-            const double q = std::log(lo->second/it->second)/std::log(it->first/lo->first);
-            needed = lo->first*std::pow(lo->second/accuracy, 1.0/q);
+            const double q = std::log(lo->second / it->second) / std::log(it->first / lo->first);
+            needed = lo->first * std::pow(lo->second / accuracy, 1.0 / q);
         }
         break;
     }
@@ -463,7 +465,7 @@ double resolutionNeeded(const std::map<double, double>& curve, const Convergence
                     "resolutions. ";
             return nan;
         }
-        needed = last->first*std::pow(last->second/accuracy, 1.0/p.last);
+        needed = last->first * std::pow(last->second / accuracy, 1.0 / p.last);
         note += "beyond the table's finest resolution: extrapolated. ";
     }
     return std::ceil(needed - 1e-9);
@@ -532,8 +534,7 @@ void describeParticles(const dem::Scene& scene, Numbers& n)
             smallestR = p.radius;
             smallestRho = p.density;
         }
-        if (p.fixed)
-            bedR = std::max(bedR, p.radius);
+        if (p.fixed) bedR = std::max(bedR, p.radius);
         else
         {
             ++n.freeParticles;
@@ -554,7 +555,7 @@ void describeParticles(const dem::Scene& scene, Numbers& n)
     n.bedRadius = bedR;
     n.particleDensity = fineRho;
     const Eigen::Vector3d L = scene.box.length();
-    n.solidFraction = solid/(L[0]*L[1]*L[2]);
+    n.solidFraction = solid / (L[0] * L[1] * L[2]);
     n.smallestGap = n.freeParticles > 0 ? smallestFreeGap(scene) : nan;
 }
 
@@ -569,7 +570,8 @@ Lattice describeFluid(const dem::Scene& scene, Numbers& n)
     {
         dem::Scene probe = scene;
         n.maxMach = 0.1;
-        if (probe.document["fluid"].contains("maxMach") && probe.document["fluid"]["maxMach"].is_number())
+        if (probe.document["fluid"].contains("maxMach")
+            && probe.document["fluid"]["maxMach"].is_number())
             n.maxMach = probe.document["fluid"]["maxMach"].get<double>();
         probe.document["fluid"]["maxMach"] = std::numeric_limits<double>::max();
         lattice.fluid = lbm::readFluid(probe);
@@ -582,8 +584,8 @@ Lattice describeFluid(const dem::Scene& scene, Numbers& n)
         n.tau = fluid.units.tau;
         n.latticeTimeStep = fluid.units.dt;
         n.solidCollision = collisionName(fluid.collision);
-        n.cellsPerDiameterFine = 2.0*n.fineRadius/n.spacing;
-        n.cellsPerDiameterBed = 2.0*n.bedRadius/n.spacing;
+        n.cellsPerDiameterFine = 2.0 * n.fineRadius / n.spacing;
+        n.cellsPerDiameterBed = 2.0 * n.bedRadius / n.spacing;
     }
     else
     {
@@ -592,11 +594,11 @@ Lattice describeFluid(const dem::Scene& scene, Numbers& n)
         n.cellsPerDiameterFine = n.cellsPerDiameterBed = nan;
     }
     const std::optional<lbm::FluidSettings>& fluid = lattice.fluid;
-    n.dynamicViscosity = fluid ? fluid->units.nu*fluid->units.rho
-                       : laws.lubrication ? laws.lubrication->parameters.viscosity
-                                          : nan;
+    n.dynamicViscosity = fluid              ? fluid->units.nu * fluid->units.rho
+                         : laws.lubrication ? laws.lubrication->parameters.viscosity
+                                            : nan;
     if (!fluid)
-        n.kinematicViscosity = n.fluidDensity > 0.0 ? n.dynamicViscosity/n.fluidDensity : nan;
+        n.kinematicViscosity = n.fluidDensity > 0.0 ? n.dynamicViscosity / n.fluidDensity : nan;
     return lattice;
 }
 
@@ -639,24 +641,23 @@ void describeFlow(const dem::Scene& scene, const Options& options, const Lattice
 void flowNumbers(const Options& options, Numbers& n)
 {
     const double mu = n.dynamicViscosity, fineR = n.fineRadius;
-    const double mass = n.particleDensity*colloid::sphereVolume(fineR);
-    const double responseTime = mu > 0.0 ? mass/colloid::stokesDragCoefficient(mu, fineR) : nan;
-    n.densityRatio = n.fluidDensity > 0.0 ? n.particleDensity/n.fluidDensity : nan;
+    const double mass = n.particleDensity * colloid::sphereVolume(fineR);
+    const double responseTime = mu > 0.0 ? mass / colloid::stokesDragCoefficient(mu, fineR) : nan;
+    n.densityRatio = n.fluidDensity > 0.0 ? n.particleDensity / n.fluidDensity : nan;
     if (n.hasFlow && mu > 0.0)
     {
-        n.reynolds = n.velocity*2.0*fineR/n.kinematicViscosity;
-        n.stokes = responseTime*n.shearRate;
+        n.reynolds = n.velocity * 2.0 * fineR / n.kinematicViscosity;
+        n.stokes = responseTime * n.shearRate;
         n.peclet = colloid::pecletNumber(mu, n.shearRate, fineR, options.temperature);
-        n.stokesDrag = colloid::stokesDragCoefficient(mu, fineR)*n.velocity;
+        n.stokesDrag = colloid::stokesDragCoefficient(mu, fineR) * n.velocity;
         // A sphere touching a wall in a shear flow of rate gammaDot feels
         // 1.7005 times the Stokes drag of the velocity at its centre, gammaDot r
         // (Goldman, Cox and Brenner 1967); gammaDot is the Poiseuille wall
         // shear 4 u / H
-        n.wallDrag = goldmanCoxBrenner*colloid::stokesDragCoefficient(mu, fineR)*fineR*4.0
-                    *n.velocity/n.channelHeight;
+        n.wallDrag = goldmanCoxBrenner * colloid::stokesDragCoefficient(mu, fineR) * fineR * 4.0
+                     * n.velocity / n.channelHeight;
     }
-    else
-        n.reynolds = n.stokes = n.peclet = n.stokesDrag = n.wallDrag = nan;
+    else n.reynolds = n.stokes = n.peclet = n.stokesDrag = n.wallDrag = nan;
 }
 
 //- The forces on the fine: its buoyant weight and the DLVO force between two
@@ -665,36 +666,35 @@ void flowNumbers(const Options& options, Numbers& n)
 double fineForces(const dem::ForceLaws& laws, const Lattice& lattice, Numbers& n)
 {
     const double fineR = n.fineRadius;
-    const double g = laws.gravity ? laws.gravity->acceleration.norm()
-                                  : colloid::constants::standardGravity;
+    const double g =
+        laws.gravity ? laws.gravity->acceleration.norm() : colloid::constants::standardGravity;
     // Buoyancy: the gravity law's fluid, else the lattice's, else water (a
     // dry scene without gravity still sits in brine in the paper's eq (24))
     const double buoyancyRho = laws.gravity    ? laws.gravity->fluidDensity
-                             : lattice.fluid ? n.fluidDensity
-                                             : assumedFluidDensity;
+                               : lattice.fluid ? n.fluidDensity
+                                               : assumedFluidDensity;
     n.weight = colloid::buoyantWeight(fineR, n.particleDensity - buoyancyRho, g);
     double attractionOnPlate = 0.0;
     if (laws.dlvo)
     {
         const dem::DlvoLaw& d = *laws.dlvo;
         const colloid::DlvoParameters& dp = d.parameters;
-        n.debyeLength = 1.0/dp.inverseDebyeLength;
+        n.debyeLength = 1.0 / dp.inverseDebyeLength;
         n.dlvoCutoff = dp.cutoff;
         n.dlvoRange = d.range;
         const double psi = d.particlePotential;
-        n.maxDlvo = dlvoExtremes(dp.cutoff, d.range, [&](double h) {
-                        return colloid::dlvoForceSphereSphere(dp, fineR, fineR, psi, psi, h).total();
-                    }).first;
+        n.maxDlvo =
+            dlvoExtremes(dp.cutoff, d.range, [&](double h) {
+                return colloid::dlvoForceSphereSphere(dp, fineR, fineR, psi, psi, h).total();
+            }).first;
         n.dlvoAtRange =
             std::abs(colloid::dlvoForceSphereSphere(dp, fineR, fineR, psi, psi, d.range).total());
-        attractionOnPlate = dlvoExtremes(dp.cutoff, d.range, [&](double h) {
-                                return colloid::dlvoForceSpherePlate(dp, fineR, psi,
-                                                                     d.wallPotential, h)
-                                    .total();
-                            }).second;
+        attractionOnPlate =
+            dlvoExtremes(dp.cutoff, d.range, [&](double h) {
+                return colloid::dlvoForceSpherePlate(dp, fineR, psi, d.wallPotential, h).total();
+            }).second;
     }
-    else
-        n.debyeLength = n.dlvoCutoff = n.dlvoRange = n.maxDlvo = n.dlvoAtRange = nan;
+    else n.debyeLength = n.dlvoCutoff = n.dlvoRange = n.maxDlvo = n.dlvoAtRange = nan;
     n.bond = laws.dlvo ? colloid::bondNumber(n.maxDlvo, n.weight) : nan;
     return attractionOnPlate;
 }
@@ -705,17 +705,15 @@ void dislodgementNumber(const dem::ForceLaws& laws, double attractionOnPlate, Nu
     const double mu = n.dynamicViscosity, fineR = n.fineRadius;
     if (n.hasFlow && mu > 0.0)
     {
-        n.heleShawLift = n.fluidDensity > 0.0
-            ? colloid::heleShawLift(heleShawChi, n.fluidDensity, mu, fineR, n.velocity,
-                                    n.channelHeight)
-            : 0.0;
+        n.heleShawLift = n.fluidDensity > 0.0 ? colloid::heleShawLift(
+                             heleShawChi, n.fluidDensity, mu, fineR, n.velocity, n.channelHeight)
+                                              : 0.0;
         n.retainingForce = attractionOnPlate + (laws.gravity ? n.weight : 0.0) - n.heleShawLift;
-        n.dislodgement = n.retainingForce > 0.0
-            ? colloid::dislodgementNumber(mu, fineR, n.velocity, n.channelHeight, n.retainingForce)
-            : inf;
+        n.dislodgement = n.retainingForce > 0.0 ? colloid::dislodgementNumber(
+                             mu, fineR, n.velocity, n.channelHeight, n.retainingForce)
+                                                : inf;
     }
-    else
-        n.heleShawLift = n.retainingForce = n.dislodgement = nan;
+    else n.heleShawLift = n.retainingForce = n.dislodgement = nan;
 }
 
 //- The DEM step bounds of the system as the solvers build it, and the step
@@ -734,7 +732,7 @@ void demStepBounds(const dem::Scene& scene, const Lattice& lattice, Numbers& n)
     {
         const int given = lattice.fluid->demSubSteps;
         n.subSteps = given > 0 ? given : dem::demSubStepCount(n.latticeTimeStep, bound);
-        n.demStep = n.latticeTimeStep/n.subSteps;
+        n.demStep = n.latticeTimeStep / n.subSteps;
     }
     else
     {
@@ -746,8 +744,7 @@ void demStepBounds(const dem::Scene& scene, const Lattice& lattice, Numbers& n)
         n.lubricationInnerCutoff = scene.laws.lubrication->parameters.innerCutoff;
         n.lubricationOuterRange = scene.laws.lubrication->parameters.outerRange;
     }
-    else
-        n.lubricationInnerCutoff = n.lubricationOuterRange = nan;
+    else n.lubricationInnerCutoff = n.lubricationOuterRange = nan;
 }
 
 //- What the run would meet: a step above a bound, Mach above the limit, an
@@ -759,41 +756,46 @@ std::vector<std::string> runWarnings(const dem::Scene& scene, const Lattice& lat
     const bool fluid = bool(lattice.fluid);
     const double bound = std::min(n.contactBound, n.lubricationBound);
     std::vector<std::string> warn;
-    if (n.demStep > bound*(1.0 + 1e-12))
+    if (n.demStep > bound * (1.0 + 1e-12))
     {
-        warn.push_back("the DEM step " + num(n.demStep) + " s exceeds the bound "
-                       + num(bound) + " s (eq (14): " + num(n.contactBound)
-                       + " s, lubrication: " + num(n.lubricationBound) + " s)"
-                       + (scene.run.allowStepAboveBound ? "; allowed by time.allowStepAboveBound"
-                                                        : ""));
+        warn.push_back(
+            "the DEM step " + num(n.demStep) + " s exceeds the bound " + num(bound)
+            + " s (eq (14): " + num(n.contactBound) + " s, lubrication: " + num(n.lubricationBound)
+            + " s)"
+            + (scene.run.allowStepAboveBound ? "; allowed by time.allowStepAboveBound" : ""));
     }
     if (fluid && n.hasFlow && n.mach > n.maxMach)
     {
-        warn.push_back("the lattice Mach number " + num(n.mach) + " of the peak velocity exceeds "
-                       "fluid.maxMach = " + num(n.maxMach) + ": lbmDem refuses the scene");
+        warn.push_back("the lattice Mach number " + num(n.mach)
+                       + " of the peak velocity exceeds "
+                         "fluid.maxMach = "
+                       + num(n.maxMach) + ": lbmDem refuses the scene");
     }
     if (fluid && n.cellsPerDiameterFine < 4.0)
     {
-        warn.push_back("the fine has " + num(n.cellsPerDiameterFine) + " cells per diameter: "
-                       "below 4 the immersed boundary does not resolve it");
+        warn.push_back("the fine has " + num(n.cellsPerDiameterFine)
+                       + " cells per diameter: "
+                         "below 4 the immersed boundary does not resolve it");
     }
     if (fluid && n.lubricationBound < n.contactBound)
     {
         warn.push_back("lubrication sets the DEM step: " + num(n.lubricationBound)
-                       + " s against eq (14)'s " + num(n.contactBound) + " s (h_min = "
-                       + num(n.lubricationInnerCutoff) + " m)");
+                       + " s against eq (14)'s " + num(n.contactBound)
+                       + " s (h_min = " + num(n.lubricationInnerCutoff) + " m)");
     }
     if (laws.dlvo && n.debyeLength < n.dlvoCutoff)
     {
         warn.push_back("the Debye length " + num(n.debyeLength) + " m is below the DLVO cut-off "
-                       + num(n.dlvoCutoff) + " m: the double layer decays inside the "
-                       "cut-off, where the force is held constant");
+                       + num(n.dlvoCutoff)
+                       + " m: the double layer decays inside the "
+                         "cut-off, where the force is held constant");
     }
-    if (laws.dlvo && n.dlvoAtRange > negligibleFraction*n.maxDlvo)
+    if (laws.dlvo && n.dlvoAtRange > negligibleFraction * n.maxDlvo)
     {
         warn.push_back("the DLVO force at its range " + num(n.dlvoRange) + " m is "
-                       + num(100.0*n.dlvoAtRange/n.maxDlvo) + "% of its largest: the range "
-                       "truncates it");
+                       + num(100.0 * n.dlvoAtRange / n.maxDlvo)
+                       + "% of its largest: the range "
+                         "truncates it");
     }
     return warn;
 }
@@ -803,7 +805,7 @@ std::vector<std::string> runWarnings(const dem::Scene& scene, const Lattice& lat
 //  well at the cut-off
 Verdict brownianVerdict(const dem::ForceLaws& laws, const Options& options, const Numbers& n)
 {
-    const double kT = colloid::constants::boltzmann*options.temperature;
+    const double kT = colloid::constants::boltzmann * options.temperature;
     const double fineR = n.fineRadius;
     Verdict v{"Brownian motion", false, false, "", ""};
     std::ostringstream why;
@@ -815,17 +817,17 @@ Verdict brownianVerdict(const dem::ForceLaws& laws, const Options& options, cons
     }
     else
     {
-        const double wellDepth = laws.dlvo
-            ? std::abs(colloid::dlvoEnergySphereSphere(
-                  laws.dlvo->parameters, fineR, fineR, laws.dlvo->particlePotential,
-                  laws.dlvo->particlePotential, laws.dlvo->parameters.cutoff))
-            : 0.0;
-        const double gravityWork = laws.gravity ? n.weight*fineR : 0.0;
-        const double ratio = std::max(wellDepth, gravityWork)/kT;
+        const double wellDepth =
+            laws.dlvo ? std::abs(colloid::dlvoEnergySphereSphere(
+                laws.dlvo->parameters, fineR, fineR, laws.dlvo->particlePotential,
+                laws.dlvo->particlePotential, laws.dlvo->parameters.cutoff))
+                      : 0.0;
+        const double gravityWork = laws.gravity ? n.weight * fineR : 0.0;
+        const double ratio = std::max(wellDepth, gravityWork) / kT;
         v.matters = !(ratio >= brownianPeclet);
         why << "no flow: the larger of the DLVO energy at the cut-off (" << num(wellDepth)
-            << " J) and the buoyant weight times a radius (" << num(gravityWork)
-            << " J) is " << num(ratio) << " k_B T, threshold " << brownianPeclet;
+            << " J) and the buoyant weight times a radius (" << num(gravityWork) << " J) is "
+            << num(ratio) << " k_B T, threshold " << brownianPeclet;
     }
     v.advice = v.matters ? "missing (not modelled)" : "not modelled (fine)";
     v.reason = why.str();
@@ -836,14 +838,14 @@ Verdict brownianVerdict(const dem::ForceLaws& laws, const Options& options, cons
 Verdict gravityVerdict(const dem::ForceLaws& laws, const Numbers& n)
 {
     Verdict v{"gravity", bool(laws.gravity), true, "", ""};
-    const bool belowDlvo = laws.dlvo && n.weight < negligibleFraction*n.maxDlvo;
-    const bool belowDrag = !n.hasFlow || n.weight < negligibleFraction*n.stokesDrag;
+    const bool belowDlvo = laws.dlvo && n.weight < negligibleFraction * n.maxDlvo;
+    const bool belowDrag = !n.hasFlow || n.weight < negligibleFraction * n.stokesDrag;
     v.matters = !(belowDlvo && belowDrag);
     std::ostringstream why;
     why << "buoyant weight " << num(n.weight) << " N; Bo = " << num(n.bond)
-        << " (eq (24), negligible above " << 1.0/negligibleFraction << ")";
+        << " (eq (24), negligible above " << 1.0 / negligibleFraction << ")";
     if (n.hasFlow)
-        why << "; weight / Stokes drag 6 pi mu r u = " << num(n.weight/n.stokesDrag)
+        why << "; weight / Stokes drag 6 pi mu r u = " << num(n.weight / n.stokesDrag)
             << " (negligible below " << negligibleFraction << ")";
     v.reason = why.str();
     v.advice = advise(v.active, v.matters);
@@ -860,12 +862,12 @@ Verdict dlvoVerdict(const dem::ForceLaws& laws, const Numbers& n)
     if (laws.dlvo)
     {
         const double weight = laws.gravity ? n.weight : 0.0;
-        v.matters = !(weight > 0.0 && n.maxDlvo < negligibleFraction*weight);
-        why << "largest |F| " << num(n.maxDlvo) << " N (at the cut-off h_c = "
-            << num(n.dlvoCutoff) << " m, Debye length " << num(n.debyeLength)
-            << " m = " << num(n.debyeLength/n.dlvoCutoff) << " h_c); against the weight "
+        v.matters = !(weight > 0.0 && n.maxDlvo < negligibleFraction * weight);
+        why << "largest |F| " << num(n.maxDlvo) << " N (at the cut-off h_c = " << num(n.dlvoCutoff)
+            << " m, Debye length " << num(n.debyeLength)
+            << " m = " << num(n.debyeLength / n.dlvoCutoff) << " h_c); against the weight "
             << num(weight) << " N (negligible below " << negligibleFraction << " of it)";
-        if (n.hasFlow && n.maxDlvo < negligibleFraction*n.wallDrag)
+        if (n.hasFlow && n.maxDlvo < negligibleFraction * n.wallDrag)
             why << "; the drag on an exposed fine at the wall, " << num(n.wallDrag)
                 << " N, detaches it regardless, but DLVO still holds the sheltered ones";
     }
@@ -904,14 +906,14 @@ Verdict lubricationVerdict(const dem::ForceLaws& laws, bool fluid, bool attracti
     {
         v.matters = n.smallestGap < resolved || closing;
         why << "smallest gap of a free particle " << num(n.smallestGap) << " m against "
-            << num(resolved) << " m (" << (fluid ? "a cell" : "") << (fluid && laws.lubrication ? ", " : "")
-            << (laws.lubrication ? "h_N" : "") << ")";
+            << num(resolved) << " m (" << (fluid ? "a cell" : "")
+            << (fluid && laws.lubrication ? ", " : "") << (laws.lubrication ? "h_N" : "") << ")";
         if (closing)
             why << "; " << (attraction ? "DLVO attraction" : "gravity") << " can close the gaps";
     }
     if (laws.lubrication)
-        why << "; its step bound " << num(n.lubricationBound) << " s (eq (14): "
-            << num(n.contactBound) << " s)";
+        why << "; its step bound " << num(n.lubricationBound)
+            << " s (eq (14): " << num(n.contactBound) << " s)";
     v.reason = why.str();
     v.advice = advise(v.active, v.matters);
     return v;
@@ -930,11 +932,11 @@ Verdict fluidVerdict(const Lattice& lattice, const Numbers& n)
     const auto& fluid = lattice.fluid;
     const bool drive = fluid && fluid->drive != lbm::FluidSettings::Drive::none;
     Verdict v{"fluid", n.hasFluid, n.hasFluid && (drive || n.freeParticles > 0), "", ""};
-    v.reason = !n.hasFluid ? "DEM only by the scene's choice (no drag on the particles)"
-             : drive       ? "a driven flow"
-             : n.freeParticles > 0 ? "no drive, but free particles move the fluid"
-                                   : "no drive and no particle moves: the lattice adds "
-                                     "nothing (a scene without a fluid section runs DEM only)";
+    v.reason = !n.hasFluid           ? "DEM only by the scene's choice (no drag on the particles)"
+               : drive               ? "a driven flow"
+               : n.freeParticles > 0 ? "no drive, but free particles move the fluid"
+                                     : "no drive and no particle moves: the lattice adds "
+                                       "nothing (a scene without a fluid section runs DEM only)";
     v.advice = advise(v.active, v.matters);
     return v;
 }
@@ -1010,7 +1012,8 @@ Report checkScene(const dem::Scene& scene, const Options& options)
     report.verdicts.push_back(brownianVerdict(laws, options, n));
     report.verdicts.push_back(gravityVerdict(laws, n));
     report.verdicts.push_back(dlvoVerdict(laws, n));
-    report.verdicts.push_back(lubricationVerdict(laws, bool(lattice.fluid), attractionOnPlate > 0.0, n));
+    report.verdicts.push_back(
+        lubricationVerdict(laws, bool(lattice.fluid), attractionOnPlate > 0.0, n));
     report.verdicts.push_back(contactVerdict(laws, n));
     report.verdicts.push_back(fluidVerdict(lattice, n));
 
@@ -1054,8 +1057,7 @@ std::vector<Row> rows(const Numbers& n)
         {"Stokes St", "stokes", n.stokes, "", "t_p gammaDot, t_p = m / (6 pi mu r_s)"},
         {"Peclet Pe", "peclet", n.peclet, "", "eq (25), 6 pi mu gammaDot r_s^3 / (k_B T)"},
         {"Bond Bo", "bond", n.bond, "", "eq (24), max |F_DLVO| / buoyant weight"},
-        {"dislodgement eps", "dislodgement", n.dislodgement, "",
-         "eq (27), mu r_s^2 u / (H F_N)"},
+        {"dislodgement eps", "dislodgement", n.dislodgement, "", "eq (27), mu r_s^2 u / (H F_N)"},
         {"density ratio", "densityRatio", n.densityRatio, "", "rho_p / rho_f"},
         {"buoyant weight", "weight_N", n.weight, "N", "eq (10)"},
         {"Stokes drag", "stokesDrag_N", n.stokesDrag, "N", "6 pi mu r_s u (a fine in the bulk)"},
@@ -1074,7 +1076,8 @@ std::vector<Row> rows(const Numbers& n)
         {"lattice step dt", "latticeTimeStep_s", n.latticeTimeStep, "s", "eq (19)"},
         {"lattice Mach", "mach", n.mach, "", "of u; limit fluid.maxMach"},
         {"fluid.maxMach", "maxMach", n.maxMach, "", ""},
-        {"cells per diameter (fine)", "cellsPerDiameterFine", n.cellsPerDiameterFine, "", "2 r_s / dx"},
+        {"cells per diameter (fine)", "cellsPerDiameterFine", n.cellsPerDiameterFine, "",
+         "2 r_s / dx"},
         {"cells per diameter (bed)", "cellsPerDiameterBed", n.cellsPerDiameterBed, "", ""},
         {"eq (14) bound", "contactBound_s", n.contactBound, "s", "lambda sqrt(min m / k_n)"},
         {"lubrication bound", "lubricationBound_s", n.lubricationBound, "s",
@@ -1131,10 +1134,10 @@ std::string markdown(const Report& report)
           << "** | " << cell(v.reason) << " |\n";
     if (!report.resolutions.empty())
     {
-        s << "\n## Resolution for " << 100.0*report.options.accuracy << "% drag accuracy\n\n";
+        s << "\n## Resolution for " << 100.0 * report.options.accuracy << "% drag accuracy\n\n";
         for (const Resolution& r : report.resolutions)
         {
-            s << "- " << r.method << ": estimated error now " << num(100.0*r.errorNow, 2)
+            s << "- " << r.method << ": estimated error now " << num(100.0 * r.errorNow, 2)
               << "% at " << num(n.cellsPerDiameterFine) << " cells per diameter; needs "
               << num(r.cellsPerDiameterNeeded) << " cells per diameter (row: " << r.row << "). "
               << r.note << "Source: " << r.source << ".\n";
@@ -1163,8 +1166,10 @@ nlohmann::json toJson(const Report& report)
     for (const Row& r : rows(report.numbers)) j["numbers"][r.key] = jsonNumber(r.value);
     for (const Verdict& v : report.verdicts)
     {
-        j["physics"][v.physics] = {{"active", v.active}, {"matters", v.matters},
-                                   {"advice", v.advice}, {"reason", v.reason}};
+        j["physics"][v.physics] = {{"active", v.active},
+                                   {"matters", v.matters},
+                                   {"advice", v.advice},
+                                   {"reason", v.reason}};
     }
     j["resolution"] = nlohmann::json::array();
     for (const Resolution& r : report.resolutions)

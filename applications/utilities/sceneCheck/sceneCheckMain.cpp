@@ -66,7 +66,8 @@ void declareOptions(CLI::App& app, Arguments& a)
     // A relative accuracy of 1 or more asks for nothing
     const CLI::Validator belowOne(
         [](std::string& text) {
-            return std::stod(text) < 1.0 ? std::string() : cli::expected("a fraction below 1", text);
+            return std::stod(text) < 1.0 ? std::string()
+                                         : cli::expected("a fraction below 1", text);
         },
         "");
     cli::addNumber(app, "--accuracy", a.options.accuracy,
@@ -117,8 +118,8 @@ std::string caseScene(const std::string& caseDir)
     if (tmp)
     {
         const std::string out = std::string(tmp) + "/scene.json";
-        const std::string command = "caseToScene -case '" + caseDir + "' -output '" + out
-                                    + "' > '" + std::string(tmp) + "/log.caseToScene' 2>&1";
+        const std::string command = "caseToScene -case '" + caseDir + "' -output '" + out + "' > '"
+                                    + std::string(tmp) + "/log.caseToScene' 2>&1";
         if (std::system(command.c_str()) == 0 && fs::exists(out)) return out;
         std::cerr << "sceneCheck: caseToScene -case " << caseDir << " failed (log: " << tmp
                   << "/log.caseToScene)";
@@ -129,8 +130,9 @@ std::string caseScene(const std::string& caseDir)
         std::cerr << "; using " << own.string() << '\n';
         return own.string();
     }
-    throw std::invalid_argument(caseDir + ": no scene: caseToScene failed (is the mesh there: "
-                                          "blockMesh, placeParticles?) and there is no scene.json");
+    throw std::invalid_argument(caseDir
+                                + ": no scene: caseToScene failed (is the mesh there: "
+                                  "blockMesh, placeParticles?) and there is no scene.json");
 }
 
 //- The report of the scene or case of a; writes sceneCheck.json

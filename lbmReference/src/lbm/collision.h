@@ -37,7 +37,7 @@ inline double fmadd(double a, double b, double c)
 #ifdef __FMA__
     return __builtin_fma(a, b, c);
 #else
-    return a*b + c;
+    return a * b + c;
 #endif
 }
 
@@ -76,9 +76,9 @@ inline void forceDensity(const Force& force, double rho, double (&F)[3])
     }
     else if constexpr (std::is_same_v<Force, UniformAcceleration>)
     {
-        F[0] = rho*force.g[0];
-        F[1] = rho*force.g[1];
-        F[2] = rho*force.g[2];
+        F[0] = rho * force.g[0];
+        F[1] = rho * force.g[1];
+        F[2] = rho * force.g[2];
     }
     else
     {
@@ -93,8 +93,8 @@ inline void forceDensity(const Force& force, double rho, double (&F)[3])
 //  momentum j = rho u = sum_i f_i c_i + F/2 of the populations f, and the force
 //  density F at the cell
 template<class Force>
-inline void moments(const double (&f)[d3q15::q], const Force& force, double& rho,
-                    double (&j)[3], double (&F)[3])
+inline void moments(const double (&f)[d3q15::q], const Force& force, double& rho, double (&j)[3],
+                    double (&F)[3])
 {
     // Sums and differences of the opposite pairs
     const double s1 = f[1] + f[2], s3 = f[3] + f[4], s5 = f[5] + f[6];
@@ -125,8 +125,8 @@ inline void macroscopic(const double (&f)[d3q15::q], const Force& force, double&
 {
     double j[3];
     moments(f, force, rho, j, F);
-    const double invRho = 1.0/rho;
-    for (int k = 0; k < 3; ++k) u[k] = j[k]*invRho;
+    const double invRho = 1.0 / rho;
+    for (int k = 0; k < 3; ++k) u[k] = j[k] * invRho;
 }
 
 // ---- Equilibrium and collision ----------------------------------------------
@@ -135,11 +135,11 @@ inline void macroscopic(const double (&f)[d3q15::q], const Force& force, double&
 inline void equilibrium(double rho, const double (&u)[3], double (&feq)[d3q15::q])
 {
     using namespace d3q15;
-    const double usq = u[0]*u[0] + u[1]*u[1] + u[2]*u[2];
+    const double usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
     for (int i = 0; i < q; ++i)
     {
-        const double cu = c[i][0]*u[0] + c[i][1]*u[1] + c[i][2]*u[2];
-        feq[i] = w[i]*rho*(1.0 + 3.0*cu + 4.5*cu*cu - 1.5*usq);
+        const double cu = c[i][0] * u[0] + c[i][1] * u[1] + c[i][2] * u[2];
+        feq[i] = w[i] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * usq);
     }
 }
 
@@ -159,11 +159,10 @@ namespace detail
 //  a = 9 (tau - 1/2) cF, Q gets -3 (tau - 1/2) j.F, and b = 3 k w cF is added.
 //  a and b do not depend on the cell for a uniform force density.
 template<bool withForce>
-inline void collidePair(double fi, double fj, double cj, double Q, double A, double C,
-                        double o3w, double cm, double a, double b, double& outI,
-                        double& outJ)
+inline void collidePair(double fi, double fj, double cj, double Q, double A, double C, double o3w,
+                        double cm, double a, double b, double& outI, double& outJ)
 {
-    double X = fmadd(4.5*cj, cj, Q);
+    double X = fmadd(4.5 * cj, cj, Q);
     if constexpr (withForce) X = fmadd(a, cj, X);
     const double sym = fmadd(A, X, C);
     const double ti = fmadd(cm, fi, sym);
@@ -192,17 +191,17 @@ inline void collideBgk(const double (&f)[d3q15::q], double rho, const double (&j
 {
     using namespace d3q15;
     const double jx = j[0], jy = j[1], jz = j[2];
-    const double invRho = 1.0/rho;
+    const double invRho = 1.0 / rho;
     const double cm = 1.0 - omega;
-    const double ow0 = omega*wRest, ow1 = omega*wAxis, ow2 = omega*wDiagonal;
-    const double o3w1 = 3.0*ow1, o3w2 = 3.0*ow2;
-    const double A0 = ow0*invRho, A1 = ow1*invRho, A2 = ow2*invRho;
-    const double C0 = ow0*rho, C1 = ow1*rho, C2 = ow2*rho;
-    double Q = -1.5*fmadd(jx, jx, fmadd(jy, jy, jz*jz));
+    const double ow0 = omega * wRest, ow1 = omega * wAxis, ow2 = omega * wDiagonal;
+    const double o3w1 = 3.0 * ow1, o3w2 = 3.0 * ow2;
+    const double A0 = ow0 * invRho, A1 = ow1 * invRho, A2 = ow2 * invRho;
+    const double C0 = ow0 * rho, C1 = ow1 * rho, C2 = ow2 * rho;
+    double Q = -1.5 * fmadd(jx, jx, fmadd(jy, jy, jz * jz));
 
     // Guo's term, per direction: a = 9 (tau - 1/2) c.F, b = 3 k w c.F
     double cF[q] = {};
-    const double tauHalf = 1.0/omega - 0.5, k = 1.0 - 0.5*omega;
+    const double tauHalf = 1.0 / omega - 0.5, k = 1.0 - 0.5 * omega;
     if constexpr (withForce)
     {
         const double Fx = F[0], Fy = F[1], Fz = F[2];
@@ -213,27 +212,27 @@ inline void collideBgk(const double (&f)[d3q15::q], double rho, const double (&j
         cF[9] = (Fx + Fy) - Fz;
         cF[11] = (Fx - Fy) + Fz;
         cF[13] = Fz - (Fx - Fy);
-        Q = fmadd(-3.0*tauHalf, fmadd(jx, Fx, fmadd(jy, Fy, jz*Fz)), Q);
+        Q = fmadd(-3.0 * tauHalf, fmadd(jx, Fx, fmadd(jy, Fy, jz * Fz)), Q);
     }
-    const double a9 = 9.0*tauHalf, b1 = 3.0*k*wAxis, b2 = 3.0*k*wDiagonal;
+    const double a9 = 9.0 * tauHalf, b1 = 3.0 * k * wAxis, b2 = 3.0 * k * wDiagonal;
 
     double o[q];
     o[0] = fmadd(cm, f[0], fmadd(A0, Q, C0));
-    detail::collidePair<withForce>(f[1], f[2], jx, Q, A1, C1, o3w1, cm, a9*cF[1], b1*cF[1],
+    detail::collidePair<withForce>(f[1], f[2], jx, Q, A1, C1, o3w1, cm, a9 * cF[1], b1 * cF[1],
                                    o[1], o[2]);
-    detail::collidePair<withForce>(f[3], f[4], jy, Q, A1, C1, o3w1, cm, a9*cF[3], b1*cF[3],
+    detail::collidePair<withForce>(f[3], f[4], jy, Q, A1, C1, o3w1, cm, a9 * cF[3], b1 * cF[3],
                                    o[3], o[4]);
-    detail::collidePair<withForce>(f[5], f[6], jz, Q, A1, C1, o3w1, cm, a9*cF[5], b1*cF[5],
+    detail::collidePair<withForce>(f[5], f[6], jz, Q, A1, C1, o3w1, cm, a9 * cF[5], b1 * cF[5],
                                    o[5], o[6]);
     const double jxy = jx + jy, jxmy = jx - jy;
-    detail::collidePair<withForce>(f[7], f[8], jxy + jz, Q, A2, C2, o3w2, cm, a9*cF[7],
-                                   b2*cF[7], o[7], o[8]);
-    detail::collidePair<withForce>(f[9], f[10], jxy - jz, Q, A2, C2, o3w2, cm, a9*cF[9],
-                                   b2*cF[9], o[9], o[10]);
-    detail::collidePair<withForce>(f[11], f[12], jxmy + jz, Q, A2, C2, o3w2, cm, a9*cF[11],
-                                   b2*cF[11], o[11], o[12]);
-    detail::collidePair<withForce>(f[13], f[14], jz - jxmy, Q, A2, C2, o3w2, cm, a9*cF[13],
-                                   b2*cF[13], o[13], o[14]);
+    detail::collidePair<withForce>(f[7], f[8], jxy + jz, Q, A2, C2, o3w2, cm, a9 * cF[7],
+                                   b2 * cF[7], o[7], o[8]);
+    detail::collidePair<withForce>(f[9], f[10], jxy - jz, Q, A2, C2, o3w2, cm, a9 * cF[9],
+                                   b2 * cF[9], o[9], o[10]);
+    detail::collidePair<withForce>(f[11], f[12], jxmy + jz, Q, A2, C2, o3w2, cm, a9 * cF[11],
+                                   b2 * cF[11], o[11], o[12]);
+    detail::collidePair<withForce>(f[13], f[14], jz - jxmy, Q, A2, C2, o3w2, cm, a9 * cF[13],
+                                   b2 * cF[13], o[13], o[14]);
     for (int i = 0; i < q; ++i) out[i] = o[i];
 }
 

@@ -12,21 +12,19 @@
 namespace fines::lbm
 {
 
-CoupledSystem::CoupledSystem(FluidLattice& lattice, ImmersedBoundary& ib,
-                             dem::DemSystem& dem, const LatticeUnits& units,
-                             const CouplingOptions& options)
+CoupledSystem::CoupledSystem(FluidLattice& lattice, ImmersedBoundary& ib, dem::DemSystem& dem,
+                             const LatticeUnits& units, const CouplingOptions& options)
     : lattice_(lattice), ib_(ib), dem_(dem), units_(units), options_(options)
 {
     if (options_.subSteps < 0)
     {
-        throw std::invalid_argument(
-            "CoupledSystem: subSteps must be >= 0 (0: from eq (14)), got " +
-            std::to_string(options_.subSteps));
+        throw std::invalid_argument("CoupledSystem: subSteps must be >= 0 (0: from eq (14)), got "
+                                    + std::to_string(options_.subSteps));
     }
     if (options_.subSteps == 0 && !(options_.lambda > 0.0))
     {
-        throw std::invalid_argument("CoupledSystem: lambda of eq (14) must be > 0, got " +
-                                    std::to_string(options_.lambda));
+        throw std::invalid_argument("CoupledSystem: lambda of eq (14) must be > 0, got "
+                                    + std::to_string(options_.lambda));
     }
     if (std::abs(units_.tau - lattice_.tau()) > 1e-12 * units_.tau)
     {
@@ -52,13 +50,13 @@ void CoupledSystem::step()
     const auto& T = ib_.torques();
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        p.externalForce[i] = F[i] + colloid::sphereVolume(p.radius[i])*options_.drivingForceDensity;
+        p.externalForce[i] =
+            F[i] + colloid::sphereVolume(p.radius[i]) * options_.drivingForceDensity;
         p.externalTorque[i] = T[i];
     }
     const int n = subStepsFor();
     const double h = units_.dt / n;
-    for (int k = 0; k < n; ++k)
-        dem_.step(h);
+    for (int k = 0; k < n; ++k) dem_.step(h);
     lastSubSteps_ = n;
     ++steps_;
     time_ = steps_ * units_.dt;
@@ -79,8 +77,7 @@ void CoupledSystem::restoreSteps(std::int64_t steps, int lastSubSteps)
 
 void CoupledSystem::run(std::int64_t steps)
 {
-    for (std::int64_t s = 0; s < steps; ++s)
-        step();
+    for (std::int64_t s = 0; s < steps; ++s) step();
 }
 
 } // namespace fines::lbm

@@ -21,22 +21,22 @@ inline constexpr int q = 15;
 
 //- Lattice velocities c_i
 inline constexpr int c[q][3] = {
-    {0, 0, 0},                                                        // rest
-    {1, 0, 0},   {-1, 0, 0},  {0, 1, 0},  {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, // axis
-    {1, 1, 1},   {-1, -1, -1}, {1, 1, -1}, {-1, -1, 1},                   // diagonal
-    {1, -1, 1},  {-1, 1, -1},  {-1, 1, 1}, {1, -1, -1},
+    {0, 0, 0},                                                                // rest
+    {1, 0, 0},  {-1, 0, 0},   {0, 1, 0},  {0, -1, 0},  {0, 0, 1}, {0, 0, -1}, // axis
+    {1, 1, 1},  {-1, -1, -1}, {1, 1, -1}, {-1, -1, 1},                        // diagonal
+    {1, -1, 1}, {-1, 1, -1},  {-1, 1, 1}, {1, -1, -1},
 };
 
 //- Lattice weights w_i
-inline constexpr double wRest = 2.0/9.0;
-inline constexpr double wAxis = 1.0/9.0;
-inline constexpr double wDiagonal = 1.0/72.0;
+inline constexpr double wRest = 2.0 / 9.0;
+inline constexpr double wAxis = 1.0 / 9.0;
+inline constexpr double wDiagonal = 1.0 / 72.0;
 inline constexpr double w[q] = {wRest,     wAxis,     wAxis,     wAxis,     wAxis,
                                 wAxis,     wAxis,     wDiagonal, wDiagonal, wDiagonal,
                                 wDiagonal, wDiagonal, wDiagonal, wDiagonal, wDiagonal};
 
 //- Speed of sound squared c_s^2 (lattice units)
-inline constexpr double cs2 = 1.0/3.0;
+inline constexpr double cs2 = 1.0 / 3.0;
 
 //- Index of the velocity -c_i
 inline constexpr int opposite[q] = {0, 2, 1, 4, 3, 6, 5, 8, 7, 10, 9, 12, 11, 14, 13};

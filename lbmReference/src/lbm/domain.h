@@ -34,24 +34,23 @@ struct Domain
     int ny = 1;
     int nz = 1;
     //- Boundary of each axis (x, y, z)
-    std::array<Boundary, 3> boundary{Boundary::periodic, Boundary::periodic,
-                                     Boundary::periodic};
+    std::array<Boundary, 3> boundary{Boundary::periodic, Boundary::periodic, Boundary::periodic};
 
     int size(int axis) const { return axis == 0 ? nx : (axis == 1 ? ny : nz); }
 
-    std::int64_t cells() const { return std::int64_t(nx)*ny*nz; }
+    std::int64_t cells() const { return std::int64_t(nx) * ny * nz; }
 
     //- Linear index of a cell: x fastest, then y, then z
     std::int64_t index(int ix, int iy, int iz) const
     {
-        return ix + std::int64_t(nx)*(iy + std::int64_t(ny)*iz);
+        return ix + std::int64_t(nx) * (iy + std::int64_t(ny) * iz);
     }
 
     //- The cell of a linear index: the inverse of index()
     CellCoordinates coordinates(std::int64_t n) const
     {
-        const std::int64_t row = n/nx;
-        return {int(n - row*nx), int(row % ny), int(row/ny)};
+        const std::int64_t row = n / nx;
+        return {int(n - row * nx), int(row % ny), int(row / ny)};
     }
 };
 

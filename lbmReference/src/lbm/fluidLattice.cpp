@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <istream>
-#include <ostream>
 #include <new>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -32,12 +32,12 @@ constexpr std::int64_t planePadding = 72;
 
 std::int64_t roundUp(std::int64_t n, std::int64_t to)
 {
-    return (n + to - 1)/to*to;
+    return (n + to - 1) / to * to;
 }
 
 double* allocatePopulations(std::int64_t doubles)
 {
-    const std::size_t bytes = std::size_t(doubles)*sizeof(double);
+    const std::size_t bytes = std::size_t(doubles) * sizeof(double);
     const std::size_t alignment = std::size_t(2) << 20; // a huge page
     void* p = nullptr;
     if (posix_memalign(&p, alignment, bytes) != 0) throw std::bad_alloc();
@@ -67,7 +67,7 @@ double checkedOmega(double tau)
             << " must be above 1/2 (eq (19): nu = (tau - 1/2) dx^2/(3 dt) > 0)";
         throw std::invalid_argument(msg.str());
     }
-    return 1.0/tau;
+    return 1.0 / tau;
 }
 
 } // namespace
@@ -86,17 +86,17 @@ FluidLattice::FluidLattice(const Domain& domain, double tau, Scheme scheme)
     const int arrays = scheme_ == Scheme::twoArrays ? 2 : 1;
     for (int a = 0; a < arrays; ++a)
     {
-        data_[a].reset(allocatePopulations(q*stride_));
+        data_[a].reset(allocatePopulations(q * stride_));
         double* d = data_[a].get();
         // First touch by the threads that will sweep the planes
 #pragma omp parallel for schedule(static) if (cells >= detail::parallelCells)
-        for (std::int64_t n = 0; n < q*stride_; ++n) d[n] = 0.0;
+        for (std::int64_t n = 0; n < q * stride_; ++n) d[n] = 0.0;
     }
     aaEven_ = makeTables(StepKind::aaEven);
     aaOdd_ = makeTables(StepKind::aaOdd);
     pull_ = makeTables(StepKind::pull);
     marks_.assign(std::size_t(cells), 0);
-    rowMarks_.assign(std::size_t(domain_.ny)*domain_.nz, 0);
+    rowMarks_.assign(std::size_t(domain_.ny) * domain_.nz, 0);
     initialiseUniform(1.0, {0.0, 0.0, 0.0});
 }
 
@@ -133,21 +133,21 @@ detail::CellOffsets FluidLattice::cellOffsets(StepKind kind, int ix, int iy, int
         case StepKind::aaEven:
             // Natural layout: slot i of the cell holds f_i; the post-collision
             // f_i* goes to slot opposite(i) of the same cell
-            o.read[i] = i*stride_;
-            o.write[i] = j*stride_;
+            o.read[i] = i * stride_;
+            o.write[i] = j * stride_;
             break;
         case StepKind::aaOdd:
             // f_i(x) = f_i*(x - c_i), left in slot opposite(i) of x - c_i; at a
             // wall it is f_j*(x) (bounce-back), in slot i of x. f_i*(x) goes to
             // slot i of x + c_i; beyond a wall it comes back as f_j of x.
-            o.read[i] = from >= 0 ? j*stride_ + (from - n) : i*stride_;
-            o.write[i] = to >= 0 ? i*stride_ + (to - n) : j*stride_;
+            o.read[i] = from >= 0 ? j * stride_ + (from - n) : i * stride_;
+            o.write[i] = to >= 0 ? i * stride_ + (to - n) : j * stride_;
             break;
         case StepKind::pull:
             // A holds f_i* in slot i of each cell: pull f_i*(x - c_i), or f_j*(x)
             // at a wall; write f_i*(x) to slot i of x in B
-            o.read[i] = from >= 0 ? i*stride_ + (from - n) : j*stride_;
-            o.write[i] = i*stride_;
+            o.read[i] = from >= 0 ? i * stride_ + (from - n) : j * stride_;
+            o.write[i] = i * stride_;
             break;
         }
     }
@@ -166,9 +166,9 @@ detail::SweepTables FluidLattice::makeTables(StepKind kind) const
         for (int yc = 0; yc < 3; ++yc)
             for (int xc = 0; xc < 3; ++xc)
             {
-                const detail::CellOffsets o = cellOffsets(kind, representative(xc, domain_.nx),
-                                                          representative(yc, domain_.ny),
-                                                          representative(zc, domain_.nz));
+                const detail::CellOffsets o =
+                    cellOffsets(kind, representative(xc, domain_.nx),
+                                representative(yc, domain_.ny), representative(zc, domain_.nz));
                 // The in-place kernel of the AA pattern (sweep.h) relies on a
                 // cell writing population opposite(i) where it read population i
                 if (kind != StepKind::pull)
@@ -204,10 +204,10 @@ const detail::SweepTables& FluidLattice::tables(StepKind kind) const
 std::int64_t FluidLattice::storedAt(StepKind kind, std::int64_t n, int i) const
 {
     const CellCoordinates at = domain_.coordinates(n);
-    const detail::CellOffsets& o =
-        tables(kind)
-            .rows[detail::positionClass(at.iz, domain_.nz)][detail::positionClass(at.iy, domain_.ny)]
-            .x[detail::positionClass(at.ix, domain_.nx)];
+    const detail::CellOffsets& o = tables(kind)
+                                       .rows[detail::positionClass(at.iz, domain_.nz)]
+                                            [detail::positionClass(at.iy, domain_.ny)]
+                                       .x[detail::positionClass(at.ix, domain_.nx)];
     return n + o.read[i];
 }
 
@@ -254,9 +254,9 @@ void FluidLattice::initialise(const std::function<CellState(int, int, int)>& sta
                 if (forceKind_ == ForceKind::forceDensity)
                     for (int a = 0; a < 3; ++a) F[a] = force_[a];
                 else if (forceKind_ == ForceKind::acceleration)
-                    for (int a = 0; a < 3; ++a) F[a] = s.rho*force_[a];
+                    for (int a = 0; a < 3; ++a) F[a] = s.rho * force_[a];
                 double u[3];
-                for (int a = 0; a < 3; ++a) u[a] = s.u[a] - 0.5*F[a]/s.rho;
+                for (int a = 0; a < 3; ++a) u[a] = s.u[a] - 0.5 * F[a] / s.rho;
                 double feq[q];
                 equilibrium(s.rho, u, feq);
                 const std::int64_t n = domain_.index(ix, iy, iz);
@@ -301,7 +301,7 @@ std::string describe(const Domain& d, double omega)
         s << (a ? ", " : "") << (d.boundary[a] == Boundary::wall ? "wall" : "periodic");
     // 12 digits: tau as the user gave it (1/omega is a rounding away)
     s.precision(12);
-    s << "), tau " << 1.0/omega;
+    s << "), tau " << 1.0 / omega;
     return s.str();
 }
 
@@ -340,12 +340,12 @@ void FluidLattice::writeState(std::ostream& out) const
     binary::put(out, omega_);
     binary::put(out, time_);
     const std::int64_t cells = domain_.cells();
-    std::vector<double> f(std::size_t(cells)*q);
+    std::vector<double> f(std::size_t(cells) * q);
     const double* d = data_[0].get();
-    forEachStored([&](std::int64_t n, const std::int64_t (&at)[q]) {
-        for (int i = 0; i < q; ++i) f[std::size_t(n*q + i)] = d[at[i]];
+    forEachStored([&](std::int64_t n, const std::int64_t(&at)[q]) {
+        for (int i = 0; i < q; ++i) f[std::size_t(n * q + i)] = d[at[i]];
     });
-    binary::putBytes(out, f.data(), f.size()*sizeof(double));
+    binary::putBytes(out, f.data(), f.size() * sizeof(double));
     if (!out) throw std::runtime_error("lbm::FluidLattice: writing the lattice state failed");
 }
 
@@ -358,7 +358,8 @@ void FluidLattice::readState(std::istream& in)
     saved.nz = binary::get<std::int32_t>(in, "the lattice's cells along z");
     for (int a = 0; a < 3; ++a)
         saved.boundary[a] = binary::get<std::uint8_t>(in, "the lattice's boundaries")
-            ? Boundary::wall : Boundary::periodic;
+                                ? Boundary::wall
+                                : Boundary::periodic;
     const double omega = binary::get<double>(in, "the lattice's relaxation rate");
     const auto time = binary::get<std::int64_t>(in, "the lattice's step count");
     if (saved.nx != domain_.nx || saved.ny != domain_.ny || saved.nz != domain_.nz
@@ -369,14 +370,14 @@ void FluidLattice::readState(std::istream& in)
     }
     if (time < 0) throw std::runtime_error("the lattice state has a negative step count");
     const std::int64_t cells = domain_.cells();
-    std::vector<double> f(std::size_t(cells)*q);
-    binary::getBytes(in, f.data(), f.size()*sizeof(double),
+    std::vector<double> f(std::size_t(cells) * q);
+    binary::getBytes(in, f.data(), f.size() * sizeof(double),
                      "the lattice's populations (" + std::to_string(cells) + " cells)");
     // Where the populations lie depends on the parity of the next step
     time_ = time;
     double* d = data_[0].get();
-    forEachStored([&](std::int64_t n, const std::int64_t (&at)[q]) {
-        for (int i = 0; i < q; ++i) d[at[i]] = f[std::size_t(n*q + i)];
+    forEachStored([&](std::int64_t n, const std::int64_t(&at)[q]) {
+        for (int i = 0; i < q; ++i) d[at[i]] = f[std::size_t(n * q + i)];
     });
 }
 
@@ -384,12 +385,12 @@ void FluidLattice::save(Snapshot& snapshot) const
 {
     snapshot.time = time_;
     const double* d = data_[0].get();
-    snapshot.populations.assign(d, d + q*stride_);
+    snapshot.populations.assign(d, d + q * stride_);
 }
 
 void FluidLattice::restore(const Snapshot& snapshot)
 {
-    if (snapshot.time < 0 || snapshot.populations.size() != std::size_t(q*stride_))
+    if (snapshot.time < 0 || snapshot.populations.size() != std::size_t(q * stride_))
     {
         throw std::invalid_argument("lbm::FluidLattice::restore: the snapshot is empty or of "
                                     "another lattice");
@@ -454,7 +455,7 @@ double FluidLattice::totalMass() const
     {
         double plane = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : plane) if (cells >= detail::parallelCells)
-        for (std::int64_t n = 0; n < cells; ++n) plane += d[i*stride_ + n];
+        for (std::int64_t n = 0; n < cells; ++n) plane += d[i * stride_ + n];
         mass += plane;
     }
     return mass;
@@ -466,7 +467,7 @@ double FluidLattice::maxSpeed() const
     double umax = 0.0;
     for (const auto& u : f.u)
     {
-        const double speed = std::sqrt(u[0]*u[0] + u[1]*u[1] + u[2]*u[2]);
+        const double speed = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
         // A non-finite speed is the answer: std::max would drop a NaN
         if (!std::isfinite(speed)) return speed;
         umax = std::max(umax, speed);
@@ -476,7 +477,7 @@ double FluidLattice::maxSpeed() const
 
 double FluidLattice::machNumber() const
 {
-    return maxSpeed()/std::sqrt(d3q15::cs2);
+    return maxSpeed() / std::sqrt(d3q15::cs2);
 }
 
 // ---- Steps ---------------------------------------------------------------------
@@ -498,7 +499,7 @@ void FluidLattice::mark(int ix, int iy, int iz)
     const std::int64_t n = domain_.index(ix, iy, iz);
     if (marks_[std::size_t(n)]) return;
     marks_[std::size_t(n)] = 1;
-    ++rowMarks_[std::size_t(iy + std::int64_t(domain_.ny)*iz)];
+    ++rowMarks_[std::size_t(iy + std::int64_t(domain_.ny) * iz)];
     ++markedCount_;
 }
 
@@ -507,7 +508,7 @@ void FluidLattice::unmark(int ix, int iy, int iz)
     const std::int64_t n = domain_.index(ix, iy, iz);
     if (!marks_[std::size_t(n)]) return;
     marks_[std::size_t(n)] = 0;
-    --rowMarks_[std::size_t(iy + std::int64_t(domain_.ny)*iz)];
+    --rowMarks_[std::size_t(iy + std::int64_t(domain_.ny) * iz)];
     --markedCount_;
 }
 

@@ -62,7 +62,7 @@ struct MacroscopicFields
 
 class FluidLattice
 {
-public:
+  public:
     //- A fluid at rest with density 1; tau the relaxation time of eq (15)
     FluidLattice(const Domain& domain, double tau, Scheme scheme = Scheme::aaPattern);
     ~FluidLattice();
@@ -70,7 +70,7 @@ public:
     FluidLattice& operator=(const FluidLattice&) = delete;
 
     const Domain& domain() const { return domain_; }
-    double tau() const { return 1.0/omega_; }
+    double tau() const { return 1.0 / omega_; }
     double omega() const { return omega_; }
     Scheme scheme() const { return scheme_; }
     //- Number of steps taken
@@ -150,7 +150,7 @@ public:
     bool marked(int ix, int iy, int iz) const;
     std::int64_t markedCount() const { return markedCount_; }
 
-private:
+  private:
     enum class StepKind
     {
         aaEven,

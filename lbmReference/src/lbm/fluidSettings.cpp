@@ -32,7 +32,7 @@ Eigen::Vector3d FluidSettings::drivingForceDensity() const
     switch (drive)
     {
     case Drive::bodyForce:
-        return units.rho*driveValue;
+        return units.rho * driveValue;
     case Drive::pressureGradient:
         return -driveValue;
     case Drive::none:
@@ -51,7 +51,8 @@ PeakVelocityEstimate poiseuilleEstimate(const dem::Scene& scene, const FluidSett
     PeakVelocityEstimate e;
     if (s.drive == FluidSettings::Drive::none) return e;
     const Eigen::Vector3d g = s.drive == FluidSettings::Drive::bodyForce
-        ? s.driveValue : Eigen::Vector3d(-s.driveValue/s.units.rho);
+                                  ? s.driveValue
+                                  : Eigen::Vector3d(-s.driveValue / s.units.rho);
     const Eigen::Vector3d length = scene.box.length();
     double gAlong = 0.0, H = 0.0;
     bool wall = false, periodic = false;
@@ -60,7 +61,7 @@ PeakVelocityEstimate poiseuilleEstimate(const dem::Scene& scene, const FluidSett
         if (scene.box.periodic(a))
         {
             periodic = true;
-            gAlong += g[a]*g[a];
+            gAlong += g[a] * g[a];
         }
         else
         {
@@ -73,7 +74,7 @@ PeakVelocityEstimate poiseuilleEstimate(const dem::Scene& scene, const FluidSett
     e.valid = true;
     e.acceleration = gAlong;
     e.gap = H;
-    e.velocity = gAlong*H*H/(8.0*s.units.nu);
+    e.velocity = gAlong * H * H / (8.0 * s.units.nu);
     e.mach = s.units.machNumber(e.velocity);
     return e;
 }
@@ -88,8 +89,7 @@ FluidSettings readFluid(const dem::Scene& scene)
     }
     const SceneSection f = root.section("fluid");
     f.allowOnly({"density", "viscosity", "spacing", "tau", "bodyForce", "pressureGradient",
-                 "solidCollision", "maxMach", "vtkInterval", "demSubSteps",
-                 "driveOnParticles"});
+                 "solidCollision", "maxMach", "vtkInterval", "demSubSteps", "driveOnParticles"});
     FluidSettings s;
     const double rho = f.positive("density", "fluid density [kg/m^3]");
     const double nu = f.positive("viscosity", "kinematic viscosity nu [m^2/s]");
@@ -115,20 +115,21 @@ FluidSettings readFluid(const dem::Scene& scene)
     int* cells[3] = {&s.domain.nx, &s.domain.ny, &s.domain.nz};
     for (int a = 0; a < 3; ++a)
     {
-        const double n = length[a]/dx;
+        const double n = length[a] / dx;
         const double whole = std::round(n);
-        if (!(whole >= 1.0) || std::abs(n - whole) > 1e-6*whole || whole > 2e9)
+        if (!(whole >= 1.0) || std::abs(n - whole) > 1e-6 * whole || whole > 2e9)
         {
             std::ostringstream msg;
-            msg << scene.file << ": box, fluid.spacing: the box length along " << "xyz"[a]
-                << " (" << length[a] << " m) is not a whole multiple of the lattice spacing "
-                << dx << " m (" << n << " cells)";
+            msg << scene.file << ": box, fluid.spacing: the box length along "
+                << "xyz"[a] << " (" << length[a]
+                << " m) is not a whole multiple of the lattice spacing " << dx << " m (" << n
+                << " cells)";
             throw SceneError(msg.str());
         }
         *cells[a] = int(whole);
         s.domain.boundary[a] = scene.box.periodic(a) ? Boundary::periodic : Boundary::wall;
     }
-    const double cellCount = double(s.domain.nx)*s.domain.ny*s.domain.nz;
+    const double cellCount = double(s.domain.nx) * s.domain.ny * s.domain.nz;
     try
     {
         dem::checkMemory(dem::latticeMemoryBytes(cellCount),
@@ -175,21 +176,22 @@ FluidSettings readFluid(const dem::Scene& scene)
         const char* key =
             s.drive == FluidSettings::Drive::bodyForce ? "bodyForce" : "pressureGradient";
         f.fail(key, "the Poiseuille estimate of the peak velocity between the walls, "
-                    "g H^2/(8 nu) = " + format(peak.velocity) + " m/s (g = "
-                        + format(peak.acceleration) + " m/s^2, H = " + format(peak.gap)
-                        + " m), has the lattice Mach number " + format(peak.mach)
-                        + ", above fluid.maxMach = " + format(s.maxMach)
+                    "g H^2/(8 nu) = "
+                        + format(peak.velocity) + " m/s (g = " + format(peak.acceleration)
+                        + " m/s^2, H = " + format(peak.gap) + " m), has the lattice Mach number "
+                        + format(peak.mach) + ", above fluid.maxMach = " + format(s.maxMach)
                         + ": lower the force, or lower tau or the spacing");
     }
 
-    if (scene.run.timeStep > 0.0
-        && std::abs(scene.run.timeStep - s.units.dt) > 1e-9*s.units.dt)
+    if (scene.run.timeStep > 0.0 && std::abs(scene.run.timeStep - s.units.dt) > 1e-9 * s.units.dt)
     {
         root.section("time").fail(
             "step", "the coupled step is the lattice's, dt = (tau - 1/2) dx^2/(3 nu) = "
-                        + format(s.units.dt) + " s by eq (19); leave time.step out or give "
+                        + format(s.units.dt)
+                        + " s by eq (19); leave time.step out or give "
                           "that value (the DEM sub-steps come from eq (14) or "
-                          "fluid.demSubSteps), got " + format(scene.run.timeStep) + " s");
+                          "fluid.demSubSteps), got "
+                        + format(scene.run.timeStep) + " s");
     }
     return s;
 }

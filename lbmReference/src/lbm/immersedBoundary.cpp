@@ -26,10 +26,9 @@ int maxThreads()
 
 ImmersedBoundary::ImmersedBoundary(FluidLattice& lattice, const LatticeUnits& units,
                                    SolidCollision collision, const Eigen::Vector3d& origin)
-    : lattice_(lattice), units_(units), collision_(collision),
-      solid_(lattice, units, origin)
+    : lattice_(lattice), units_(units), collision_(collision), solid_(lattice, units, origin)
 {
-    if (!(std::abs(units.tau - lattice.tau()) <= 1e-12*lattice.tau()))
+    if (!(std::abs(units.tau - lattice.tau()) <= 1e-12 * lattice.tau()))
     {
         std::ostringstream msg;
         msg << "lbm::ImmersedBoundary: the units' tau = " << units.tau
@@ -43,15 +42,14 @@ void ImmersedBoundary::clearAccumulators()
 {
     const int threads = maxThreads();
     // 6 doubles per particle, rounded up to whole cache lines per thread
-    const std::size_t stride = ((6*nParticles_ + 7)/8)*8 + 8;
+    const std::size_t stride = ((6 * nParticles_ + 7) / 8) * 8 + 8;
     if (threads != threads_ || stride != threadStride_ || accumulators_.empty())
     {
         threads_ = threads;
         threadStride_ = stride;
-        accumulators_.assign(std::size_t(threads_)*threadStride_, 0.0);
+        accumulators_.assign(std::size_t(threads_) * threadStride_, 0.0);
     }
-    else
-        std::fill(accumulators_.begin(), accumulators_.end(), 0.0);
+    else std::fill(accumulators_.begin(), accumulators_.end(), 0.0);
 }
 
 void ImmersedBoundary::update(const std::vector<ImmersedSphere>& spheres)
@@ -106,7 +104,7 @@ void ImmersedBoundary::reduce()
         Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();
         for (int t = 0; t < threads_; ++t)
         {
-            const double* a = accumulators_.data() + std::size_t(t)*threadStride_ + 6*p;
+            const double* a = accumulators_.data() + std::size_t(t) * threadStride_ + 6 * p;
             F += Eigen::Vector3d(a[0], a[1], a[2]);
             T += Eigen::Vector3d(a[3], a[4], a[5]);
         }

@@ -113,7 +113,7 @@ enum class SolidCollision
 
 class ImmersedBoundary
 {
-public:
+  public:
     //- The immersed boundary of the lattice; units must have the lattice's tau.
     //  origin: SI position of the lattice's lower corner. Throws
     //  std::invalid_argument when units.tau differs from the lattice's.
@@ -177,7 +177,7 @@ public:
     //- The cell bookkeeping: which cells each sphere covers, and how much
     const SolidCells& solidCells() const { return solid_; }
 
-private:
+  private:
     //- Zeroes the per-thread accumulators (sized for omp_get_max_threads())
     void clearAccumulators();
     //- Forces zeroed and the accumulators sized after an update
@@ -205,7 +205,7 @@ private:
 template<SolidCollision S>
 class ImmersedBoundary::Policy
 {
-public:
+  public:
     explicit Policy(ImmersedBoundary& ib) : ib_(ib) {}
 
     void operator()(const MarkedCell& cell, double (&fPost)[d3q15::q]) const
@@ -215,10 +215,8 @@ public:
         const std::int32_t slot = solid.slotOf(cell.index);
         // Fluid part: (1 - B) times the BGK update with Guo's term
         double bgk[q];
-        if (cell.forced)
-            collideBgk<true>(cell.f, cell.rho, cell.j, cell.F, cell.omega, bgk);
-        else
-            collideBgk<false>(cell.f, cell.rho, cell.j, cell.F, cell.omega, bgk);
+        if (cell.forced) collideBgk<true>(cell.f, cell.rho, cell.j, cell.F, cell.omega, bgk);
+        else collideBgk<false>(cell.f, cell.rho, cell.j, cell.F, cell.omega, bgk);
         if (slot < 0)
         {
             for (int i = 0; i < q; ++i) fPost[i] = bgk[i];
@@ -226,7 +224,7 @@ public:
         }
         const detail::SolidCell& sc = solid.cell(slot);
         const double fluid = 1.0 - sc.B;
-        for (int i = 0; i < q; ++i) fPost[i] = cell.f[i] + fluid*(bgk[i] - cell.f[i]);
+        for (int i = 0; i < q; ++i) fPost[i] = cell.f[i] + fluid * (bgk[i] - cell.f[i]);
 
         double feqU[q];
         equilibrium(cell.rho, cell.u, feqU);
@@ -235,7 +233,7 @@ public:
 #else
         const int thread = 0;
 #endif
-        double* acc = ib_.accumulators_.data() + std::size_t(thread)*ib_.threadStride_;
+        double* acc = ib_.accumulators_.data() + std::size_t(thread) * ib_.threadStride_;
         for (int k = 0; k < sc.count; ++k)
         {
             const detail::SolidShare& s = solid.share(sc.first + k);
@@ -252,26 +250,26 @@ public:
                 }
                 else
                 {
-                    omegaS = feqS[i] - cell.f[i] + (1.0 - cell.omega)*(cell.f[i] - feqU[i]);
+                    omegaS = feqS[i] - cell.f[i] + (1.0 - cell.omega) * (cell.f[i] - feqU[i]);
                 }
-                const double d = s.weight*omegaS;
+                const double d = s.weight * omegaS;
                 fPost[i] += d;
-                m[0] += d*c[i][0];
-                m[1] += d*c[i][1];
-                m[2] += d*c[i][2];
+                m[0] += d * c[i][0];
+                m[1] += d * c[i][1];
+                m[2] += d * c[i][2];
             }
             // The particle receives the opposite of the fluid's gain
-            double* a = acc + 6*std::size_t(s.particle);
+            double* a = acc + 6 * std::size_t(s.particle);
             a[0] -= m[0];
             a[1] -= m[1];
             a[2] -= m[2];
-            a[3] -= s.lever[1]*m[2] - s.lever[2]*m[1];
-            a[4] -= s.lever[2]*m[0] - s.lever[0]*m[2];
-            a[5] -= s.lever[0]*m[1] - s.lever[1]*m[0];
+            a[3] -= s.lever[1] * m[2] - s.lever[2] * m[1];
+            a[4] -= s.lever[2] * m[0] - s.lever[0] * m[2];
+            a[5] -= s.lever[0] * m[1] - s.lever[1] * m[0];
         }
     }
 
-private:
+  private:
     ImmersedBoundary& ib_;
 };
 

@@ -66,10 +66,8 @@ struct PlainBgkCells
 {
     void operator()(const MarkedCell& cell, double (&fPost)[d3q15::q]) const
     {
-        if (cell.forced)
-            collideBgk<true>(cell.f, cell.rho, cell.j, cell.F, cell.omega, fPost);
-        else
-            collideBgk<false>(cell.f, cell.rho, cell.j, cell.F, cell.omega, fPost);
+        if (cell.forced) collideBgk<true>(cell.f, cell.rho, cell.j, cell.F, cell.omega, fPost);
+        else collideBgk<false>(cell.f, cell.rho, cell.j, cell.F, cell.omega, fPost);
     }
 };
 

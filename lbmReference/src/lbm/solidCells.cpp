@@ -71,7 +71,7 @@ void SolidCells::update(const std::vector<ImmersedSphere>& spheres)
     // liberation scene (40 of 72 spheres free, 60% of the cells dirty) the
     // merge was slower than the rebuild; a quarter keeps it to scenes where
     // few spheres move (a fine on a fixed bed)
-    if (4*oldTouches > touches_.size() - garbage_)
+    if (4 * oldTouches > touches_.size() - garbage_)
     {
         rebuild(spheres);
         return;
@@ -81,7 +81,7 @@ void SolidCells::update(const std::vector<ImmersedSphere>& spheres)
     for (const std::int64_t cell : dirtyCells_) ct = updateDirtyCell(cell, ct, spheres);
     cellsRecomputed_ = dirtyCells_.size();
     // Too much room left behind: compact by a rebuild (the same numbers)
-    if (garbage_ > touches_.size()/2 + 1024) rebuild(spheres);
+    if (garbage_ > touches_.size() / 2 + 1024) rebuild(spheres);
 }
 
 // ---- The incremental update ---------------------------------------------------
@@ -179,8 +179,7 @@ std::size_t SolidCells::mergeTouches(std::int32_t slot, std::int64_t cell, std::
         if (!haveKept && !haveNew) break;
         if (haveKept && (!haveNew || touches_[k].particle < changedTouches_[c].particle))
             merged_.push_back(touches_[k++]);
-        else
-            merged_.push_back(changedTouches_[c++]);
+        else merged_.push_back(changedTouches_[c++]);
     }
     return c;
 }
@@ -247,19 +246,19 @@ void SolidCells::computeSlot(std::size_t k, const std::vector<ImmersedSphere>& s
         const ImmersedSphere& s = spheres[std::size_t(p)];
         detail::SolidShare& sh = shares_[std::size_t(out++)];
         sh.particle = p;
-        sh.weight = sc.B*share/epsSum;
+        sh.weight = sc.B * share / epsSum;
         double v[3], w[3];
         for (int a = 0; a < 3; ++a)
         {
-            double r = xn[a] - (s.centre[a] - origin_[a])/dx;
-            if (d.boundary[a] == Boundary::periodic) r -= n[a]*std::round(r/n[a]);
+            double r = xn[a] - (s.centre[a] - origin_[a]) / dx;
+            if (d.boundary[a] == Boundary::periodic) r -= n[a] * std::round(r / n[a]);
             sh.lever[a] = r;
             v[a] = units_.velocityToLattice(s.velocity[a]);
-            w[a] = s.angularVelocity[a]*dt;
+            w[a] = s.angularVelocity[a] * dt;
         }
-        sh.us[0] = v[0] + (w[1]*sh.lever[2] - w[2]*sh.lever[1]);
-        sh.us[1] = v[1] + (w[2]*sh.lever[0] - w[0]*sh.lever[2]);
-        sh.us[2] = v[2] + (w[0]*sh.lever[1] - w[1]*sh.lever[0]);
+        sh.us[0] = v[0] + (w[1] * sh.lever[2] - w[2] * sh.lever[1]);
+        sh.us[1] = v[1] + (w[2] * sh.lever[0] - w[0] * sh.lever[2]);
+        sh.us[2] = v[2] + (w[0] * sh.lever[1] - w[1] * sh.lever[0]);
     }
     sc.count = out - sc.first;
     eps_[k] = eps;
@@ -406,8 +405,7 @@ void SolidCells::placeTouches(std::size_t k)
         touches_.resize(touches_.size() + std::size_t(room));
         shares_.resize(touches_.size());
     }
-    std::copy(merged_.begin(), merged_.end(),
-              touches_.begin() + std::ptrdiff_t(cells_[k].first));
+    std::copy(merged_.begin(), merged_.end(), touches_.begin() + std::ptrdiff_t(cells_[k].first));
     slotCount_[k] = int(merged_.size());
 }
 

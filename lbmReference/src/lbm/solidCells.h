@@ -53,7 +53,7 @@ struct ImmersedSphere
 inline double noblePartialWeight(double eps, double tau)
 {
     const double t = tau - 0.5;
-    return eps*t/((1.0 - eps) + t);
+    return eps * t / ((1.0 - eps) + t);
 }
 
 namespace detail
@@ -84,7 +84,7 @@ struct SolidCell
 
 class SolidCells
 {
-public:
+  public:
     //- The cells of the lattice; origin: SI position of its lower corner
     SolidCells(FluidLattice& lattice, const LatticeUnits& units, const Eigen::Vector3d& origin);
 
@@ -113,7 +113,7 @@ public:
     std::size_t cellCount() const { return cells_.size(); }
     std::size_t sphereCount() const { return nSpheres_; }
 
-private:
+  private:
     //- A touch of a cell by a sphere (one periodic image)
     struct Touch
     {
@@ -140,7 +140,7 @@ private:
         bool coveredFor(const ImmersedSphere& s) const
         {
             return centre == s.centre && radius == s.radius && velocity == s.velocity
-                && angularVelocity == s.angularVelocity;
+                   && angularVelocity == s.angularVelocity;
         }
     };
 

@@ -110,15 +110,15 @@ struct SweepData
 inline void prefetchBlock(const double* p, std::ptrdiff_t k)
 {
     const std::uintptr_t ahead =
-        reinterpret_cast<std::uintptr_t>(p) + sizeof(double)*std::uintptr_t(k + prefetchDistance);
+        reinterpret_cast<std::uintptr_t>(p) + sizeof(double) * std::uintptr_t(k + prefetchDistance);
     for (std::ptrdiff_t l = 0; l < blockCells; l += lineDoubles)
-        __builtin_prefetch(reinterpret_cast<const void*>(ahead + sizeof(double)*l), 1, 3);
+        __builtin_prefetch(reinterpret_cast<const void*>(ahead + sizeof(double) * l), 1, 3);
 }
 
 //- One cell, scalar
 template<class Force>
-inline void updateCell(const double* src, double* dst, const CellOffsets& o,
-                       std::int64_t n, double omega, const Force& force)
+inline void updateCell(const double* src, double* dst, const CellOffsets& o, std::int64_t n,
+                       double omega, const Force& force)
 {
     double f[q];
     for (int i = 0; i < q; ++i) f[i] = src[n + o.read[i]];
@@ -131,9 +131,8 @@ inline void updateCell(const double* src, double* dst, const CellOffsets& o,
 //  30 streams. Each cell's reads and writes touch its own locations only, so
 //  the iterations are independent.
 template<class Force>
-inline void updateRange(const double* src, double* dst, const CellOffsets& o,
-                        std::int64_t begin, std::int64_t end, double omega,
-                        const Force& force)
+inline void updateRange(const double* src, double* dst, const CellOffsets& o, std::int64_t begin,
+                        std::int64_t end, double omega, const Force& force)
 {
     if (end <= begin) return;
     const std::ptrdiff_t count = end - begin;
@@ -195,16 +194,14 @@ template<bool inPlace, class Force>
 inline void updateInner(const SweepData& s, const CellOffsets& o, std::int64_t begin,
                         std::int64_t end, const Force& force)
 {
-    if constexpr (inPlace)
-        updateRangeInPlace(s.dst, o, begin, end, s.omega, force);
-    else
-        updateRange(s.src, s.dst, o, begin, end, s.omega, force);
+    if constexpr (inPlace) updateRangeInPlace(s.dst, o, begin, end, s.omega, force);
+    else updateRange(s.src, s.dst, o, begin, end, s.omega, force);
 }
 
 //- One marked cell through the policy
 template<class Force, class Cells>
-inline void updateMarkedCell(const SweepData& s, const CellOffsets& o, std::int64_t n,
-                             int ix, int iy, int iz, const Force& force, Cells& cells)
+inline void updateMarkedCell(const SweepData& s, const CellOffsets& o, std::int64_t n, int ix,
+                             int iy, int iz, const Force& force, Cells& cells)
 {
     MarkedCell cell;
     cell.index = n;
@@ -213,8 +210,8 @@ inline void updateMarkedCell(const SweepData& s, const CellOffsets& o, std::int6
     cell.iz = iz;
     for (int i = 0; i < q; ++i) cell.f[i] = s.src[n + o.read[i]];
     moments(cell.f, force, cell.rho, cell.j, cell.F);
-    const double invRho = 1.0/cell.rho;
-    for (int a = 0; a < 3; ++a) cell.u[a] = cell.j[a]*invRho;
+    const double invRho = 1.0 / cell.rho;
+    for (int a = 0; a < 3; ++a) cell.u[a] = cell.j[a] * invRho;
     cell.forced = hasForce<Force>;
     cell.omega = s.omega;
     double post[q];
@@ -225,17 +222,16 @@ inline void updateMarkedCell(const SweepData& s, const CellOffsets& o, std::int6
 //- Cells begin <= ix < end of a row that has marks: runs of unmarked cells
 //  by the bulk code, marked cells by the policy
 template<bool inPlace, class Force, class Cells>
-inline void updateMarkedSegment(const SweepData& s, const CellOffsets& o,
-                                std::int64_t rowBase, int begin, int end, int iy, int iz,
-                                bool inner, const Force& force, Cells& cells)
+inline void updateMarkedSegment(const SweepData& s, const CellOffsets& o, std::int64_t rowBase,
+                                int begin, int end, int iy, int iz, bool inner, const Force& force,
+                                Cells& cells)
 {
     int ix = begin;
     while (ix < end)
     {
         int m = ix;
         while (m < end && !s.marks[rowBase + m]) ++m;
-        if (inner)
-            updateInner<inPlace>(s, o, rowBase + ix, rowBase + m, force);
+        if (inner) updateInner<inPlace>(s, o, rowBase + ix, rowBase + m, force);
         else
             for (int j = ix; j < m; ++j) updateCell(s.src, s.dst, o, rowBase + j, s.omega, force);
         if (m < end) updateMarkedCell(s, o, rowBase + m, m, iy, iz, force, cells);
@@ -250,20 +246,19 @@ void sweepRow(const SweepData& s, const Force& force, Cells* cells, std::int64_t
 {
     constexpr bool withMarks = !std::is_same_v<Cells, NoMarkedCells>;
     {
-        const int iy = int(row % ny), iz = int(row/ny);
+        const int iy = int(row % ny), iz = int(row / ny);
         const RowOffsets& r = s.tables->rows[positionClass(iz, nz)][positionClass(iy, ny)];
-        const std::int64_t base = row*nx;
+        const std::int64_t base = row * nx;
         if constexpr (withMarks)
         {
             if (s.rowMarks[row] != 0)
             {
-                updateMarkedSegment<inPlace>(s, r.x[0], base, 0, 1, iy, iz, false, force,
-                                             *cells);
+                updateMarkedSegment<inPlace>(s, r.x[0], base, 0, 1, iy, iz, false, force, *cells);
                 updateMarkedSegment<inPlace>(s, r.x[1], base, 1, nx - 1, iy, iz, true, force,
                                              *cells);
                 if (nx > 1)
-                    updateMarkedSegment<inPlace>(s, r.x[2], base, nx - 1, nx, iy, iz, false,
-                                                 force, *cells);
+                    updateMarkedSegment<inPlace>(s, r.x[2], base, nx - 1, nx, iy, iz, false, force,
+                                                 *cells);
                 return;
             }
         }
@@ -281,7 +276,7 @@ void sweep(const SweepData& s, const Force& force, Cells* cells)
 {
     constexpr bool withMarks = !std::is_same_v<Cells, NoMarkedCells>;
     const int nx = s.domain->nx, ny = s.domain->ny, nz = s.domain->nz;
-    const std::int64_t rows = std::int64_t(ny)*nz;
+    const std::int64_t rows = std::int64_t(ny) * nz;
     // Threads only where there is enough work to pay for them
     const bool parallel = s.domain->cells() >= parallelCells;
 
@@ -292,7 +287,7 @@ void sweep(const SweepData& s, const Force& force, Cells* cells)
     if constexpr (withMarks)
     {
         const std::int64_t chunk =
-            std::max<std::int64_t>(1, rows/(16*std::int64_t(maxThreads())));
+            std::max<std::int64_t>(1, rows / (16 * std::int64_t(maxThreads())));
 #pragma omp parallel for schedule(dynamic, chunk) if (parallel)
         for (std::int64_t row = 0; row < rows; ++row)
             sweepRow<inPlace>(s, force, cells, row, nx, ny, nz);

@@ -47,7 +47,7 @@ LatticeUnits LatticeUnits::fromRelaxationTime(double dx, double nu, double tau, 
     u.nu = nu;
     u.rho = rho;
     u.tau = tau;
-    u.dt = (tau - 0.5)*dx*dx/(3.0*nu); // eq (19)
+    u.dt = (tau - 0.5) * dx * dx / (3.0 * nu); // eq (19)
     return u;
 }
 
@@ -57,7 +57,7 @@ LatticeUnits LatticeUnits::fromTimeStep(double dx, double nu, double dt, double 
     requirePositive("kinematic viscosity nu [m^2/s]", nu);
     requirePositive("time step dt [s]", dt);
     requirePositive("fluid density rho [kg/m^3]", rho);
-    const double tau = 0.5 + 3.0*nu*dt/(dx*dx); // eq (19)
+    const double tau = 0.5 + 3.0 * nu * dt / (dx * dx); // eq (19)
     requireTau(tau);
     LatticeUnits u;
     u.dx = dx;
@@ -70,7 +70,7 @@ LatticeUnits LatticeUnits::fromTimeStep(double dx, double nu, double dt, double 
 
 double LatticeUnits::machNumber(double u) const
 {
-    return std::abs(velocityToLattice(u))/std::sqrt(d3q15::cs2);
+    return std::abs(velocityToLattice(u)) / std::sqrt(d3q15::cs2);
 }
 
 void LatticeUnits::checkMachNumber(double uMax, double limit) const

@@ -35,28 +35,28 @@ struct LatticeUnits
     static LatticeUnits fromTimeStep(double dx, double nu, double dt, double rho);
 
     //- Lattice viscosity (tau - 1/2)/3
-    double latticeViscosity() const { return (tau - 0.5)/3.0; }
+    double latticeViscosity() const { return (tau - 0.5) / 3.0; }
     //- Lattice speed c = dx/dt [m/s] of eq (18)
-    double latticeSpeed() const { return dx/dt; }
+    double latticeSpeed() const { return dx / dt; }
 
     // ---- Conversions: *ToLattice takes SI, *ToSI gives SI ----------------
 
-    double lengthToLattice(double m) const { return m/dx; }
-    double lengthToSI(double cells) const { return cells*dx; }
-    double timeToLattice(double s) const { return s/dt; }
-    double timeToSI(double steps) const { return steps*dt; }
+    double lengthToLattice(double m) const { return m / dx; }
+    double lengthToSI(double cells) const { return cells * dx; }
+    double timeToLattice(double s) const { return s / dt; }
+    double timeToSI(double steps) const { return steps * dt; }
 
     //- Velocity [m/s]
-    double velocityToLattice(double u) const { return u*dt/dx; }
-    double velocityToSI(double u) const { return u*dx/dt; }
+    double velocityToLattice(double u) const { return u * dt / dx; }
+    double velocityToSI(double u) const { return u * dx / dt; }
 
     //- Acceleration of a body force [m/s^2] (FluidLattice::setAcceleration)
-    double accelerationToLattice(double g) const { return g*dt*dt/dx; }
-    double accelerationToSI(double g) const { return g*dx/(dt*dt); }
+    double accelerationToLattice(double g) const { return g * dt * dt / dx; }
+    double accelerationToSI(double g) const { return g * dx / (dt * dt); }
 
     //- Force density [N/m^3] (FluidLattice::setForceDensity)
-    double forceDensityToLattice(double f) const { return f*dt*dt/(rho*dx); }
-    double forceDensityToSI(double f) const { return f*rho*dx/(dt*dt); }
+    double forceDensityToLattice(double f) const { return f * dt * dt / (rho * dx); }
+    double forceDensityToSI(double f) const { return f * rho * dx / (dt * dt); }
 
     //- A pressure gradient dp/dx [Pa/m] as the force density that drives the
     //  same flow: F = -dp/dx (lattice units)
@@ -67,19 +67,19 @@ struct LatticeUnits
 
     //- Force [N] on a particle from the lattice momentum it receives per step
     //  (eq (21)), and back
-    double forceToSI(double F) const { return F*rho*dx*dx*dx*dx/(dt*dt); }
-    double forceToLattice(double F) const { return F*dt*dt/(rho*dx*dx*dx*dx); }
+    double forceToSI(double F) const { return F * rho * dx * dx * dx * dx / (dt * dt); }
+    double forceToLattice(double F) const { return F * dt * dt / (rho * dx * dx * dx * dx); }
     //- Torque [N m] (eq (22)), and back
-    double torqueToSI(double T) const { return T*rho*dx*dx*dx*dx*dx/(dt*dt); }
-    double torqueToLattice(double T) const { return T*dt*dt/(rho*dx*dx*dx*dx*dx); }
+    double torqueToSI(double T) const { return T * rho * dx * dx * dx * dx * dx / (dt * dt); }
+    double torqueToLattice(double T) const { return T * dt * dt / (rho * dx * dx * dx * dx * dx); }
 
     //- Density [kg/m^3]
-    double densityToSI(double rhoLattice) const { return rhoLattice*rho; }
-    double densityToLattice(double rhoSI) const { return rhoSI/rho; }
+    double densityToSI(double rhoLattice) const { return rhoLattice * rho; }
+    double densityToLattice(double rhoSI) const { return rhoSI / rho; }
     //- Pressure [Pa] of eq (18), p = c^2 rho / 3, from the lattice density
     double pressureToSI(double rhoLattice) const
     {
-        return rhoLattice*rho*latticeSpeed()*latticeSpeed()/3.0;
+        return rhoLattice * rho * latticeSpeed() * latticeSpeed() / 3.0;
     }
 
     // ---- Checks --------------------------------------------------------------

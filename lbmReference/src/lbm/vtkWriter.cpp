@@ -10,8 +10,7 @@
 namespace fines::lbm
 {
 
-static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
-              "writeVti writes LittleEndian raw data");
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "writeVti writes LittleEndian raw data");
 
 void writeVti(const std::string& path, const FluidLattice& fluid, const LatticeUnits& units,
               const std::array<double, 3>& origin)
@@ -20,12 +19,12 @@ void writeVti(const std::string& path, const FluidLattice& fluid, const LatticeU
     const MacroscopicFields f = fluid.fields();
     const std::size_t cells = f.rho.size();
 
-    std::vector<double> density(cells), velocity(3*cells), pressure(cells);
+    std::vector<double> density(cells), velocity(3 * cells), pressure(cells);
     const double p0 = units.pressureToSI(1.0);
     for (std::size_t n = 0; n < cells; ++n)
     {
         density[n] = units.densityToSI(f.rho[n]);
-        for (int a = 0; a < 3; ++a) velocity[3*n + a] = units.velocityToSI(f.u[n][a]);
+        for (int a = 0; a < 3; ++a) velocity[3 * n + a] = units.velocityToSI(f.u[n][a]);
         pressure[n] = units.pressureToSI(f.rho[n]) - p0;
     }
 
@@ -35,21 +34,19 @@ void writeVti(const std::string& path, const FluidLattice& fluid, const LatticeU
         int components;
         const std::vector<double>* data;
     };
-    const Array arrays[] = {{"density", 1, &density},
-                            {"velocity", 3, &velocity},
-                            {"pressure", 1, &pressure}};
+    const Array arrays[] = {
+        {"density", 1, &density}, {"velocity", 3, &velocity}, {"pressure", 1, &pressure}};
 
     std::ostringstream head;
     head << std::setprecision(17);
     head << "<?xml version=\"1.0\"?>\n"
          << "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
             "header_type=\"UInt64\">\n";
-    const std::string extent = "0 " + std::to_string(d.nx - 1) + " 0 " +
-                               std::to_string(d.ny - 1) + " 0 " + std::to_string(d.nz - 1);
-    head << "  <ImageData WholeExtent=\"" << extent << "\" Origin=\""
-         << origin[0] + 0.5*units.dx << " " << origin[1] + 0.5*units.dx << " "
-         << origin[2] + 0.5*units.dx << "\" Spacing=\"" << units.dx << " " << units.dx << " "
-         << units.dx << "\">\n"
+    const std::string extent = "0 " + std::to_string(d.nx - 1) + " 0 " + std::to_string(d.ny - 1)
+                               + " 0 " + std::to_string(d.nz - 1);
+    head << "  <ImageData WholeExtent=\"" << extent << "\" Origin=\"" << origin[0] + 0.5 * units.dx
+         << " " << origin[1] + 0.5 * units.dx << " " << origin[2] + 0.5 * units.dx
+         << "\" Spacing=\"" << units.dx << " " << units.dx << " " << units.dx << "\">\n"
          << "    <Piece Extent=\"" << extent << "\">\n"
          << "      <PointData Scalars=\"density\" Vectors=\"velocity\">\n";
     std::uint64_t offset = 0;
@@ -58,7 +55,7 @@ void writeVti(const std::string& path, const FluidLattice& fluid, const LatticeU
         head << "        <DataArray type=\"Float64\" Name=\"" << a.name
              << "\" NumberOfComponents=\"" << a.components << "\" format=\"appended\" offset=\""
              << offset << "\"/>\n";
-        offset += sizeof(std::uint64_t) + a.data->size()*sizeof(double);
+        offset += sizeof(std::uint64_t) + a.data->size() * sizeof(double);
     }
     head << "      </PointData>\n"
          << "    </Piece>\n"
@@ -71,7 +68,7 @@ void writeVti(const std::string& path, const FluidLattice& fluid, const LatticeU
     out.write(h.data(), std::streamsize(h.size()));
     for (const Array& a : arrays)
     {
-        const std::uint64_t bytes = a.data->size()*sizeof(double);
+        const std::uint64_t bytes = a.data->size() * sizeof(double);
         out.write(reinterpret_cast<const char*>(&bytes), sizeof(bytes));
         out.write(reinterpret_cast<const char*>(a.data->data()), std::streamsize(bytes));
     }
