@@ -104,8 +104,9 @@ LubricationLaw readLubrication(const SceneSection& s, double smallestRadius)
     s.allowOnly({"viscosity", "innerCutoff", "outerRange"});
     LubricationLaw l;
     l.parameters.viscosity = s.positive("viscosity", "dynamic viscosity [Pa s]");
-    l.parameters.innerCutoff = s.nonNegative("innerCutoff", "inner cut-off h_min [m]",
-                                             defaults::lubricationInnerCutoff(smallestRadius));
+    // A zero h_min makes eq (23) infinite at contact, and the DEM step bound zero
+    l.parameters.innerCutoff = s.positive("innerCutoff", "inner cut-off h_min [m]",
+                                          defaults::lubricationInnerCutoff(smallestRadius));
     l.parameters.outerRange = s.positive("outerRange", "outer range h_N [m]");
     if (!(l.parameters.outerRange > l.parameters.innerCutoff))
     {
