@@ -19,6 +19,25 @@ namespace Foam
     defineTypeNameAndDebug(resolvedCoupling, 0);
 }
 
+namespace
+{
+
+//- The IOobject of one of the coupling's fields, at the mesh's time
+Foam::IOobject couplingFieldIO
+(
+    const Foam::fvMesh& mesh,
+    const Foam::word& name,
+    const Foam::IOobject::writeOption write = Foam::IOobject::NO_WRITE
+)
+{
+    return Foam::IOobject
+    (
+        name, mesh.time().timeName(), mesh, Foam::IOobject::NO_READ, write
+    );
+}
+
+} // End anonymous namespace
+
 
 void Foam::resolvedCoupling::checkAndMapMesh()
 {
@@ -110,53 +129,25 @@ Foam::resolvedCoupling::resolvedCoupling
     chiMax_(0),
     epsilonSolid_
     (
-        IOobject
-        (
-            "epsilonSolid",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::AUTO_WRITE
-        ),
+        couplingFieldIO(mesh, "epsilonSolid", IOobject::AUTO_WRITE),
         mesh,
         dimensionedScalar(dimless, Zero)
     ),
     chi_
     (
-        IOobject
-        (
-            "chiPenalty",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
-        ),
+        couplingFieldIO(mesh, "chiPenalty"),
         mesh,
         dimensionedScalar(dimless/dimTime, Zero)
     ),
     Urigid_
     (
-        IOobject
-        (
-            "Urigid",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
-        ),
+        couplingFieldIO(mesh, "Urigid"),
         mesh,
         dimensionedVector(dimVelocity, Zero)
     ),
     deficitAcceleration_
     (
-        IOobject
-        (
-            "deficitAcceleration",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
-        ),
+        couplingFieldIO(mesh, "deficitAcceleration"),
         mesh,
         dimensionedVector(dimAcceleration, Zero)
     ),
@@ -166,14 +157,27 @@ Foam::resolvedCoupling::resolvedCoupling
     internalFluid_(internalFluidInertia::integrated)
 {
     checkAndMapMesh();
+    readControls();
+    startWithStokesCoefficients();
 
+    if (cloud_.restarted())
+    {
+        readState();
+    }
+
+    update();
+}
+
+
+void Foam::resolvedCoupling::readControls()
+{
     const IOdictionary cloudProperties
     (
         IOobject
         (
             "demCloudProperties",
-            mesh.time().constant(),
-            mesh,
+            mesh_.time().constant(),
+            mesh_,
             IOobject::MUST_READ,
             IOobject::NO_WRITE,
             false
@@ -217,8 +221,11 @@ Foam::resolvedCoupling::resolvedCoupling
         << demCloudDictionary::toFoam(grid_.spacing) << " m, penalty " << penalty
         << ", implicit drag " << (implicitDrag_ ? "on" : "off")
         << ", internal fluid " << internal << nl << endl;
+}
 
-    // Stokes' and Kirchhoff's coefficients to start with
+
+void Foam::resolvedCoupling::startWithStokesCoefficients()
+{
     const fines::dem::Particles& P = cloud_.system().particles();
     const scalar mu = rho_*nu_;
     memory_.dragCoefficient.setSize(cloud_.size());
@@ -230,13 +237,6 @@ Foam::resolvedCoupling::resolvedCoupling
         memory_.rotationalDragCoefficient[p] =
             fines::colloid::stokesRotationalDragCoefficient(mu, a);
     }
-
-    if (cloud_.restarted())
-    {
-        readState();
-    }
-
-    update();
 }
 
 

@@ -178,6 +178,13 @@ private:
 
     void checkAndMapMesh();
 
+    //- The coupling sub-dictionary of demCloudProperties: the penalty, its
+    //  cap, the implicit drag and the internal-fluid term
+    void readControls();
+
+    //- Stokes' and Kirchhoff's drag coefficients, the secant's first guess
+    void startWithStokesCoefficients();
+
     //- From the particle's centre to the cell's (minimum image across the
     //  periodic sides)
     vector arm(const Cover& c) const;

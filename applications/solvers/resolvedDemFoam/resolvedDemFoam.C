@@ -52,6 +52,74 @@ Description
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+namespace
+{
+
+using namespace Foam;
+
+//- At the start (not a restart) the fluid inside the particles moves with
+//  them: the force on a particle (the momentum exchange plus the internal
+//  fluid's inertia, the change of its momentum) takes the fluid inside as
+//  part of the particle, and a particle launched with a velocity into fluid
+//  at rest inside it would otherwise pay for the internal fluid's
+//  acceleration as if it were drag (measured: the velocity reversed, -0.23 v0
+//  at rho_p/rho_f = 1; benchmarks/stabilityMap, density sweep). The first
+//  pressure solve makes the flow divergence-free again.
+void startInternalFluidRigid
+(
+    volVectorField& U,
+    surfaceScalarField& phi,
+    const resolvedCoupling& coupling
+)
+{
+    U += coupling.epsilonSolid()*(coupling.Urigid() - U);
+    U.correctBoundaryConditions();
+    phi = fvc::flux(U);
+}
+
+
+//- The smallest cell edge [m] over all processors, for the diffusion bound
+//  of the time step
+scalar smallestCellEdgeOf(const fvMesh& mesh)
+{
+    scalar smallest = GREAT;
+    forAll(mesh.cells(), celli)
+    {
+        const boundBox bb(mesh.points(), mesh.cellPoints()[celli], false);
+        smallest = min(smallest, cmptMin(bb.span()));
+    }
+    return returnReduce(smallest, minOp<scalar>());
+}
+
+
+//- The progress line at a write time, on the master: simulated time since
+//  the start of this run, wall time, cell-steps per second
+void printRunProgress
+(
+    const Time& runTime,
+    const scalar startTime,
+    const fines::dem::ProgressClock::time_point start,
+    const scalar nCells,
+    const label steps
+)
+{
+    if (!Pstream::master()) return;
+    const scalar wall = fines::dem::secondsSince(start);
+    fines::dem::printProgress
+    (
+        runTime.value() - startTime,
+        runTime.endTime().value() - startTime,
+        wall,
+        wall > 0 ? nCells*steps/wall : 0,
+        "cell-steps/s"
+    );
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
 int main(int argc, char *argv[])
 {
     argList::addNote
@@ -84,20 +152,9 @@ int main(int argc, char *argv[])
         Info<< "Solid volume " << coupling.solidVolume() << " m^3, "
             << coupling.solidVolume()/gSum(mesh.V()) << " of the box" << nl << endl;
 
-        // At the start (not a restart) the fluid inside the particles moves
-        // with them: the force on a particle (the momentum exchange plus the
-        // internal fluid's inertia, the change of its momentum) takes the fluid
-        // inside as part of the particle, and a
-        // particle launched with a velocity into fluid at rest inside it would
-        // otherwise pay for the internal fluid's acceleration as if it were
-        // drag (measured: the velocity reversed, -0.23 v0 at rho_p/rho_f = 1;
-        // benchmarks/stabilityMap, density sweep). The first pressure solve
-        // makes the flow divergence-free again.
         if (!cloud.restarted())
         {
-            U += coupling.epsilonSolid()*(coupling.Urigid() - U);
-            U.correctBoundaryConditions();
-            phi = fvc::flux(U);
+            startInternalFluidRigid(U, phi, coupling);
         }
 
         #include "CourantNo.H"
@@ -114,14 +171,7 @@ int main(int argc, char *argv[])
             runTime, U, p, phi, cloud, coupling, rho.value(), nu.value()
         );
 
-        // The smallest cell edge, for the diffusion bound of the time step
-        scalar smallestCellEdge = GREAT;
-        forAll(mesh.cells(), celli)
-        {
-            const boundBox bb(mesh.points(), mesh.cellPoints()[celli], false);
-            smallestCellEdge = min(smallestCellEdge, cmptMin(bb.span()));
-        }
-        reduce(smallestCellEdge, minOp<scalar>());
+        const scalar smallestCellEdge = smallestCellEdgeOf(mesh);
         bool diffusionWarned = false;
 
         const auto start = fines::dem::ProgressClock::now();
@@ -174,19 +224,7 @@ int main(int argc, char *argv[])
                 cloud.write();
                 coupling.writeState();
                 detectors.written();
-                if (Pstream::master())
-                {
-                    const scalar wall = fines::dem::secondsSince(start);
-                    const scalar endTime = runTime.endTime().value();
-                    fines::dem::printProgress
-                    (
-                        runTime.value() - startTime,
-                        endTime - startTime,
-                        wall,
-                        wall > 0 ? nCells*steps/wall : 0,
-                        "cell-steps/s"
-                    );
-                }
+                printRunProgress(runTime, startTime, start, nCells, steps);
             }
 
             runTime.printExecutionTime(Info);
