@@ -12,7 +12,7 @@ const char* ParticleTimeSeriesWriter::header()
 {
     return "time_s,id,fixed,radius_m,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,"
            "wx_rad_s,wy_rad_s,wz_rad_s,fhx_N,fhy_N,fhz_N,fdlvox_N,fdlvoy_N,fdlvoz_N,"
-           "flubx_N,fluby_N,flubz_N,fcx_N,fcy_N,fcz_N,ix,iy,iz";
+           "flubx_N,fluby_N,flubz_N,fcx_N,fcy_N,fcz_N,thx_N_m,thy_N_m,thz_N_m,ix,iy,iz";
 }
 
 ParticleTimeSeriesWriter::ParticleTimeSeriesWriter(const std::string& path)
@@ -114,6 +114,7 @@ void ParticleTimeSeriesWriter::write(const DemSystem& system)
         put(P.dlvoForce[p]);
         put(P.lubricationForce[p]);
         put(P.contactForce[p]);
+        put(P.externalTorque[p]);
         out_ << ',' << long(images.x()) << ',' << long(images.y()) << ',' << long(images.z())
              << '\n';
     }

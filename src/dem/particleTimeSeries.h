@@ -4,8 +4,9 @@
 //
 // Columns: time_s,id,fixed,radius_m,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,
 // wx_rad_s,wy_rad_s,wz_rad_s,fhx_N,fhy_N,fhz_N,fdlvox_N,fdlvoy_N,fdlvoz_N,
-// flubx_N,fluby_N,flubz_N,fcx_N,fcy_N,fcz_N,ix,iy,iz
-// (h = hydrodynamic, c = contact; forces are totals on the particle; x is the
+// flubx_N,fluby_N,flubz_N,fcx_N,fcy_N,fcz_N,thx_N_m,thy_N_m,thz_N_m,ix,iy,iz
+// (h = hydrodynamic, c = contact; forces and the hydrodynamic torque th are
+// totals on the particle, the torque about its centre; x is the
 // position inside the box and i the periodic images crossed, so that the
 // unwrapped position is x + i * box length).
 #pragma once

@@ -273,7 +273,7 @@ TEST(ParticleTimeSeries, HeaderAndRows)
     EXPECT_EQ(line,
               "time_s,id,fixed,radius_m,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,"
               "wz_rad_s,fhx_N,fhy_N,fhz_N,fdlvox_N,fdlvoy_N,fdlvoz_N,flubx_N,fluby_N,flubz_N,"
-              "fcx_N,fcy_N,fcz_N,ix,iy,iz");
+              "fcx_N,fcy_N,fcz_N,thx_N_m,thy_N_m,thz_N_m,ix,iy,iz");
     std::vector<std::string> rows;
     while (std::getline(in, line)) rows.push_back(line);
     ASSERT_EQ(rows.size(), 4u);

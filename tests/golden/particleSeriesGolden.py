@@ -41,6 +41,7 @@ VECTORS = [
     ("dlvoForce", "N", ("fdlvox_N", "fdlvoy_N", "fdlvoz_N")),
     ("lubricationForce", "N", ("flubx_N", "fluby_N", "flubz_N")),
     ("contactForce", "N", ("fcx_N", "fcy_N", "fcz_N")),
+    ("hydrodynamicTorque", "N m", ("thx_N_m", "thy_N_m", "thz_N_m")),
 ]
 
 
