@@ -1,7 +1,5 @@
 #include "dem/neighbourList.h"
 
-#include "dem/memoryBudget.h"
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -100,9 +98,7 @@ struct LinkedCells
     }
 };
 
-//- The cell counts for a reach [m]: cells at least as large as the reach are
-//  all the search needs; more than a few per particle only cost memory (tiny
-//  particles in a large box would ask for billions)
+//- The cell counts for a reach [m], at most NeighbourList::maxCells
 std::array<int, 3> cellCounts(const Box& box, double reach, std::size_t particles)
 {
     const Vector3 length = box.length();
@@ -120,7 +116,7 @@ std::array<int, 3> cellCounts(const Box& box, double reach, std::size_t particle
         }
         cells[a] = int(std::clamp(std::floor(length[a] / reach), 1.0, 1e6));
     }
-    const long long cellLimit = std::max(64LL, 8LL * static_cast<long long>(particles));
+    const long long cellLimit = NeighbourList::maxCells(particles);
     while (static_cast<long long>(cells[0]) * cells[1] * cells[2] > cellLimit)
     {
         const int a = int(std::max_element(cells.begin(), cells.end()) - cells.begin());
@@ -134,8 +130,6 @@ LinkedCells linkCells(const Particles& particles, const Box& box, double reach)
     const int n = int(particles.size());
     LinkedCells grid{cellCounts(box, reach, particles.size()), box.lo, box.length(), {}, {}};
     const std::array<int, 3>& cells = grid.cells;
-    checkMemory(demMemoryBytes(n, double(cells[0]) * cells[1] * cells[2]),
-                "the DEM of " + std::to_string(n) + " particles");
     grid.head.assign(cells[0] * cells[1] * cells[2], -1);
     grid.next.assign(n, -1);
     for (int p = n - 1; p >= 0; --p)

@@ -12,6 +12,7 @@
 #include "dem/box.h"
 #include "dem/particles.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -43,6 +44,15 @@ class NeighbourList
     //- Wrap the positions into the box (counting images) and list the pairs
     //  again; contact histories carry over to the same physical pairs.
     void rebuild(Particles& particles, const Box& box);
+
+    //- The most linked cells the list makes for `particles` particles:
+    //  cells at least as large as the reach are all the search needs; more
+    //  than a few per particle only cost memory (tiny particles in a large box
+    //  would ask for billions)
+    static long long maxCells(std::size_t particles)
+    {
+        return std::max(64LL, 8LL * static_cast<long long>(particles));
+    }
 
     const std::vector<NeighbourPair>& pairs() const { return pairs_; }
     std::vector<NeighbourPair>& pairs() { return pairs_; }

@@ -1,4 +1,6 @@
 #include "dem/scene.h"
+#include "dem/memoryBudget.h"
+#include "dem/neighbourList.h"
 #include "dem/sceneDefaults.h"
 
 #include "colloid/constants.h"
@@ -327,6 +329,17 @@ DemSystem buildSystem(const Scene& scene)
                 throw SceneError(msg.str());
             }
         }
+    }
+
+    const std::size_t n = scene.particles.size();
+    try
+    {
+        checkMemory(demMemoryBytes(double(n), double(NeighbourList::maxCells(n))),
+                    "the DEM of " + std::to_string(n) + " particles");
+    }
+    catch (const std::invalid_argument& e)
+    {
+        throw SceneError(scene.file + ": particles: " + e.what());
     }
 
     DemSystem system(box, scene.laws, scene.lockRotation, scene.neighbourSkin);

@@ -163,25 +163,6 @@ Foam::scalar Foam::demCloudDictionary::above
 }
 
 
-const Foam::dictionary& Foam::demCloudDictionary::subDict
-(
-    const dictionary& dict,
-    const word& key
-)
-{
-    const entry* found = dict.findEntry(key, keyType::LITERAL);
-    if (!found || !found->isDict())
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry '" << key << "' in " << dict.name() << " must be a "
-            << "sub-dictionary { ... }, "
-            << (found ? "got a value" : "it is missing")
-            << exit(FatalIOError);
-    }
-    return found->dict();
-}
-
-
 void Foam::demCloudDictionary::allowOnly
 (
     const dictionary& dict,

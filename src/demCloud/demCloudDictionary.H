@@ -70,10 +70,6 @@ scalar above
     scalar deflt
 );
 
-//- The sub-dictionary key of dict; a FatalIOError naming the entry where it
-//  is missing or is a value (OpenFOAM's own subDict aborts on a value)
-const dictionary& subDict(const dictionary& dict, const word& key);
-
 //- FatalIOError for each key of dict (FoamFile aside) not in the list
 void allowOnly(const dictionary& dict, std::initializer_list<const char*> keys);
 void allowOnly(const dictionary& dict, const wordList& keys);

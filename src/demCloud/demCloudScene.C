@@ -407,12 +407,12 @@ fines::dem::Scene Foam::demCloudScene(const fvMesh& mesh)
     allowOnly(cloud, cloudEntries());
 
     // Material: the default density of the particles
-    const dictionary& material = subDict(cloud, "material");
+    const dictionary& material = cloud.subDict("material");
     allowOnly(material, {"density"});
     const scalar defaultDensity =
         positive(material, "density", "particle density [kg/m^3]", 0);
 
-    const dictionary& particles = subDict(cloud, "particles");
+    const dictionary& particles = cloud.subDict("particles");
     scene.particles = readParticles(particles, defaultDensity);
     scalar smallest =
         scene.particles.empty() ? 0 : scene.particles.front().radius;

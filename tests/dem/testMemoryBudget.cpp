@@ -84,7 +84,10 @@ TEST(MemoryBudget, RefusesAboveTheMachineWithTheEstimate)
 TEST(MemoryBudget, HugeBoxOfSmallParticlesPassesWithTheCappedGrid)
 {
     // Two 1 nm particles in a periodic 1 m box: 1e18 cells of the reach, which
-    // the list caps at 64; the budget passes and the pair is listed
+    // the list caps at 64; the budget of buildSystem, which counts the capped
+    // grid, passes and the pair is listed
+    EXPECT_EQ(NeighbourList::maxCells(2), 64);
+    EXPECT_NO_THROW(checkMemory(demMemoryBytes(2.0, double(NeighbourList::maxCells(2))), "two"));
     Box box;
     box.lo = Vector3::Zero();
     box.hi = Vector3::Constant(1.0);

@@ -2,7 +2,7 @@
 // lattice that continues bit for bit, whichever scheme and AA parity wrote or
 // reads it; a state of another lattice, a cut-off file and a file that is not
 // a lattice state are refused with a message saying so.
-#include "lbm/binaryState.h"
+#include "dem/binaryState.h"
 #include "lbmTestCases.h"
 
 #include <gtest/gtest.h>
@@ -166,12 +166,12 @@ TEST(LatticeRestart, RefusesAnotherLatticeACutFileAndAnotherFormat)
               std::string::npos) << cut;
 
     std::ostringstream foreign;
-    binary::putTag(foreign, "fines::dem::DemSystem", 1);
+    fines::binary::putTag(foreign, "fines::dem::DemSystem", 1);
     const std::string tag = readError(same, foreign.str());
     EXPECT_NE(tag.find("expected a 'fines::lbm::FluidLattice' block"), std::string::npos) << tag;
 
     std::ostringstream newer;
-    binary::putTag(newer, "fines::lbm::FluidLattice", 99);
+    fines::binary::putTag(newer, "fines::lbm::FluidLattice", 99);
     const std::string version = readError(same, newer.str());
     EXPECT_NE(version.find("of version 99, this build reads versions 1 to 1"), std::string::npos)
         << version;

@@ -175,8 +175,7 @@ vector bodyForce(const fvMesh& mesh, const scalar endTime)
                     << exit(FatalIOError);
             }
         }
-        const dictionary& rates =
-            demCloudDictionary::subDict(coeffs, "injectionRateSuSp");
+        const dictionary& rates = coeffs.subDict("injectionRateSuSp");
         if (!rates.found("U"))
         {
             FatalIOErrorInFunction(rates)

@@ -254,14 +254,6 @@ int main(int argc, char *argv[])
         Info<< "Mesh bounds " << box.bounds << ", periodic (x y z) "
             << box.periodic << nl;
 
-        // OpenFOAM's subDict aborts on a value: refuse it by name instead
-        if (!placeDict.isDict("layers"))
-        {
-            FatalIOErrorInFunction(placeDict)
-                << "entry 'layers' in " << placeDict.name() << " must be a "
-                << "sub-dictionary of layers { name { type ...; } ... }"
-                << exit(FatalIOError);
-        }
         const dictionary& layersDict = placeDict.subDict("layers");
         const DynamicList<placedParticle> particles = placeLayers(layersDict, box);
         checkInside(particles, box, layersDict);

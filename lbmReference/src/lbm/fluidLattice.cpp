@@ -1,6 +1,6 @@
 #include "lbm/fluidLattice.h"
 
-#include "lbm/binaryState.h"
+#include "dem/binaryState.h"
 
 #include <algorithm>
 #include <cmath>

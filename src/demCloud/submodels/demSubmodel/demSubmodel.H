@@ -31,7 +31,6 @@ Description
 #include "error.H"
 #include "runTimeSelectionTables.H"
 #include "demCloudModelInputs.H"
-#include "demCloudDictionary.H"
 
 #include "dem/forceLaws.h"
 
@@ -78,7 +77,7 @@ public:
         coeffDict_
         (
             hasCoeffs
-          ? demCloudDictionary::subDict(cloudProperties, modelType + "Coeffs")
+          ? cloudProperties.subDict(modelType + "Coeffs")
           : dictionary::null
         )
     {}
