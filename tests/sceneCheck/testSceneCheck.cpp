@@ -356,6 +356,64 @@ TEST(SceneCheck, ResolutionFromAStudyCsv)
     }
 }
 
+// The moving-contact advice: the cheapest setting within the accuracy,
+// where the study's uncertainty resolves it; said so where it does not
+TEST(SceneCheck, MovingContactAdviceTakesTheCheapestSettingWithinTheAccuracy)
+{
+    const fs::path csv = outputDir / "movingContact.csv";
+    std::ofstream(csv) << "set,run,method,cells,tau,collision,lubrication,demFactor,phases,"
+                          "wall_s,error_2ms,referenceUncertainty\n"
+                          "a-8,attractive,lbm,8,1.0,trt,corrected,1,4,90,0.12,0.04\n"
+                          "b-12,attractive,lbm,12,1.0,trt,corrected,1,1,1000,0.03,0.04\n"
+                          "c-8,attractive,foam,8,1.0,bgk,corrected,1,1,800,0.08,0.04\n";
+    const auto rows = sceneCheck::readMovingContactTable(csv.string());
+    ASSERT_EQ(rows.size(), 3u);
+    EXPECT_EQ(rows[0].phases, 4);
+    EXPECT_DOUBLE_EQ(rows[1].error, 0.03);
+    // 10%: the foam setting (8%, 800 s) is cheaper than b-12; a-8 is outside
+    const auto ten = sceneCheck::movingContactAdvice(rows, 0.10, csv.string());
+    EXPECT_TRUE(ten.applies);
+    EXPECT_NE(ten.text.find("cheapest setting measured within 10%: resolvedDemFoam"),
+              std::string::npos) << ten.text;
+    EXPECT_NE(ten.text.find("(c-8;"), std::string::npos) << ten.text;
+    // 2%: the reference (4%) cannot resolve it; within its 4%, b-12
+    const auto two = sceneCheck::movingContactAdvice(rows, 0.02, csv.string());
+    EXPECT_NE(two.text.find("no setting can be shown to reach it"), std::string::npos) << two.text;
+    EXPECT_NE(two.text.find("within 4%: lbmDem trt tau 1"), std::string::npos) << two.text;
+    EXPECT_NE(two.text.find("(b-12;"), std::string::npos) << two.text;
+    // 5% with b-12 gone: none within it, the most accurate named
+    const auto five = sceneCheck::movingContactAdvice({rows[0], rows[2]}, 0.05, csv.string());
+    EXPECT_NE(five.text.find("No setting measured is within 5%; the most accurate: "
+                             "resolvedDemFoam"),
+              std::string::npos) << five.text;
+    // A cheap setting run at one grid phase counts with its phase noise:
+    // 5% + 20% is not within 10%
+    const fs::path noisy = outputDir / "movingContactNoise.csv";
+    std::ofstream(noisy) << "set,method,cells,tau,collision,lubrication,phases,wall_s,error_2ms,"
+                            "phaseNoise,referenceUncertainty\n"
+                            "cheap-8,lbm,8,1.0,bgk,corrected,1,80,0.05,0.20,0.04\n"
+                            "b-12,lbm,12,1.0,trt,corrected,4,1000,0.08,0,0.04\n";
+    const auto noisyAdvice =
+        sceneCheck::movingContactAdvice(sceneCheck::readMovingContactTable(noisy.string()), 0.10,
+                                        noisy.string());
+    EXPECT_NE(noisyAdvice.text.find("(b-12;"), std::string::npos) << noisyAdvice.text;
+    // A table without a needed column names it
+    const fs::path bad = outputDir / "badMovingContact.csv";
+    std::ofstream(bad) << "set,method,cells\na,lbm,8\n";
+    try
+    {
+        sceneCheck::readMovingContactTable(bad.string());
+        FAIL() << "no exception";
+    }
+    catch (const std::runtime_error& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("badMovingContact.csv: the moving-contact table "
+                                             "needs the column tau"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 // A user's table whose rows at the two tau around the scene's have no
 // resolution in common: no curve to read, said in the note
 TEST(SceneCheck, ResolutionWithoutACommonResolutionSaysSo)

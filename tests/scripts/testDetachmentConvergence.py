@@ -43,6 +43,21 @@ check(abs(dc.relative_l2(double, history, "upstream") - 1.0) < 1e-12,
 check(dc.at(history, "downstream", 1.5) == 3.0, "linear interpolation")
 check(dc.at(history, "downstream", 2.5) is None, "no value past the end")
 
+# The grid-phase mean: two phases of a set, the mean and the sample standard
+# deviation at each of the unshifted set's samples
+shifted = {"time": [0.0, 1.0, 2.0], "upstream": [0.0, 3.0, 6.0], "downstream": [0.0, 2.0, 4.0]}
+base = "lbm-trt-corrected-8"
+mean = dc.phase_mean({(base, "r"): history, (base + "-phase1", "r"): shifted}, base, "r")
+check(mean["count"] == 2 and mean["upstream"] == [0.0, 2.0, 4.0],
+      f"phase mean of 1, 3 and 2, 6: {mean['upstream']}")
+check(abs(mean["std_upstream"][2] - math.sqrt(8.0)) < 1e-12 and mean["std_downstream"][2] == 0,
+      f"phase standard deviation of 2 and 6 is sqrt(8): {mean['std_upstream']}")
+check(dc.phase_mean({}, base, "r") is None, "no phase mean without the unshifted set")
+
+# The detachment time: the first crossing of the level, linear between samples
+check(abs(dc.crossing_time(history, "upstream", 1.5) - 1.5) < 1e-12, "crossing at 1.5")
+check(dc.crossing_time(history, "upstream", 5.0) is None, "no crossing past the largest value")
+
 goals = os.path.join(STUDY, "results", "goals.json")
 if os.path.exists(goals):
     with open(goals) as f:
@@ -50,6 +65,9 @@ if os.path.exists(goals):
     for key, v in g.items():
         check(math.isfinite(v["measured"]) and v["met"] == (v["measured"] <= v["goal"]),
               f"goals.json: {key}: {v}")
+        if "demonstrated" in v:
+            check(v["demonstrated"] == (v["met"] and v["phaseNoise"] <= v["goal"]),
+                  f"goals.json: {key}: a goal is shown only above the grid-phase noise: {v}")
 
 if failures:
     print("\n".join(failures))

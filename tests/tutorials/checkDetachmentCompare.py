@@ -10,6 +10,11 @@ run in the tutorial folder. Reads results/compare/case/comparison/summary.json.
   OpenFOAM solver's particles move about 12% further. A factor-of-two or a
   sign error in either method's coupling fails.
 - Both move the particles downstream.
+- The report takes each method's error from the convergence study's
+  reference history (convergence/results/reference_attractive.csv): every
+  free particle has a finite error for both methods, below 0.5 in relative
+  L2 over the first 1e-4 s (a factor two fails), and the report says that the
+  methods' agreement is a consistency check.
 """
 import json
 import math
@@ -38,6 +43,18 @@ for method in ("lbmDem", "resolvedDemFoam"):
     c = s["cost"][method]
     check(c["steps"] > 0 and c["wallTime_s"] > 0, "%s: %d steps in %.1f s" %
           (method, c["steps"], c["wallTime_s"]))
+converged = s.get("againstConvergedReference", {})
+check(set(converged) == {"lbmDem", "resolvedDemFoam"},
+      "both methods against the converged reference (%s)" % sorted(converged))
+for method, by_pid in converged.items():
+    check(len(by_pid) == 2, "%s: both free particles against the reference" % method)
+    for pid, d in by_pid.items():
+        check(math.isfinite(d["displacementL2"]) and d["displacementL2"] < 0.5,
+              "%s, particle %s: x history %.3g (relative L2) from the converged reference"
+              % (method, pid, d["displacementL2"]))
+report = open("results/compare/case/comparison/report.md").read()
+check("consistency check" in report and "## Against the converged reference" in report,
+      "the report calls the agreement a consistency check and gives the reference's errors")
 if failures:
     sys.exit("checkDetachmentCompare: %d check(s) failed" % len(failures))
 print("checkDetachmentCompare: all checks passed")

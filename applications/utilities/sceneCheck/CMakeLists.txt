@@ -1,7 +1,7 @@
 # sceneCheck: a scene's dimensionless numbers and bounds before a run, which
 # physics matter and which can be switched off. The logic is a library so that
 # tests/sceneCheck can call it in-process.
-add_library(sceneCheckLib STATIC sceneCheck.cpp)
+add_library(sceneCheckLib STATIC sceneCheck.cpp movingContact.cpp)
 target_include_directories(sceneCheckLib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sceneCheckLib PUBLIC finesLbm finesDem finesColloid)
 

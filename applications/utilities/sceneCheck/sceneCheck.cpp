@@ -163,17 +163,19 @@ AccuracyTable builtInAccuracyTable()
     return t;
 }
 
-namespace
-{
-
 std::vector<std::string> splitCsv(const std::string& line)
 {
     std::vector<std::string> out;
     std::string cell;
-    std::istringstream ss(line);
+    // Python's csv module ends its lines with \r\n
+    std::istringstream ss(!line.empty() && line.back() == '\r' ? line.substr(0, line.size() - 1)
+                                                               : line);
     while (std::getline(ss, cell, ',')) out.push_back(cell);
     return out;
 }
+
+namespace
+{
 
 //- Where the columns of an accuracy table are; -1: absent
 struct AccuracyColumns
@@ -1018,6 +1020,14 @@ Report checkScene(const dem::Scene& scene, const Options& options)
     report.verdicts.push_back(fluidVerdict(lattice, n));
 
     report.resolutions = resolutions(options, lattice, n, report.warnings);
+    if (n.hasFluid && n.freeParticles > 0 && n.smallestGap < n.spacing
+        && !options.movingContactTable.empty())
+    {
+        // A bad table stops the check: it was asked for or is the study's own
+        report.movingContact =
+            movingContactAdvice(readMovingContactTable(options.movingContactTable),
+                                options.accuracy, options.movingContactTable);
+    }
     return report;
 }
 
@@ -1143,6 +1153,11 @@ std::string markdown(const Report& report)
               << r.note << "Source: " << r.source << ".\n";
         }
     }
+    if (report.movingContact.applies)
+    {
+        s << "\n## Moving contact for " << 100.0 * report.options.accuracy << "% accuracy\n\n"
+          << report.movingContact.text << " Source: " << report.movingContact.source << ".\n";
+    }
     if (!report.warnings.empty())
     {
         s << "\n## Warnings\n\n";
@@ -1182,6 +1197,9 @@ nlohmann::json toJson(const Report& report)
                                    {"note", r.note}});
     }
     j["warnings"] = report.warnings;
+    if (report.movingContact.applies)
+        j["movingContact"] = {{"advice", report.movingContact.text},
+                              {"source", report.movingContact.source}};
     return j;
 }
 

@@ -59,6 +59,7 @@
 #pragma once
 
 #include "dem/scene.h"
+#include "movingContact.h"
 
 #include <nlohmann/json.hpp>
 
@@ -84,6 +85,9 @@ struct Options
     bool accuracyTableFound = false;
     //- The scene came from an OpenFOAM case: resolvedDemFoam's resolution too
     bool openFoamCase = false;
+    //- The detachment convergence study's speedAccuracy.csv (movingContact.h);
+    //  empty: no moving-contact advice
+    std::string movingContactTable;
 };
 
 //- A physical effect and what the numbers say about it
@@ -167,6 +171,8 @@ struct Report
     std::vector<Resolution> resolutions;
     //- Problems the scene would run into (a step above a bound, Mach above the limit)
     std::vector<std::string> warnings;
+    //- For a free particle that starts within a cell of a surface
+    MovingContactAdvice movingContact;
     Options options;
 };
 
@@ -211,6 +217,9 @@ AccuracyTable builtInAccuracyTable();
 //  (or cpd) and error (relative; or errorPercent); other columns are ignored.
 //  Throws std::runtime_error naming the file and the missing column
 AccuracyTable readAccuracyTable(const std::string& file);
+
+//- The comma-separated cells of a CSV line (no quoting: the project's tables)
+std::vector<std::string> splitCsv(const std::string& line);
 
 //- The cells per diameter the accuracy needs for a method at tau and solid
 //  fraction phi, and the error at cpd now: error ~ cpd^-p with p from the

@@ -89,6 +89,12 @@ void declareOptions(CLI::App& app, Arguments& a)
                    "$FINES_DIR/benchmarks/speedAccuracy/results/*.csv, else\n"
                    "the built-in Zick & Homsy table)")
         ->type_name("file.csv");
+    app.add_option("--moving-contact-table", a.options.movingContactTable,
+                   "the detachment convergence study's table for a free particle\n"
+                   "that starts within a cell of a surface (default:\n"
+                   "$FINES_DIR/tutorials/detachment/convergence/results/\n"
+                   "speedAccuracy.csv where it exists)")
+        ->type_name("file.csv");
     app.add_option("--output", a.output,
                    "where sceneCheck.json goes (default: the scene's folder, or the case)")
         ->type_name("dir");
@@ -107,6 +113,17 @@ std::string studyTable()
         if (e.path().extension() == ".csv" && (first.empty() || e.path().string() < first))
             first = e.path().string();
     return first;
+}
+
+//- The detachment convergence study's table, or empty
+std::string movingContactStudyTable()
+{
+    const char* root = std::getenv("FINES_DIR");
+    if (!root) return {};
+    const fs::path file = fs::path(root) / "tutorials" / "detachment" / "convergence" / "results"
+                          / "speedAccuracy.csv";
+    std::error_code ec;
+    return fs::is_regular_file(file, ec) ? file.string() : std::string();
 }
 
 //- The scene file of an OpenFOAM case, written by caseToScene into a
@@ -144,6 +161,7 @@ int check(Arguments a)
         options.accuracyTable = studyTable();
         options.accuracyTableFound = !options.accuracyTable.empty();
     }
+    if (options.movingContactTable.empty()) options.movingContactTable = movingContactStudyTable();
     if (!a.caseDir.empty())
     {
         options.openFoamCase = true;

@@ -7,14 +7,18 @@ Usage (through ./run): detachmentConvergence.py [-sets "NAME ..."]
 
 The reference is a convergence study, not the other method: the x
 displacement of each fine at 0.5, 1 and 2 ms from lbmDem with TRT and the
-corrected lubrication at 8, 12 and 16 cells per diameter (N), with the
-observed order p from the three (refinement ratios 1.5 and 4/3, solved for
-p), the Richardson value f16 + (f16 - f12) / ((16/12)^p - 1) and its
-uncertainty, Roache's grid convergence index 1.25 |f16 - f12| /
-((16/12)^p - 1). Each set's error is taken from that value; the goals are
+corrected lubrication at 8, 12 and 16 cells per diameter (N), each N the mean
+over the grid phases run (the unshifted set and its -phaseN sets, the lattice
+moved by a fraction of a cell), with the observed order p from the three
+(refinement ratios 1.5 and 4/3, solved for p), the Richardson value
+f16 + (f16 - f12) / ((16/12)^p - 1) and its uncertainty, Roache's grid
+convergence index 1.25 |f16 - f12| / ((16/12)^p - 1) plus the finest's
+grid-phase noise (phase_noise). The same for the detachment time, when a fine
+has moved 0.25 um. Each set's error is taken from that value; the goals are
 those of the near-contact accuracy work: 12 against 16 within 5%, each
 method's finest within 5% of the extrapolated value, and the tau = 0.6 /
-tau = 1 spread of the corrected lattice within 5%.
+tau = 1 spread of the corrected lattice within 5%; a goal below the finest's
+grid-phase noise is met by chance and marked not demonstrated.
 """
 import argparse
 import csv
@@ -29,6 +33,11 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TUTORIAL = os.path.dirname(HERE)
 RESULTS = os.path.join(HERE, "results")
 TIMES = (5e-4, 1e-3, 2e-3)
+# The detachment time: when a fine has moved 0.25 um (an eighth of its
+# radius) downstream, past the 0.5 ms creep in its pocket and into the
+# exponential lift-off. It is the robust measure of "when": x at 2 ms grows
+# like exp(t / 0.3 ms) there, so a 5% error in the time is 15% or more in x
+DETACHED = 2.5e-7
 GOAL = 0.05
 
 # name: (method, cells per diameter, tau, collision (bgk, trt with Noble &
@@ -49,20 +58,35 @@ SETS = {
     "foam-corrected-12": ("foam", 12, 1.0, "bgk", "corrected", 1),
     "lbm-trt-corrected-16": ("lbm", 16, 1.0, "trt", "corrected", 1),
 }
+# The grid-phase sets: the family's sets with the lattice moved by a
+# fraction of a cell along the periodic x and z (../Allrun -grid-shift), the
+# three shifts with the unshifted one a 4 x 4 Latin square of sub-cell phases
+PHASES = {"phase1": (0.5, 0.5), "phase2": (0.25, 0.75), "phase3": (0.75, 0.25)}
+for _base in ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16"):
+    for _phase, _shift in PHASES.items():
+        SETS[f"{_base}-{_phase}"] = SETS[_base] + (_shift,)
 # The lattice keys of each collision name (../Allrun options)
 COLLISION_ARGS = {"bgk": [],
                   "trt": ["-collision", "trt", "-solid-weighting", "nobleTorczynski"],
                   "trtFP": ["-collision", "trt", "-solid-weighting", "fixedPermeability"]}
-FAMILY = ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16")
+BASES = ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16")
+# The family of the convergence study: at each resolution the mean over the
+# grid phases run (the unshifted set and its -phaseN sets)
+MEAN = "-phaseMean"
+FAMILY = tuple(base + MEAN for base in BASES)
 PAPER = "lbm-bgk-paper-8"
 FINES = ("upstream", "downstream")
 CSV_FILE = {"lbm": "displacement_lbm.csv", "foam": "displacement_foam.csv"}
 
 
 def set_settings(name):
-    method, cells, tau, collision, lubrication, demFactor = SETS[name]
+    if name.endswith(MEAN):
+        return {**set_settings(name[:-len(MEAN)]), "shiftX": None, "shiftZ": None}
+    method, cells, tau, collision, lubrication, demFactor = SETS[name][:6]
+    shift = SETS[name][6] if len(SETS[name]) > 6 else (0.0, 0.0)
     return {"method": method, "cells": cells, "tau": tau, "collision": collision,
-            "lubrication": lubrication, "demFactor": demFactor}
+            "lubrication": lubrication, "demFactor": demFactor,
+            "shiftX": shift[0], "shiftZ": shift[1]}
 
 
 def dem_substeps(name, run):
@@ -90,6 +114,8 @@ def run_set(name, runs, end):
                 "-output", os.path.relpath(os.path.join(output, run + ".tmp"), TUTORIAL)]
         if s["method"] == "lbm":
             args += COLLISION_ARGS[s["collision"]]
+        if s["shiftX"] or s["shiftZ"]:
+            args += ["-grid-shift", f"{s['shiftX']:g} {s['shiftZ']:g}"]
         n = dem_substeps(name, run)
         if n:
             args += ["-dem-substeps", str(n)]
@@ -114,10 +140,36 @@ def read_history(name, run):
             **{fine: [float(r[f"{fine}_dx_m"]) for r in rows] for fine in FINES}}
 
 
+def phase_mean(histories, base, run):
+    """The mean x history over the grid phases of base that ran, on the
+    unshifted set's samples, with the phases' standard deviation (std_<fine>)
+    and their count; None without the unshifted set"""
+    first = histories.get((base, run))
+    if first is None:
+        return None
+    members = [first] + [histories[(f"{base}-{p}", run)] for p in PHASES
+                         if (f"{base}-{p}", run) in histories]
+    mean = {"time": [], "count": len(members), **{f: [] for f in FINES},
+            **{"std_" + f: [] for f in FINES}}
+    for time in first["time"]:
+        values = {f: [at(h, f, time) for h in members] for f in FINES}
+        if any(v is None for f in FINES for v in values[f]):
+            break
+        mean["time"].append(time)
+        for f in FINES:
+            m = sum(values[f]) / len(values[f])
+            var = (sum((v - m) ** 2 for v in values[f]) / (len(values[f]) - 1)
+                   if len(values[f]) > 1 else 0.0)
+            mean[f].append(m)
+            mean["std_" + f].append(math.sqrt(var))
+    return mean
+
+
 def at(history, fine, time):
-    """Linear interpolation of a fine's x displacement; None past the end"""
+    """Linear interpolation of a fine's x displacement; None past the end (within
+    a millionth: the lattice's time steps do not end exactly on a sample)"""
     t, x = history["time"], history[fine]
-    if time > t[-1] * (1 + 1e-9):
+    if time > t[-1] * (1 + 1e-6):
         return None
     for k in range(1, len(t)):
         if t[k] >= time:
@@ -140,6 +192,8 @@ def relative_l2(history, reference, fine):
 
 
 def wall_time(name, run):
+    if name.endswith(MEAN):
+        return float("nan")
     case = os.path.join(RESULTS, name, run, "case")
     summary = os.path.join(case, "lbmDem", "summary.json")
     if os.path.exists(summary):
@@ -177,15 +231,78 @@ def observed_order(f8, f12, f16):
     return 0.5 * (lo + hi)
 
 
-def richardson(f8, f12, f16):
-    """Observed order, extrapolated value and its uncertainty (GCI of the
-    finest); without monotone convergence the finest value with the largest
-    spread of the three as its uncertainty"""
-    p = observed_order(f8, f12, f16)
+def extrapolate(f8, f12, f16, p):
+    """The converged value and its uncertainty at order p: the Richardson
+    value and the GCI of the finest; without an order (oscillatory or no
+    convergence) the finest value with the range of the three as its
+    uncertainty, twice the bound Stern et al. (2001) give for oscillatory
+    convergence"""
     if p is None:
-        return None, f16, max(f8, f12, f16) - min(f8, f12, f16)
+        return f16, max(f8, f12, f16) - min(f8, f12, f16)
     factor = (16.0 / 12.0) ** p - 1.0
-    return p, f16 + (f16 - f12) / factor, 1.25 * abs(f16 - f12) / factor
+    return f16 + (f16 - f12) / factor, 1.25 * abs(f16 - f12) / factor
+
+
+def richardson(f8, f12, f16):
+    """Observed order, converged value and its uncertainty (extrapolate)"""
+    p = observed_order(f8, f12, f16)
+    return (p, *extrapolate(f8, f12, f16, p))
+
+
+def crossing_time(history, fine, level=DETACHED):
+    """The first time a fine's x displacement reaches level (linear between
+    samples); None if it never does"""
+    t, x = history["time"], history[fine]
+    for k in range(1, len(t)):
+        if x[k] >= level > x[k - 1]:
+            return t[k - 1] + (level - x[k - 1]) / (x[k] - x[k - 1]) * (t[k] - t[k - 1])
+    return None
+
+
+def detachment_time_rows(histories, runs):
+    """Each set's detachment time per fine, each resolution's mean over its
+    grid phases with their standard deviation, and the family's order and
+    converged value (extrapolate)"""
+    rows = []
+    for (name, run), h in sorted(histories.items()):
+        if not name.endswith(MEAN):
+            for fine in FINES:
+                t = crossing_time(h, fine)
+                rows.append({"set": name, "run": run, "fine": fine, "phases": 1,
+                             "t_detach_ms": None if t is None else round(t * 1e3, 5)})
+    for run in runs:
+        for fine in FINES:
+            means, stds, counts = [], [], []
+            for base in BASES:
+                members = [n for n in [base] + [f"{base}-{p}" for p in PHASES]
+                           if (n, run) in histories]
+                times = [crossing_time(histories[(n, run)], fine) for n in members]
+                if not members or any(t is None for t in times):
+                    means.append(None)
+                    continue
+                m = sum(times) / len(times)
+                std = (math.sqrt(sum((t - m) ** 2 for t in times) / (len(times) - 1))
+                       if len(times) > 1 else None)
+                means.append(m)
+                stds.append(std)
+                counts.append(len(times))
+                rows.append({"set": base + MEAN, "run": run, "fine": fine,
+                             "phases": len(times), "t_detach_ms": round(m * 1e3, 5),
+                             "phaseStd_ms": None if std is None else round(std * 1e3, 5)})
+            if len(means) == 3 and all(m is not None for m in means):
+                p, value, uncertainty = richardson(*means)
+                # The finest's grid-phase noise, as phase_noise takes it
+                known = [(sd, n) for sd, n in zip(stds, counts) if sd is not None]
+                noise = 0.0
+                if known:
+                    sd, n = known[-1]
+                    noise = 2.0 * sd / math.sqrt(n) if counts[-1] > 1 else 2.0 * sd
+                rows.append({"set": "converged", "run": run, "fine": fine,
+                             "t_detach_ms": round(value * 1e3, 5),
+                             "phaseNoise_ms": round(noise * 1e3, 5),
+                             "uncertainty_ms": round((uncertainty + noise) * 1e3, 5),
+                             "order": p})
+    return rows
 
 
 def relative(value, reference):
@@ -205,11 +322,34 @@ def displacement_rows(histories, runs):
                 row[f"dx_{time * 1e3:g}ms_um"] = None if value is None else round(value * 1e6, 5)
             row["L2_vs_16"] = (round(relative_l2(h, finest, fine), 4)
                                if finest is not None and name != FAMILY[-1] else None)
+            row["phases"] = h.get("count", 1)
+            row["phaseStd_2ms_um"] = (round(at({"time": h["time"], fine: h["std_" + fine]},
+                                               fine, TIMES[-1]) * 1e6, 5)
+                                      if "std_" + fine in h and at(h, fine, TIMES[-1]) is not None
+                                      else None)
             rows.append(row)
     return rows
 
 
+def phase_noise(family, fine, time):
+    """Twice the standard error of the finest phase mean at time: its
+    phases' standard deviation over the root of their count; with one phase,
+    the standard deviation of the next coarser resolution with several (the
+    scatter one phase run has), 0 without any"""
+    for h in reversed(family):
+        if h.get("count", 1) > 1:
+            std = at({"time": h["time"], fine: h["std_" + fine]}, fine, time)
+            if std is None:
+                return 0.0
+            n = family[-1].get("count", 1)
+            return 2.0 * std / math.sqrt(n) if h is family[-1] else 2.0 * std
+    return 0.0
+
+
 def richardson_rows(histories, runs):
+    """At 0.5, 1 and 2 ms per fine: the family's phase means, the order, the
+    converged value and its uncertainty: extrapolate's plus the finest's grid
+    phase noise (phase_noise)"""
     rows = []
     for run in runs:
         family = [histories.get((name, run)) for name in FAMILY]
@@ -221,10 +361,13 @@ def richardson_rows(histories, runs):
                 if any(v is None for v in values):
                     continue
                 p, extrapolated, uncertainty = richardson(*values)
+                noise = phase_noise(family, fine, time)
                 row = {"run": run, "fine": fine, "time_ms": time * 1e3,
                        **{f"dx{n}_um": v * 1e6 for n, v in zip((8, 12, 16), values)},
+                       **{f"phases{n}": h.get("count", 1) for n, h in zip((8, 12, 16), family)},
                        "order": p, "extrapolated_um": extrapolated * 1e6,
-                       "uncertainty_um": uncertainty * 1e6}
+                       "phaseNoise_um": noise * 1e6,
+                       "uncertainty_um": (uncertainty + noise) * 1e6}
                 paper = histories.get((PAPER, run))
                 if paper is not None and at(paper, fine, time) is not None:
                     row["paperSetting_um"] = at(paper, fine, time) * 1e6
@@ -234,21 +377,32 @@ def richardson_rows(histories, runs):
 
 
 def extrapolated_at_end(richardsonRows, run, fine):
+    """The Richardson value at 2 ms; None where the family has no order
+    there (the finest is then the reference, and no error can be taken
+    from it for the finest itself)"""
     for r in richardsonRows:
-        if r["run"] == run and r["fine"] == fine and r["time_ms"] == TIMES[-1] * 1e3:
+        if (r["run"] == run and r["fine"] == fine and r["time_ms"] == TIMES[-1] * 1e3
+                and r["order"]):
             return r["extrapolated_um"] * 1e-6
     return None
 
 
-def goals(histories, richardsonRows, runs):
-    """Each goal with its measured value (worst over runs and fines)"""
+def goals(histories, richardsonRows, detachRows, runs):
+    """Each goal with its measured value (worst over runs and fines): the
+    issue's, on x at 2 ms and the history, and the same on the detachment
+    time"""
     end = TIMES[-1]
     out = {}
 
-    def worst(key, values):
+    def worst(key, values, noise=None):
+        """noise: the relative grid-phase noise of the finest (one phase at
+        16 cells): a goal below it is met by chance, not shown"""
         values = [v for v in values if v is not None and not math.isnan(v)]
         if values:
             out[key] = {"measured": max(values), "goal": GOAL, "met": max(values) <= GOAL}
+            if noise is not None:
+                out[key]["phaseNoise"] = noise
+                out[key]["demonstrated"] = max(values) <= GOAL and noise <= GOAL
 
     def pair(a, b, run, fine, l2=False):
         ha, hb = histories.get((a, run)), histories.get((b, run))
@@ -260,18 +414,45 @@ def goals(histories, richardsonRows, runs):
         return None if va is None or vb is None else relative(va, vb)
 
     combos = [(run, fine) for run in runs for fine in FINES]
-    worst("12 vs 16, x at 2 ms", [pair(FAMILY[1], FAMILY[2], r, f) for r, f in combos])
-    worst("12 vs 16, history L2", [pair(FAMILY[1], FAMILY[2], r, f, True) for r, f in combos])
-    for finest in (FAMILY[-1], "foam-corrected-12"):
+    xNoise = max((r["phaseNoise_um"] / r["extrapolated_um"] for r in richardsonRows
+                  if r["time_ms"] == end * 1e3), default=None)
+    worst("12 vs 16, x at 2 ms", [pair(FAMILY[1], FAMILY[2], r, f) for r, f in combos], xNoise)
+    worst("12 vs 16, history L2", [pair(FAMILY[1], FAMILY[2], r, f, True) for r, f in combos],
+          xNoise)
+    for finest in (FAMILY[-1], "foam-corrected-8", "foam-corrected-12"):
         values = []
         for run, fine in combos:
             h, ref = histories.get((finest, run)), extrapolated_at_end(richardsonRows, run, fine)
             if h is not None and ref is not None and at(h, fine, end) is not None:
                 values.append(relative(at(h, fine, end), ref))
-        worst(f"{finest} vs extrapolated, x at 2 ms", values)
+        worst(f"{finest} vs extrapolated, x at 2 ms", values, xNoise)
     for n in (8, 12):
         worst(f"tau 0.6 vs 1 at {n} cells, x at 2 ms",
               [pair(f"lbm-trt-corrected-{n}-tau0.6", f"lbm-trt-corrected-{n}", r, f)
+               for r, f in combos])
+
+    def detach(name, run, fine):
+        return next((r["t_detach_ms"] for r in detachRows if r["set"] == name
+                     and r["run"] == run and r["fine"] == fine), None)
+
+    def detach_pair(a, b, run, fine):
+        ta, tb = detach(a, run, fine), detach(b, run, fine)
+        return None if ta is None or tb is None else relative(ta, tb)
+
+    tNoise = max((r["phaseNoise_ms"] / r["t_detach_ms"] for r in detachRows
+                  if r["set"] == "converged"), default=None)
+    worst("12 vs 16, detachment time", [detach_pair(FAMILY[1], FAMILY[2], r, f)
+                                        for r, f in combos], tNoise)
+    ordered = [(r["run"], r["fine"]) for r in detachRows
+               if r["set"] == "converged" and r.get("order")]
+    worst(f"{FAMILY[-1]} vs extrapolated, detachment time",
+          [detach_pair(FAMILY[2], "converged", r, f) for r, f in ordered])
+    for foam in ("foam-corrected-8", "foam-corrected-12"):
+        worst(f"{foam} vs converged, detachment time",
+              [detach_pair(foam, "converged", r, f) for r, f in combos], tNoise)
+    for n in (8, 12):
+        worst(f"tau 0.6 vs 1 at {n} cells, detachment time",
+              [detach_pair(f"lbm-trt-corrected-{n}-tau0.6", f"lbm-trt-corrected-{n}", r, f)
                for r, f in combos])
     return out
 
@@ -284,26 +465,27 @@ def fine_ids(name, run):
 
 
 def reference_history(histories, richardsonRows, run):
-    """The extrapolated x history of each fine at the finest set's samples:
-    f16 + (f16 - f12) / ((16/12)^p - 1) with the fine's order p at 2 ms;
-    none where the three do not converge monotonically there (no converged
-    reference to give)"""
-    fine16, fine12 = histories.get((FAMILY[2], run)), histories.get((FAMILY[1], run))
-    if fine16 is None or fine12 is None:
+    """The converged x history of each fine at the finest set's samples, with
+    its uncertainty (extrapolate): Richardson's with the fine's order at
+    2 ms where the three converge monotonically there (kind richardson),
+    else the finest with the range of the three (kind finest)"""
+    family = [histories.get((name, run)) for name in FAMILY]
+    if any(h is None for h in family):
         return []
-    ids = fine_ids(FAMILY[2], run)
+    h8, h12, h16 = family
+    ids = fine_ids(BASES[2], run)
     rows = []
     for fine in FINES:
         p = next((r["order"] for r in richardsonRows if r["run"] == run and r["fine"] == fine
                   and r["time_ms"] == TIMES[-1] * 1e3), None)
-        if not p:
-            continue
-        for time, f16 in zip(fine16["time"], fine16[fine]):
-            f12 = at(fine12, fine, time)
-            if f12 is None:
+        for time, f16 in zip(h16["time"], h16[fine]):
+            f8, f12 = at(h8, fine, time), at(h12, fine, time)
+            if f8 is None or f12 is None:
                 break
-            value = f16 + (f16 - f12) / ((16.0 / 12.0) ** p - 1.0)
+            value, uncertainty = extrapolate(f8, f12, f16, p)
+            uncertainty += phase_noise(family, fine, time)
             rows.append({"time_s": time, "id": ids[fine], "fine": fine, "dx_m": value,
+                         "uncertainty_m": uncertainty, "kind": "richardson" if p else "finest",
                          "order": p})
     return rows
 
@@ -328,20 +510,110 @@ def plot(histories, richardsonRows, runs, path):
             if r != run:
                 continue
             style = "-" if name.startswith("lbm-trt") else ("--" if name.startswith("foam") else ":")
+            t = [v * 1e3 for v in h["time"]]
             mean = [0.5 * (u + d) * 1e6 for u, d in zip(h["upstream"], h["downstream"])]
-            ax.plot([t * 1e3 for t in h["time"]], mean, style, label=name)
+            if name.endswith(MEAN):
+                if h["count"] < 2:
+                    continue
+                std = [0.5 * (u + d) * 1e6 for u, d in zip(h["std_upstream"], h["std_downstream"])]
+                line, = ax.plot(t, mean, "-", lw=2.5, label=f"{name} ({h['count']} phases)")
+                ax.fill_between(t, [m - e for m, e in zip(mean, std)],
+                                [m + e for m, e in zip(mean, std)], color=line.get_color(),
+                                alpha=0.2, lw=0)
+                continue
+            if "-phase" in name:
+                ax.plot(t, mean, "-", lw=0.6, color="0.6")
+                continue
+            ax.plot(t, mean, style, label=name)
         for fine in FINES:
             pts = [(row["time_ms"], row["extrapolated_um"], row["uncertainty_um"])
                    for row in richardsonRows if row["run"] == run and row["fine"] == fine]
             if pts:
                 ax.errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts],
                             fmt="ko", ms=4, capsize=3,
-                            label="Richardson (each fine)" if fine == FINES[0] else None)
+                            label="converged value and uncertainty (each fine)" if fine == FINES[0] else None)
         ax.set_title(f"{run}: mean x displacement of the two fines")
         ax.set_xlabel("t [ms]")
         ax.set_ylabel("x displacement [um]")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+def phase_scatter(scatter, cells):
+    """The phase scatter at a resolution, else at the finest coarser one
+    measured (the scatter falls little with resolution), else 0"""
+    known = [n for n in scatter if n <= cells]
+    return scatter[max(known)] if known else 0.0
+
+
+def speed_accuracy_rows(histories, richardsonRows, run):
+    """Each setting's error of the x displacement at 2 ms from the converged
+    value (the mean over the fines; the worst over the grid phases run of
+    it) against its wall time (the mean over them), with the reference's
+    relative uncertainty (errors below it are not resolved) and, for a
+    setting run at one phase, the phase scatter at its resolution"""
+    refs = {f: next((r for r in richardsonRows if r["run"] == run and r["fine"] == f
+                     and r["time_ms"] == TIMES[-1] * 1e3), None) for f in FINES}
+    if any(r is None for r in refs.values()):
+        return []
+    uncertainty = max(refs[f]["uncertainty_um"] / refs[f]["extrapolated_um"] for f in FINES)
+    settings = {}
+    for (name, r), h in sorted(histories.items()):
+        if r != run or name.endswith(MEAN) or any(at(h, f, TIMES[-1]) is None for f in FINES):
+            continue
+        errors = [relative(at(h, f, TIMES[-1]), refs[f]["extrapolated_um"] * 1e-6)
+                  for f in FINES]
+        base = re.sub(r"-phase[0-9]+$", "", name)
+        settings.setdefault(base, []).append((sum(errors) / len(errors), wall_time(name, run)))
+    # A setting run at one phase scatters as the family does at its
+    # resolution (twice the relative standard deviation there)
+    scatter = {}
+    for base in BASES:
+        h = histories.get((base + MEAN, run))
+        if h is not None and h["count"] > 1 and at(h, FINES[0], TIMES[-1]):
+            std = at({"time": h["time"], FINES[0]: h["std_" + FINES[0]]}, FINES[0], TIMES[-1])
+            scatter[set_settings(base)["cells"]] = 2.0 * std / at(h, FINES[0], TIMES[-1])
+    rows = []
+    for base, runs_ in settings.items():
+        s = {k: v for k, v in set_settings(base).items() if not k.startswith("shift")}
+        rows.append({"set": base, "run": run, **s, "phases": len(runs_),
+                     "wall_s": round(sum(w for _, w in runs_) / len(runs_), 1),
+                     "error_2ms": round(max(e for e, _ in runs_), 4),
+                     "phaseNoise": round(phase_scatter(scatter, s["cells"]) if len(runs_) == 1
+                                         else 0.0, 4),
+                     "referenceUncertainty": round(uncertainty, 4)})
+    return rows
+
+
+def plot_speed_accuracy(rows, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    marker = {"trt": "o", "bgk": "s", "trtFP": "^"}
+    for r in rows:
+        colour = "C1" if r["method"] == "foam" else ("C0" if r["lubrication"] == "corrected"
+                                                     else "C3")
+        ax.errorbar(r["wall_s"], max(r["error_2ms"], 1e-3), yerr=[[0.0], [r["phaseNoise"]]],
+                    fmt=marker.get(r["collision"], "o"), color=colour, ms=7, capsize=2, lw=0.8)
+        ax.annotate(r["set"], (r["wall_s"], max(r["error_2ms"], 1e-3)), fontsize=6,
+                    xytext=(4, 3), textcoords="offset points")
+    if rows:
+        ax.axhspan(1e-3, rows[0]["referenceUncertainty"], color="0.85",
+                   label="below the reference's uncertainty")
+    for target in (0.1, 0.05, 0.02):
+        ax.axhline(target, color="0.5", lw=0.6, ls=":")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("wall time, 2 ms of the detachment on 2 cores [s]")
+    ax.set_ylabel("|x(2 ms) - converged| / converged")
+    ax.set_title("Detachment (attractive): error against cost\n"
+                 "o TRT, s BGK, ^ TRT fixed permeability; blue corrected, red eq (23), "
+                 "orange resolvedDemFoam;\nbar: a one-phase run's grid-phase scatter", fontsize=8)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
 
@@ -355,6 +627,11 @@ def analyse(runs):
                 histories[(name, run)] = h
     if not histories:
         sys.exit("detachmentConvergence: no results under " + RESULTS)
+    for base in BASES:
+        for run in runs:
+            mean = phase_mean(histories, base, run)
+            if mean is not None:
+                histories[(base + MEAN, run)] = mean
     rRows = richardson_rows(histories, runs)
     write_csv(os.path.join(RESULTS, "convergence.csv"), displacement_rows(histories, runs))
     if rRows:
@@ -363,12 +640,22 @@ def analyse(runs):
         reference = reference_history(histories, rRows, run)
         if reference:
             write_csv(os.path.join(RESULTS, f"reference_{run}.csv"), reference)
-    g = goals(histories, rRows, runs)
+    detachRows = detachment_time_rows(histories, runs)
+    write_csv(os.path.join(RESULTS, "detachmentTime.csv"), detachRows)
+    speed = speed_accuracy_rows(histories, rRows, "attractive")
+    if speed:
+        write_csv(os.path.join(RESULTS, "speedAccuracy.csv"), speed)
+        plot_speed_accuracy(speed, os.path.join(RESULTS, "speedAccuracy.png"))
+    g = goals(histories, rRows, detachRows, runs)
     with open(os.path.join(RESULTS, "goals.json"), "w") as f:
         json.dump(g, f, indent=2)
     plot(histories, rRows, runs, os.path.join(RESULTS, "convergence.png"))
     for key, v in g.items():
-        print(f"{key}: {v['measured']:.4f} (goal {v['goal']}) {'met' if v['met'] else 'NOT met'}")
+        shown = ""
+        if "demonstrated" in v and v["met"] and not v["demonstrated"]:
+            shown = f", not shown: below the finest's grid-phase noise {v['phaseNoise']:.3f}"
+        print(f"{key}: {v['measured']:.4f} (goal {v['goal']}) "
+              f"{'met' if v['met'] else 'NOT met'}{shown}")
     print("Results: " + RESULTS)
 
 
