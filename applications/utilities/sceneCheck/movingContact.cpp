@@ -62,9 +62,9 @@ std::string describe(const MovingContactSetting& s)
     std::ostringstream d;
     d << (s.method == "foam" ? std::string("resolvedDemFoam") : "lbmDem " + s.collision);
     if (s.method != "foam") d << " tau " << s.tau;
-    d << ", " << s.lubrication << " lubrication, " << s.cellsPerDiameter
-      << " cells per diameter (" << s.set << "; error " << percent(s.error) << " at 2 ms"
-      << (s.phases > 1 ? ", the worst of " + std::to_string(s.phases) + " grid phases"
+    d << ", " << s.lubrication << " lubrication, " << s.cellsPerDiameter << " cells per diameter ("
+      << s.set << "; error " << percent(s.error) << " at 2 ms"
+      << (s.phases > 1         ? ", the worst of " + std::to_string(s.phases) + " grid phases"
           : s.phaseNoise > 0.0 ? ", one grid phase: up to " + percent(s.phaseNoise) + " more"
                                : "")
       << ", " << s.wallTime << " s on 2 cores)";
