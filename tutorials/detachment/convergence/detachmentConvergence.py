@@ -65,6 +65,9 @@ PHASES = {"phase1": (0.5, 0.5), "phase2": (0.25, 0.75), "phase3": (0.75, 0.25)}
 for _base in ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16"):
     for _phase, _shift in PHASES.items():
         SETS[f"{_base}-{_phase}"] = SETS[_base] + (_shift,)
+# tau 0.6 at the phase that moves tau 1 furthest: is the tau spread the
+# grid phase's?
+SETS["lbm-trt-corrected-8-tau0.6-phase2"] = SETS["lbm-trt-corrected-8-tau0.6"] + (PHASES["phase2"],)
 # The lattice keys of each collision name (../Allrun options)
 COLLISION_ARGS = {"bgk": [],
                   "trt": ["-collision", "trt", "-solid-weighting", "nobleTorczynski"],
