@@ -32,6 +32,21 @@ constexpr double kB = 1.380649e-23;
 
 const fs::path outputDir = FINES_TEST_OUTPUT_DIR;
 
+//- Expects call to throw std::runtime_error with text in its message
+template <class Call>
+void expectRuntimeError(Call call, const std::string& text)
+{
+    try
+    {
+        call();
+        ADD_FAILURE() << "no exception (expected one saying: " << text << ")";
+    }
+    catch (const std::runtime_error& e)
+    {
+        EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+}
+
 struct Tiny
 {
     double g = 100.0;            // body force [m/s^2]
@@ -343,17 +358,8 @@ TEST(SceneCheck, ResolutionFromAStudyCsv)
     // A table without the error column names what it misses
     const fs::path bad = outputDir / "bad.csv";
     std::ofstream(bad) << "method,cpd\nlbm,8\n";
-    try
-    {
-        sceneCheck::readAccuracyTable(bad.string());
-        FAIL() << "no exception";
-    }
-    catch (const std::runtime_error& e)
-    {
-        EXPECT_NE(std::string(e.what()).find("bad.csv: the accuracy table needs the columns"),
-                  std::string::npos)
-            << e.what();
-    }
+    expectRuntimeError([&] { sceneCheck::readAccuracyTable(bad.string()); },
+                       "bad.csv: the accuracy table needs the columns");
 }
 
 // The moving-contact advice: the cheapest setting within the accuracy,
@@ -400,18 +406,8 @@ TEST(SceneCheck, MovingContactAdviceTakesTheCheapestSettingWithinTheAccuracy)
     // A table without a needed column names it
     const fs::path bad = outputDir / "badMovingContact.csv";
     std::ofstream(bad) << "set,method,cells\na,lbm,8\n";
-    try
-    {
-        sceneCheck::readMovingContactTable(bad.string());
-        FAIL() << "no exception";
-    }
-    catch (const std::runtime_error& e)
-    {
-        EXPECT_NE(std::string(e.what()).find("badMovingContact.csv: the moving-contact table "
-                                             "needs the column tau"),
-                  std::string::npos)
-            << e.what();
-    }
+    expectRuntimeError([&] { sceneCheck::readMovingContactTable(bad.string()); },
+                       "badMovingContact.csv: the moving-contact table needs the column tau");
 }
 
 // A user's table whose rows at the two tau around the scene's have no

@@ -294,12 +294,7 @@ def detachment_time_rows(histories, runs):
                              "phaseStd_ms": None if std is None else round(std * 1e3, 5)})
             if len(means) == 3 and all(m is not None for m in means):
                 p, value, uncertainty = richardson(*means)
-                # The finest's grid-phase noise, as phase_noise takes it
-                known = [(sd, n) for sd, n in zip(stds, counts) if sd is not None]
-                noise = 0.0
-                if known:
-                    sd, n = known[-1]
-                    noise = 2.0 * sd / math.sqrt(n) if counts[-1] > 1 else 2.0 * sd
+                noise = finest_noise(stds, counts)
                 rows.append({"set": "converged", "run": run, "fine": fine,
                              "t_detach_ms": round(value * 1e3, 5),
                              "phaseNoise_ms": round(noise * 1e3, 5),
@@ -334,19 +329,23 @@ def displacement_rows(histories, runs):
     return rows
 
 
-def phase_noise(family, fine, time):
-    """Twice the standard error of the finest phase mean at time: its
-    phases' standard deviation over the root of their count; with one phase,
-    the standard deviation of the next coarser resolution with several (the
-    scatter one phase run has), 0 without any"""
-    for h in reversed(family):
-        if h.get("count", 1) > 1:
-            std = at({"time": h["time"], fine: h["std_" + fine]}, fine, time)
-            if std is None:
-                return 0.0
-            n = family[-1].get("count", 1)
-            return 2.0 * std / math.sqrt(n) if h is family[-1] else 2.0 * std
+def finest_noise(stds, counts):
+    """Twice the standard error of the finest phase mean, from each
+    resolution's phase standard deviation and count (coarse to fine): its
+    own over the root of its count; with one phase, the standard deviation
+    of the next coarser resolution with several (the scatter one phase run
+    has), 0 without any"""
+    for k in reversed(range(len(counts))):
+        if counts[k] > 1 and stds[k] is not None:
+            return 2.0 * stds[k] / (math.sqrt(counts[k]) if k == len(counts) - 1 else 1.0)
     return 0.0
+
+
+def phase_noise(family, fine, time):
+    """finest_noise of the family's x displacement at time"""
+    stds = [at({"time": h["time"], fine: h["std_" + fine]}, fine, time)
+            if h.get("count", 1) > 1 else None for h in family]
+    return finest_noise(stds, [h.get("count", 1) for h in family])
 
 
 def richardson_rows(histories, runs):
