@@ -4,7 +4,8 @@
 Usage: calibrate.py RESULTS_DIR [-out DIR]
 
 Reads the near-contact results without lubrication (`-lubrication none`,
-files <case>_<collision>_tau<tau>_none.csv) and adds to each measured
+files <case>_<collision>_tau<tau>_none[_phaseS].csv, each grid phase a
+group of its own) and adds to each measured
 resistance the corrected law's term at a trial cut-off h_c (in cells), the
 same term lbmDem's DEM adds in a run with the corrected law:
     wall, normal:        1/eps - 1/eps_c                (eps = h/a)
@@ -33,7 +34,7 @@ import re
 
 NORMAL = {"wallNormal": 1.0, "twoSpheres": 0.5}
 TANGENTIAL = {"wallParallel": 8.0 / 15.0, "wallRotation": 2.0 / 5.0}
-TRIALS = [round(0.25 + 0.05 * k, 2) for k in range(46)]  # 0.25 .. 2.5 cells
+TRIALS = [round(0.05 + 0.05 * k, 2) for k in range(50)]  # 0.05 .. 2.5 cells
 
 
 def read(path):
@@ -72,10 +73,12 @@ def main():
     out = args.out or args.results
     os.makedirs(out, exist_ok=True)
     groups = {}
-    for path in sorted(glob.glob(os.path.join(args.results, "*_none.csv"))):
-        m = re.match(r"(\w+?)_(.+)_tau([0-9.]+)_none\.csv", os.path.basename(path))
+    for path in sorted(glob.glob(os.path.join(args.results, "*_none*.csv"))):
+        m = re.match(r"(\w+?)_(.+)_tau([0-9.]+)_none(_phase[0-9.]+)?\.csv", os.path.basename(path))
         if m and m.group(1) in {**NORMAL, **TANGENTIAL}:
-            groups.setdefault((m.group(2), m.group(3)), {})[m.group(1)] = read(path)
+            # a grid phase's runs are a group of their own
+            lattice = m.group(2) + (m.group(4) or "")
+            groups.setdefault((lattice, m.group(3)), {})[m.group(1)] = read(path)
     rows, best = [], []
     for (collision, tau), cases in sorted(groups.items()):
         for kind, names in (("normal", NORMAL), ("tangential", TANGENTIAL)):

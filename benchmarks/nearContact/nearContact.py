@@ -14,9 +14,9 @@ Cases
   twoSpheres    two equal spheres driven together along x by +-F, one run
                 sweeping the gaps; reference Brenner's free surface at h/2
   wallParallel  a sphere driven along x at a fixed gap, rotation locked, one
-                run per gap; reference GCB (1967a) below 0.1 a, Faxen above a
+                run per gap; reference Chaoui & Feuillebois (2003)
   wallRotation  a sphere turned about y by a torque, translation locked, one
-                run per gap; reference GCB (1967a) below 0.1 a, Faxen above a
+                run per gap; reference Chaoui & Feuillebois (2003)
   sliding       two spheres sliding at +-F along x, line of centres z, rotation
                 locked, one run per gap; reference the leading term of Jeffrey
                 & Onishi (1984) below 0.05 a, plotted only: without its O(1)
@@ -114,6 +114,14 @@ def stokes_speed(s):
     return LATTICE_SPEED * dx / dt
 
 
+def lateral_centre(s, L):
+    """The box's middle moved by the grid phase (a fraction of a cell, along
+    the two axes across the line of centres or the wall normal): the spheres
+    cover other cells, the physics is the same"""
+    dx, _ = lattice(s)
+    return L / 2 + s.phase * dx
+
+
 def sphere(pid, position, **keys):
     p = {"id": pid, "radius": RADIUS, "position": position}
     p.update(keys)
@@ -161,7 +169,8 @@ def wall_normal_scene(s, gap=None):
     F = 6 * math.pi * MU * a * U0 * references.brenner_wall(start)
     end = sweep_time(references.brenner_wall, start, s.minGap, 1.0, U0)
     return scene(s, "nearContact wallNormal", box([L, L, H], ["periodic", "periodic", "wall"], s),
-                 [sphere(0, [L / 2, L / 2, a * (1 + start)], appliedForce=[0, 0, -F],
+                 [sphere(0, [lateral_centre(s, L), lateral_centre(s, L), a * (1 + start)],
+                         appliedForce=[0, 0, -F],
                          lockRotation=True)], end)
 
 
@@ -175,9 +184,10 @@ def two_spheres_scene(s, gap=None):
     b = box([Lx, L, L], ["periodic"] * 3, s)
     cx = b["hi"][0] / 2
     offset = a * (1 + start / 2)
+    c = lateral_centre(s, L)
     return scene(s, "nearContact twoSpheres", b,
-                 [sphere(0, [cx - offset, L / 2, L / 2], appliedForce=[F, 0, 0], lockRotation=True),
-                  sphere(1, [cx + offset, L / 2, L / 2], appliedForce=[-F, 0, 0],
+                 [sphere(0, [cx - offset, c, c], appliedForce=[F, 0, 0], lockRotation=True),
+                  sphere(1, [cx + offset, c, c], appliedForce=[-F, 0, 0],
                          lockRotation=True)], end)
 
 
@@ -193,7 +203,8 @@ def wall_parallel_scene(s, gap):
     F = 6 * math.pi * MU * a * U0
     return scene(s, f"nearContact wallParallel gap {gap} a",
                  box([L, L, H], ["periodic", "periodic", "wall"], s),
-                 [sphere(0, [L / 2, L / 2, a * (1 + gap)], appliedForce=[F, 0, 0],
+                 [sphere(0, [lateral_centre(s, L), lateral_centre(s, L), a * (1 + gap)],
+                         appliedForce=[F, 0, 0],
                          lockRotation=True)], steady_end(s, H), outputs=100)
 
 
@@ -204,7 +215,8 @@ def wall_rotation_scene(s, gap):
     T = 8 * math.pi * MU * a * a * U0
     return scene(s, f"nearContact wallRotation gap {gap} a",
                  box([L, L, H], ["periodic", "periodic", "wall"], s),
-                 [sphere(0, [L / 2, L / 2, a * (1 + gap)], appliedTorque=[0, T, 0],
+                 [sphere(0, [lateral_centre(s, L), lateral_centre(s, L), a * (1 + gap)],
+                         appliedTorque=[0, T, 0],
                          lockTranslation=True)], 0.5 * steady_end(s, H), outputs=100)
 
 
@@ -229,7 +241,24 @@ SCENES = {"wallNormal": wall_normal_scene, "twoSpheres": two_spheres_scene,
 # ----------------------------------------------------------------------------
 # Running and reading
 # ----------------------------------------------------------------------------
+def finished_run(doc, folder):
+    """The wall time of a finished run of the same scene in folder, else None:
+    a study resumed after an interruption keeps what it has"""
+    scene, summary = os.path.join(folder, "scene.json"), os.path.join(folder, "summary.json")
+    if not (os.path.exists(scene) and os.path.exists(summary)):
+        return None
+    with open(scene) as f:
+        if json.load(f) != json.loads(json.dumps(doc)):
+            return None
+    with open(summary) as f:
+        done = json.load(f)
+    return float(done.get("wallTime_s", float("nan"))) if done.get("completed") else None
+
+
 def run_lbm(doc, folder):
+    kept = finished_run(doc, folder)
+    if kept is not None:
+        return 0, kept
     os.makedirs(folder, exist_ok=True)
     json.dump(doc, open(os.path.join(folder, "scene.json"), "w"), indent=1)
     start = time.time()
@@ -313,6 +342,10 @@ def steady_value(case, rows):
 # ----------------------------------------------------------------------------
 # One case
 # ----------------------------------------------------------------------------
+def phase_label(s):
+    return f"_phase{s.phase:g}" if s.phase else ""
+
+
 def settings_text(s):
     return {"method": s.method, "cellsPerDiameter": s.cpd, "tau": s.tau,
             "collision": collision_label(s), "lubrication": s.lubrication, "box_a": s.lateral}
@@ -321,7 +354,8 @@ def settings_text(s):
 def run_case(case, s, gaps):
     """Rows of the case's CSV."""
     reference = references.CASES[case]
-    base = os.path.join(s.work, f"{case}_cpd{s.cpd}_tau{s.tau}_{collision_label(s)}_{s.lubrication}")
+    base = os.path.join(s.work, f"{case}_cpd{s.cpd}_tau{s.tau}_{collision_label(s)}_{s.lubrication}"
+                        + phase_label(s))
     rows = []
     if case in SWEEPS:
         rc, wall = run_lbm(SCENES[case](s), base)
@@ -423,6 +457,12 @@ def parse(argv):
     p.add_argument("-lateral", type=float, default=None, help="box side [a]")
     p.add_argument("-clearance", type=float, default=None, help="space beyond the start [a]")
     p.add_argument("-minGap", type=float, default=0.01, help="smallest gap of a sweep [a]")
+    p.add_argument("-gaps", default=None, help="gaps [a], comma separated (default: the full "
+                   "or the reduced set)")
+    p.add_argument("-phase", type=float, default=0.0,
+                   help="the lateral grid phase: the spheres moved by this fraction of a "
+                        "cell along the two axes across the line of centres (two spheres) or "
+                        "parallel to the wall, in [0, 1)")
     p.add_argument("-work", default=None)
     p.add_argument("-results", default=None)
     s = p.parse_args(argv)
@@ -431,12 +471,20 @@ def parse(argv):
     s.work = os.path.abspath(s.work or os.path.join(root, "build", "nearContact"))
     s.results = os.path.abspath(s.results or os.path.join(here, "results"))
     s.cases = s.cases.split(",") if s.cases else (list(SWEEPS) if s.reduced else list(ALL_CASES))
+    try:
+        s.gaps = [float(g) for g in s.gaps.split(",")] if s.gaps else None
+    except ValueError:
+        p.error(f"-gaps '{s.gaps}': expected gaps in radii, comma separated")
+    if s.gaps and min(s.gaps) <= 0:
+        p.error(f"-gaps: every gap must be positive, not {min(s.gaps)}")
     s.cpds = [int(c) for c in s.cpd.split(",")] if s.cpd else ([8] if s.reduced else [8, 16])
     s.lateral = s.lateral or (6.0 if s.reduced else 12.0)
     s.clearance = s.clearance if s.clearance is not None else (2.0 if s.reduced else 4.0)
     for c in s.cases:
         if c not in ALL_CASES:
             p.error(f"unknown case '{c}' (expected one of {', '.join(ALL_CASES)})")
+    if not 0.0 <= s.phase < 1.0:
+        p.error(f"-phase {s.phase}: expected a fraction of a cell in [0, 1)")
     if s.method != "lbmDem":
         p.error("-method resolvedDemFoam: not set up in this study yet (lbmDem only)")
     return s
@@ -444,10 +492,11 @@ def parse(argv):
 
 def main(argv):
     s = parse(argv)
-    gaps = REDUCED_GAPS if s.reduced else FULL_GAPS
+    gaps = s.gaps or (REDUCED_GAPS if s.reduced else FULL_GAPS)
     os.makedirs(s.work, exist_ok=True)
     os.makedirs(s.results, exist_ok=True)
-    suffix = f"_{collision_label(s)}_tau{s.tau:g}_{s.lubrication}" + ("_reduced" if s.reduced else "")
+    suffix = f"_{collision_label(s)}_tau{s.tau:g}_{s.lubrication}" + phase_label(s) + \
+        ("_reduced" if s.reduced else "")
     for case in s.cases:
         rows, curves = [], []
         for cpd in s.cpds:

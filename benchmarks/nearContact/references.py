@@ -38,14 +38,20 @@ Sources
   is the plane z = 0 below the sphere, F and T the hydrodynamic force and
   torque on the sphere about its centre. Checked here: F_r* = 4/3 T_t* (the
   symmetry of the resistance matrix: 6 pi mu a^2 F_r* = 8 pi mu a^2 T_t*).
+- Sphere parallel to a wall, at every gap: Chaoui, M. & Feuillebois, F. (2003)
+  Creeping flow around a sphere in a shear flow close to a wall. Q. J. Mech.
+  Appl. Math. 56, 381-410: their near-contact expansions (Tables 11 and 13,
+  f = sum_k (A_k ln eps + B_k) eps^k, fitted to the exact bispherical
+  solution) up to 0.2 a and their Pade approximants in a/d (Tables 9 and 12)
+  above. The two agree to 1e-5 over 0.05-1 a, the expansions meet GCB's
+  asymptotics at 0.001 a and the Pade forms Faxen's reflections at 5-10 a
+  (tests/benchmarks/testNearContactReferences.py), which is how the copied
+  coefficients are checked.
 - Sphere parallel to a wall, far from it: Faxen's method of reflections,
   F_t* = -1 / (1 - 9/16 q + 1/8 q^3 - 45/256 q^4 - 1/16 q^5), q = a/d, d the
   centre-to-wall distance (Faucheux & Libchaber 1994, Phys. Rev. E 49, 5158),
   and T_r* = -1 / (1 - 5/16 q^3) (Goldman, Cox & Brenner 1967a, the leading
-  reflection for rotation). The tabulated exact values of O'Neill (1964) and
-  Dean & O'Neill (1963) are not copied into the project (no source at hand to
-  check them against): between the two asymptotic ranges the parallel
-  references are NaN, and the study reports no error there.
+  reflection for rotation): a check of the Pade forms.
 """
 
 import math
@@ -66,10 +72,118 @@ GCB_TRANSLATION_TORQUE = (-1.0 / 10.0, -0.1895)
 GCB_ROTATION_FORCE = (-2.0 / 15.0, -0.2526)
 GCB_ROTATION_TORQUE = (2.0 / 5.0, -0.3817)
 
-#: Gaps (h/a) below which the small-gap asymptotics are used as references
-#: (their next terms are O(eps ln eps)), and above which the far-field forms are
+#: Chaoui & Feuillebois (2003) Tables 11 and 13: the near-contact expansions
+#: f = sum_k (A_k ln(eps) + B_k) eps^k, k = 0..5, as (A_k, B_k)
+CF_TRANSLATION_NEAR = (
+    (-8.0 / 15.0, 0.954293724783876),
+    (-64.0 / 375.0, 0.429450132564500),
+    (0.011595712294862, -0.001897844702304),
+    (-0.002559314461340, 0.002058408405495),
+    (0.002165777707452, 0.000096108639584),
+    (0.000351260314552, -0.001248147281379),
+)
+CF_ROTATION_NEAR = (
+    (-2.0 / 5.0, 0.370892565890165),
+    (-0.528001276176667, 0.340079923061464),
+    (-0.212879560114862, 0.225531274283815),
+    (-0.035965644690736, 0.097897336215370),
+    (-0.006385459746252, 0.005878696055717),
+    (0.000167620439255, 0.001503759398496),
+)
+
+#: Gap (h/a) up to which the near-contact expansions are used, the Pade
+#: approximants above (the two agree to 1e-5 over 0.05-1 a)
+CF_NEAR_LIMIT = 0.2
+
+#: Chaoui & Feuillebois (2003) Table 9: the Pade approximant of f_t^t,
+#: (numerator, denominator) coefficients of (a/d)^k, k = 0, 1, ...
+CF_TRANSLATION_PADE = (
+    (1.0000000000000000, 1.0000000000000000),
+    (0.4908044826583015, -0.0716955173416986),
+    (-5.9089832134410898, -6.1850607349363846),
+    (-3.5131616290239789, -0.0643585714633657),
+    (15.8084387577986870, 17.6701614844569620),
+    (11.3026454259591860, 1.5230014975500095),
+    (-25.4204600037753040, -31.0142617248087940),
+    (-22.1471886954821320, -4.9543202018606971),
+    (27.7560683302883220, 37.7762831912656620),
+    (29.9526704556636040, 8.6523092950119675),
+    (-22.5314407803093640, -34.4875979228363790),
+    (-29.8531751466299120, -9.7299979046697445),
+    (15.1220023457727230, 25.1038379563044960),
+    (22.7366718877015930, 7.4296786502390768),
+    (-9.3218018365645854, -15.2740433268190130),
+    (-13.5313752142074220, -3.8514631848696728),
+    (5.3051235132574242, 7.9065568461965441),
+    (6.4704436057717105, 1.3310163345710742),
+    (-2.4665892743626681, -3.4254372671567435),
+    (-2.6437641575552702, -0.3653047198870711),
+    (0.7771314187961326, 1.2135904493519249),
+    (1.0105989058549130, 0.1773693978765500),
+    (-0.0982971888072048, -0.3562252726334449),
+    (-0.3696484621597229, -0.1215738645617847),
+    (-0.0388403557770505, 0.0924829508022898),
+    (0.1178052153278498, 0.0570985338450345),
+    (0.0239731345108428, -0.0223176692443156),
+    (-0.0296092414452849, -0.0163260360921365),
+    (-0.0051932812835911, 0.0049336345493305),
+    (0.0051959782885691, 0.0024740275532692),
+    (0.0004467306955688, -0.0007151856250505),
+    (-0.0005090795488796, -0.0001540322172991),
+    (-0.0002283634635380, -0.0000432110135947),
+    (0.0001112835192454, 0.0001218740679878),
+    (0.0001947778117732, 0.0000315676817145),
+    (-0.0000777784823648, -0.0000901590239588),
+    (-0.0000608432770399, 0.0000136958535388),
+    (0.0000204062418828, 0.0000157506941068),
+    (0.0000083269893273, -0.0000020983554747),
+)
+
+#: Chaoui & Feuillebois (2003) Table 12: the Pade approximant of c_r^r, as above
+CF_ROTATION_PADE = (
+    (1.0000000000000000, 1.0000000000000000),
+    (-7.5838964357215906, -7.5838964357215906),
+    (-4.5207915154522071, -4.5207915154522071),
+    (67.1126014324299830, 66.8001014324299830),
+    (36.4257465110401740, 38.7957141472031710),
+    (-227.5434101958574600, -226.1306628472786400),
+    (-148.8868387007147800, -169.9181203983491500),
+    (425.6988546482454000, 414.7601777953258900),
+    (322.9424771530482900, 394.3029642171122800),
+    (-511.7610421660615400, -469.1169610571635100),
+    (-433.3830394473827700, -568.1911141292858900),
+    (435.5861115275547500, 347.3528087832515900),
+    (393.9363791481090400, 559.5050863555197800),
+    (-289.7726603465931700, -177.4883257131791400),
+    (-257.2538676239515800, -401.8573592578553100),
+    (169.8215795297231200, 74.3740852975847130),
+    (127.1823575386862300, 223.4938946349586800),
+    (-94.8269310329440460, -37.7348164935060740),
+    (-50.9124722094202300, -103.2373672310176600),
+    (48.3584924238158750, 22.7665029241817970),
+    (18.1172702688163230, 42.6727488787292800),
+    (-20.2524941264342860, -10.3674675169848310),
+    (-6.1301321875823511, -16.2280741114435580),
+    (6.4841086908589745, 2.4385277545819979),
+    (1.8629524433630982, 5.2925499604112982),
+    (-1.6546410482740759, 0.0727424296455357),
+    (-0.4418054918716946, -1.2955329800216224),
+    (0.4474639134552081, -0.1458737659618503),
+    (0.0855305535945268, 0.2286349421460986),
+    (-0.1492902692086656, -0.0234720672648906),
+    (-0.0198209692030472, -0.0497699599389199),
+    (0.0387758704005577, 0.0277057758052075),
+    (-0.0004298844398339, 0.0127677985914393),
+    (-0.0066929563118655, -0.0062955861393704),
+    (0.0026047337056495, -0.0007922566399001),
+    (0.0008666597716715, 0.0007258586021021),
+    (-0.0005406029268510, 0.0000013255383408),
+    (-0.0000112860358089, 0.0000755918974562),
+)
+
+#: Gaps (h/a) below which the cross terms' small-gap asymptotics are used
+#: (their next terms are O(eps ln eps)), and the sliding spheres' leading term
 PARALLEL_NEAR_LIMIT = 0.1
-PARALLEL_FAR_LIMIT = 1.0
 SLIDING_NEAR_LIMIT = 0.05
 
 
@@ -146,26 +260,51 @@ def _gcb(coefficients, eps):
     return slope * math.log(eps) + constant
 
 
+def _cf_near(coefficients, eps):
+    log_eps = math.log(eps)
+    return sum((A * log_eps + B) * eps ** k for k, (A, B) in enumerate(coefficients))
+
+
+def _cf_pade(coefficients, eps):
+    q = 1.0 / (1.0 + eps)
+    numerator = sum(p * q ** k for k, (p, _) in enumerate(coefficients))
+    denominator = sum(r * q ** k for k, (_, r) in enumerate(coefficients))
+    return numerator / denominator
+
+
+def _chaoui_feuillebois(near, pade, eps):
+    return _cf_near(near, eps) if eps <= CF_NEAR_LIMIT else _cf_pade(pade, eps)
+
+
 def parallel_translation_force(eps):
-    """F_t*: sphere translating parallel to a wall without rotating; GCB
-    asymptotics below PARALLEL_NEAR_LIMIT, Faxen above PARALLEL_FAR_LIMIT,
-    NaN between."""
-    if eps <= PARALLEL_NEAR_LIMIT:
-        return _gcb(GCB_TRANSLATION_FORCE, eps)
-    if eps >= PARALLEL_FAR_LIMIT:
-        q = 1.0 / (1.0 + eps)
-        return -1.0 / (1.0 - 9.0 / 16.0 * q + q ** 3 / 8.0 - 45.0 / 256.0 * q ** 4 - q ** 5 / 16.0)
-    return float("nan")
+    """F_t*: sphere translating parallel to a wall without rotating, at every
+    gap (Chaoui & Feuillebois 2003)"""
+    return -_chaoui_feuillebois(CF_TRANSLATION_NEAR, CF_TRANSLATION_PADE, eps)
 
 
 def parallel_rotation_torque(eps):
-    """T_r*: sphere rotating about an axis parallel to the wall, held in place."""
-    if eps <= PARALLEL_NEAR_LIMIT:
-        return _gcb(GCB_ROTATION_TORQUE, eps)
-    if eps >= PARALLEL_FAR_LIMIT:
-        q = 1.0 / (1.0 + eps)
-        return -1.0 / (1.0 - 5.0 / 16.0 * q ** 3)
-    return float("nan")
+    """T_r*: sphere rotating about an axis parallel to the wall, held in
+    place, at every gap (Chaoui & Feuillebois 2003)"""
+    return -_chaoui_feuillebois(CF_ROTATION_NEAR, CF_ROTATION_PADE, eps)
+
+
+def faxen_translation_force(eps):
+    """F_t* by Faxen's reflections, for gaps above a radius"""
+    q = 1.0 / (1.0 + eps)
+    return -1.0 / (1.0 - 9.0 / 16.0 * q + q ** 3 / 8.0 - 45.0 / 256.0 * q ** 4 - q ** 5 / 16.0)
+
+
+def faxen_rotation_torque(eps):
+    q = 1.0 / (1.0 + eps)
+    return -1.0 / (1.0 - 5.0 / 16.0 * q ** 3)
+
+
+def gcb_translation_force(eps):
+    return _gcb(GCB_TRANSLATION_FORCE, eps)
+
+
+def gcb_rotation_torque(eps):
+    return _gcb(GCB_ROTATION_TORQUE, eps)
 
 
 def parallel_translation_torque(eps):

@@ -29,6 +29,11 @@ REDUCED_TOLERANCE = 0.25
 # collision label, lubrication -> the largest |error| held at 8 cells per
 # diameter (measured 18.0% for the normal sweeps at tau 1, normal cut-off 1 cell, benchmarks/nearContact/results/calibration)
 RECOMMENDED = {("trt-nobleTorczynski", "corrected"): 0.20}
+# the same for the sphere driven along the wall, the tangential cut-off 0.15
+# cells (measured worst 7.6%, at 0.05 a: the 10% at 8 cells per
+# diameter, results/calibration/tangentialCutoff0.15)
+RECOMMENDED_TANGENTIAL = {("trt-nobleTorczynski", "corrected"): 0.10}
+TANGENTIAL_CASES = ("wallParallel",)
 RESOLVED_GAP = 0.5
 RESOLVED_TOLERANCE = 0.20  # measured worst 19.5%: TRT tau 0.6, two spheres at 0.5 a
 CALIBRATION_RANGE = (0.5, 2.0)
@@ -97,7 +102,11 @@ def check_committed(folder):
                 continue
             met = "meets" if goal is not None and abs(err) <= goal else "misses"
             print(f"{where}: error {err:+.3f} ({met} the goal {goal})")
-            held = RECOMMENDED.get(key) if cpd == 8 and r.get("case") in REDUCED_CASES else None
+            held = None
+            if cpd == 8 and r.get("case") in REDUCED_CASES:
+                held = RECOMMENDED.get(key)
+            elif cpd == 8 and r.get("case") in TANGENTIAL_CASES:
+                held = RECOMMENDED_TANGENTIAL.get(key)
             if held is not None and abs(err) > held:
                 failures.append(f"{where}: error {err:+.3f} above the measured {held}")
             if (key[1] == "none" and r.get("collision") in ("bgk", "trt-nobleTorczynski")

@@ -60,10 +60,33 @@ class ParallelToWall(unittest.TestCase):
 
     def test_far_forms(self):
         # Faxen: 1 + 9/16 a/d to first order, 1/(1 - 5/16 (a/d)^3) for rotation
-        self.assertAlmostEqual(-R.parallel_translation_force(99.0), 1 + 9 / 16 / 100, delta=1e-4)
-        self.assertAlmostEqual(-R.parallel_rotation_torque(1.0), 1 / (1 - 5 / 128), delta=1e-12)
-        # NaN between the asymptotic ranges: no reference claimed there
-        self.assertTrue(math.isnan(R.parallel_translation_force(0.5)))
+        self.assertAlmostEqual(-R.faxen_translation_force(99.0), 1 + 9 / 16 / 100, delta=1e-4)
+        self.assertAlmostEqual(-R.faxen_rotation_torque(1.0), 1 / (1 - 5 / 128), delta=1e-12)
+
+    def test_chaoui_feuillebois_expansion_and_pade_agree(self):
+        # Two independent tables of the same exact solution: a mistyped
+        # coefficient in either shows as a disagreement in their overlap
+        for eps in (0.05, 0.1, 0.2, 0.5, 1.0):
+            for near, pade in ((R.CF_TRANSLATION_NEAR, R.CF_TRANSLATION_PADE),
+                               (R.CF_ROTATION_NEAR, R.CF_ROTATION_PADE)):
+                self.assertAlmostEqual(R._cf_near(near, eps), R._cf_pade(pade, eps), delta=2e-4)
+
+    def test_chaoui_feuillebois_meets_the_asymptotes(self):
+        # Goldman, Cox & Brenner (1967a) at the smallest gap (its constants
+        # are to three digits), Faxen's reflections far from the wall
+        self.assertAlmostEqual(R.parallel_translation_force(1e-3), R.gcb_translation_force(1e-3),
+                               delta=5e-3)
+        self.assertAlmostEqual(R.parallel_rotation_torque(1e-3), R.gcb_rotation_torque(1e-3),
+                               delta=1e-2)
+        for eps in (5.0, 10.0):
+            self.assertAlmostEqual(R.parallel_translation_force(eps),
+                                   R.faxen_translation_force(eps), delta=1e-4)
+            self.assertAlmostEqual(R.parallel_rotation_torque(eps),
+                                   R.faxen_rotation_torque(eps), delta=1e-4)
+        # Between the asymptotic ranges neither asymptote holds (0.5 a: GCB
+        # 1.328, Faxen 1.615 for translation): the Pade value is pinned
+        self.assertAlmostEqual(-R.parallel_translation_force(0.5), 1.5957, delta=1e-3)
+        self.assertAlmostEqual(-R.parallel_rotation_torque(0.5), 1.1105, delta=1e-3)
 
     def test_sliding_leading_term(self):
         self.assertAlmostEqual(R.two_spheres_sliding(0.01), math.log(100) / 3)
