@@ -3,9 +3,10 @@
 (tutorials/detachment/convergence/detachmentConvergence.py): the observed
 order and the Richardson value on series of known order over the study's
 resolutions 8, 12 and 16, the grid convergence index, a non-monotone set, and
-the relative L2 of a history. Then, when the study's results are committed,
-that its tables hold what the README reports: every goal with its measured
-value and the Richardson rows with finite values."""
+the relative L2 of a history, and the pocket-force study's held scene and
+phase statistics. Then, when the study's results are committed, that its
+tables hold what the README reports: every goal with its measured value, the
+Richardson rows with finite values and steady held-fine forces."""
 import json
 import math
 import os
@@ -68,6 +69,32 @@ if os.path.exists(goals):
         if "demonstrated" in v:
             check(v["demonstrated"] == (v["met"] and v["phaseNoise"] <= v["goal"]),
                   f"goals.json: {key}: a goal is shown only above the grid-phase noise: {v}")
+
+# The pocket-force study: the held scene locks the free fines only, the
+# summary's phase statistics, and the committed table's runs are steady
+import csv  # noqa: E402
+import pocketForce as pf  # noqa: E402
+scene = {"particles": [{"id": 1, "fixed": True}, {"id": 21}], "time": {"end": 1.0},
+         "output": {"directory": "lbmDem", "interval": 0.1}}
+with open(os.path.join(os.environ.get("TMPDIR", "/tmp"), "pocketForceScene.json"), "w") as f:
+    json.dump(scene, f)
+held = pf.held_scene(f.name, 3e-4)
+check(held["particles"][1].get("lockTranslation") is True
+      and "lockTranslation" not in held["particles"][0] and held["time"]["end"] == 3e-4,
+      f"held scene: {held}")
+rows = [{"cells": n, "phase": ph, "fine": "upstream", "fhx_N": v, "fhy_N": 1.0}
+        for n, ph, v in ((8, "phase0", 1.0), (8, "phase1", 3.0), (12, "phase0", 2.0))]
+summary = {(r["fine"], r["component"], r["cells"]): r for r in pf.summary_rows(rows, [8, 12])}
+check(summary[("upstream", "fhx_N", 8)]["mean_N"] == 2.0
+      and abs(summary[("upstream", "fhx_N", 8)]["relStd"] - math.sqrt(2.0) / 2.0) < 1e-12
+      and summary[("upstream", "fhx_N", 12)]["phases"] == 1,
+      f"pocket-force summary: {summary}")
+table = os.path.join(STUDY, "results", "pocketForce.csv")
+if os.path.exists(table):
+    with open(table) as f:
+        for r in csv.DictReader(f):
+            check(float(r["lastChange"]) < 1e-3 and float(r["fhx_N"]) > 0,
+                  f"pocketForce.csv: a run not steady or a fine pushed upstream: {r}")
 
 if failures:
     print("\n".join(failures))

@@ -123,6 +123,12 @@ fines_add_tutorial_test(detachment
     CHECK checkDetachment.py
     FILES ${detachment_files})
 
+# The detachment's Allrun refuses bad options (exit 1, the option named)
+# before it removes or runs anything
+add_test(NAME tutorials.detachment.options
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checkDetachmentOptions.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(tutorials.detachment.options PROPERTIES TIMEOUT 60 LABELS tutorial)
+
 # Paper section 4.3, Figs 19-24, Tables 6-7: liberation through the OpenFOAM
 # case with lbmDem; the quick set (75 Pa, both brines, 1e-4 s)
 set(liberation_files

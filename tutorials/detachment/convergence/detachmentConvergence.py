@@ -68,6 +68,19 @@ for _base in ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-
 # tau 0.6 at the phase that moves tau 1 furthest: is the tau spread the
 # grid phase's?
 SETS["lbm-trt-corrected-8-tau0.6-phase2"] = SETS["lbm-trt-corrected-8-tau0.6"] + (PHASES["phase2"],)
+# The corrected law's tangential cut-off calibrated against Chaoui &
+# Feuillebois's wall-parallel resistance (benchmarks/nearContact: 0.15 cells
+# for TRT, tau 1, 8 cells per diameter, against the case's 0.5), at every
+# grid phase of the 8-cell family and unshifted at 12
+TANGENTIAL_CUTOFF = {}
+CALIBRATED = "lbm-trt-corrected-8-tangential0.15"
+for _name in [n for n in SETS if n.startswith("lbm-trt-corrected-8") and "tau" not in n
+              and "Dem" not in n]:
+    _calibrated = _name.replace("lbm-trt-corrected-8", CALIBRATED)
+    SETS[_calibrated] = SETS[_name]
+    TANGENTIAL_CUTOFF[_calibrated] = 0.15
+SETS["lbm-trt-corrected-12-tangential0.15"] = SETS["lbm-trt-corrected-12"]
+TANGENTIAL_CUTOFF["lbm-trt-corrected-12-tangential0.15"] = 0.15
 # The lattice keys of each collision name (../Allrun options)
 COLLISION_ARGS = {"bgk": [],
                   "trt": ["-collision", "trt", "-solid-weighting", "nobleTorczynski"],
@@ -89,7 +102,8 @@ def set_settings(name):
     shift = SETS[name][6] if len(SETS[name]) > 6 else (0.0, 0.0)
     return {"method": method, "cells": cells, "tau": tau, "collision": collision,
             "lubrication": lubrication, "demFactor": demFactor,
-            "shiftX": shift[0], "shiftZ": shift[1]}
+            "shiftX": shift[0], "shiftZ": shift[1],
+            "tangentialCutoff": TANGENTIAL_CUTOFF.get(name)}
 
 
 def dem_substeps(name, run):
@@ -117,6 +131,8 @@ def run_set(name, runs, end):
                 "-output", os.path.relpath(os.path.join(output, run + ".tmp"), TUTORIAL)]
         if s["method"] == "lbm":
             args += COLLISION_ARGS[s["collision"]]
+        if s["tangentialCutoff"] is not None:
+            args += ["-tangential-cutoff", f"{s['tangentialCutoff']:g}"]
         if s["shiftX"] or s["shiftZ"]:
             args += ["-grid-shift", f"{s['shiftX']:g} {s['shiftZ']:g}"]
         n = dem_substeps(name, run)
@@ -629,7 +645,7 @@ def analyse(runs):
                 histories[(name, run)] = h
     if not histories:
         sys.exit("detachmentConvergence: no results under " + RESULTS)
-    for base in BASES:
+    for base in BASES + (CALIBRATED,):
         for run in runs:
             mean = phase_mean(histories, base, run)
             if mean is not None:

@@ -1,0 +1,202 @@
+#!/usr/bin/env python3
+"""The hydrodynamic force on the two fines held at rest in their pockets, over
+resolution and sub-cell grid phase: is the detachment's grid-phase scatter
+already in the force that starts it?
+
+Usage: convergence/pocketForce [-cells "8 12 16"] [-phases "phase0 phase1 ..."]
+                               [-end T] [-analyse-only]
+
+Each (resolution, phase) builds the attractive case with ../Allrun (TRT, Noble
+& Torczynski's weighting, the corrected lubrication, the grid shift of the
+convergence study's phase; phase0 unshifted), holds both fines in place
+(lockTranslation; rotation is locked in the case) and runs lbmDem until the
+channel flow is steady (default 3e-4 s: 7 times the slowest viscous mode's
+H^2 / (pi^2 nu) = 4e-5 s). The fines' hydrodynamic force at the end, and its
+change over the last tenth of the run (how steady it is), go to
+    results/pocketForce.csv          per resolution, phase and fine
+    results/pocketForceSummary.csv   per fine, component and resolution: the
+                                     phase mean, standard deviation and count;
+                                     the Richardson value of the phase means
+                                     with its uncertainty (the GCI plus the
+                                     16-cell phase noise)
+    results/pocketForce.png
+Run folders: results/pocketForce/<cells>-<phase>/ (not committed).
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+import detachmentConvergence as study
+
+HERE = study.HERE
+RESULTS = study.RESULTS
+RUNS = os.path.join(RESULTS, "pocketForce")
+PHASES = {"phase0": (0.0, 0.0), **study.PHASES}
+FINE_IDS = {21: "upstream", 22: "downstream"}
+COMPONENTS = ("fhx_N", "fhy_N")
+
+
+def build_case(cells, phase, folder):
+    """The case and its scene.json by ../Allrun, with a run of one
+    microsecond (the case is what is wanted, not the run)"""
+    shift = PHASES[phase]
+    out = os.path.relpath(os.path.join(folder, "build"), study.TUTORIAL)
+    args = ["./Allrun", "-end", "1e-6", "-cells", str(cells), "-lubrication", "corrected",
+            "-runs", "attractive", "-output", out] + study.COLLISION_ARGS["trt"]
+    if shift != (0.0, 0.0):
+        args += ["-grid-shift", f"{shift[0]:g} {shift[1]:g}"]
+    subprocess.run(args, cwd=study.TUTORIAL, check=True, stdout=subprocess.DEVNULL)
+    return os.path.join(folder, "build", "attractive", "case", "scene.json")
+
+
+def held_scene(path, end):
+    """The case's scene with the free fines held in place, run to end"""
+    with open(path) as f:
+        scene = json.load(f)
+    for p in scene["particles"]:
+        if not p.get("fixed"):
+            p["lockTranslation"] = True
+    scene["time"]["end"] = end
+    scene["output"] = {**scene["output"], "directory": "held", "interval": end / 20}
+    return scene
+
+
+def run_held(cells, phase, end):
+    folder = os.path.join(RUNS, f"{cells}-{phase}")
+    result = os.path.join(folder, "held", "particles.csv")
+    if os.path.exists(result):
+        print(f"{cells}-{phase}: kept (results exist)")
+        return folder
+    os.makedirs(folder, exist_ok=True)
+    scene = held_scene(build_case(cells, phase, folder), end)
+    with open(os.path.join(folder, "scene.json"), "w") as f:
+        json.dump(scene, f, indent=1)
+    print(f"{cells}-{phase}: lbmDem to {end:g} s", flush=True)
+    with open(os.path.join(folder, "log.lbmDem"), "w") as log:
+        subprocess.run(["lbmDem", "scene.json"], cwd=folder, check=True, stdout=log,
+                       stderr=subprocess.STDOUT)
+    return folder
+
+
+def forces(folder):
+    """Per fine: the force components at the last output and their largest
+    relative change over the last tenth of the run"""
+    with open(os.path.join(folder, "held", "particles.csv")) as f:
+        rows = [r for r in csv.DictReader(f) if int(r["id"]) in FINE_IDS]
+    times = sorted({float(r["time_s"]) for r in rows})
+    last, before = times[-1], [t for t in times if t <= 0.9 * times[-1]][-1]
+    out = {}
+    for pid, fine in FINE_IDS.items():
+        at = {float(r["time_s"]): r for r in rows if int(r["id"]) == pid}
+        end, earlier = at[last], at[before]
+        change = max(abs(float(end[c]) - float(earlier[c])) for c in COMPONENTS) / \
+            math.hypot(*(float(end[c]) for c in COMPONENTS))
+        out[fine] = {**{c: float(end[c]) for c in COMPONENTS}, "lastChange": change}
+    return out
+
+
+def summary_rows(rows, cells_list):
+    """Per fine, component and resolution: the phase mean, standard deviation
+    and count; and the Richardson value of the means (study.richardson) with
+    its uncertainty, the GCI plus the finest's grid-phase noise (in the
+    extrapolated row's std_N)"""
+    out = []
+    for fine in FINE_IDS.values():
+        for comp in COMPONENTS:
+            means, stds, counts = [], [], []
+            for cells in cells_list:
+                values = [r[comp] for r in rows if r["cells"] == cells and r["fine"] == fine]
+                m = sum(values) / len(values) if values else float("nan")
+                std = (math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1))
+                       if len(values) > 1 else float("nan"))
+                means.append(m)
+                stds.append(std if std == std else None)
+                counts.append(len(values))
+                out.append({"fine": fine, "component": comp, "cells": cells,
+                            "phases": len(values), "mean_N": m, "std_N": std,
+                            "relStd": abs(std / m) if m else float("nan")})
+            if len(means) == 3 and all(m == m for m in means):
+                p, value, gci = study.richardson(*means)
+                uncertainty = gci + study.finest_noise(stds, counts)
+                out.append({"fine": fine, "component": comp, "cells": "extrapolated",
+                            "phases": None, "mean_N": value, "std_N": uncertainty,
+                            "relStd": abs(uncertainty / value), "order": p})
+    return out
+
+
+def plot(rows, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
+    for ax, comp in zip(axes, COMPONENTS):
+        for phase, marker in zip(PHASES, "osd^"):
+            pts = [(r["cells"], r[comp]) for r in rows
+                   if r["phase"] == phase and r["fine"] == "upstream"]
+            ax.plot([p[0] for p in pts], [p[1] * 1e12 for p in pts], marker, ls="none",
+                    label=phase, alpha=0.8)
+        ax.set_xlabel("cells per diameter")
+        ax.set_ylabel(comp.replace("_N", "") + " on the upstream fine at rest [pN]")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    fig.suptitle("The fines held in their pockets: hydrodynamic force by resolution and grid "
+                 "phase (TRT, tau 1)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+def write(path, rows):
+    keys = []
+    for r in rows:
+        keys += [k for k in r if k not in keys]
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys, lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+
+
+def main():
+    parser = argparse.ArgumentParser(prog="convergence/pocketForce",
+                                     description=__doc__.split("\n")[0])
+    parser.add_argument("-cells", default="8 12 16")
+    parser.add_argument("-phases", default=" ".join(PHASES))
+    parser.add_argument("-end", type=float, default=3e-4)
+    parser.add_argument("-analyse-only", action="store_true")
+    args = parser.parse_args()
+    try:
+        cells_list = [int(c) for c in args.cells.split()]
+    except ValueError:
+        sys.exit(f"convergence/pocketForce: -cells '{args.cells}': expected even integers")
+    phases = args.phases.split()
+    for phase in phases:
+        if phase not in PHASES:
+            sys.exit(f"convergence/pocketForce: -phases: unknown phase '{phase}' "
+                     f"(expected {', '.join(PHASES)})")
+    rows = []
+    for cells in cells_list:
+        for phase in phases:
+            folder = os.path.join(RUNS, f"{cells}-{phase}")
+            if not args.analyse_only:
+                run_held(cells, phase, args.end)
+            if not os.path.exists(os.path.join(folder, "held", "particles.csv")):
+                continue
+            for fine, f in forces(folder).items():
+                rows.append({"cells": cells, "phase": phase, "fine": fine, **f})
+    if not rows:
+        sys.exit("convergence/pocketForce: no results under " + RUNS)
+    write(os.path.join(RESULTS, "pocketForce.csv"), rows)
+    summary = summary_rows(rows, cells_list)
+    write(os.path.join(RESULTS, "pocketForceSummary.csv"), summary)
+    plot(rows, os.path.join(RESULTS, "pocketForce.png"))
+    for r in summary:
+        print(f"{r['fine']:10s} {r['component']} {r['cells']}: {r['mean_N']:.4g} N, "
+              f"std {r['std_N']:.3g} ({100 * r['relStd']:.1f}%), {r['phases']} phases")
+
+
+if __name__ == "__main__":
+    main()
