@@ -74,11 +74,9 @@ SETS["lbm-trt-corrected-8-tau0.6-phase2"] = SETS["lbm-trt-corrected-8-tau0.6"] +
 # grid phase of the 8-cell family and unshifted at 12
 TANGENTIAL_CUTOFF = {}
 CALIBRATED = "lbm-trt-corrected-8-tangential0.15"
-for _name in [n for n in SETS if n.startswith("lbm-trt-corrected-8") and "tau" not in n
-              and "Dem" not in n]:
-    _calibrated = _name.replace("lbm-trt-corrected-8", CALIBRATED)
-    SETS[_calibrated] = SETS[_name]
-    TANGENTIAL_CUTOFF[_calibrated] = 0.15
+for _suffix in [""] + [f"-{p}" for p in PHASES]:
+    SETS[CALIBRATED + _suffix] = SETS["lbm-trt-corrected-8" + _suffix]
+    TANGENTIAL_CUTOFF[CALIBRATED + _suffix] = 0.15
 SETS["lbm-trt-corrected-12-tangential0.15"] = SETS["lbm-trt-corrected-12"]
 TANGENTIAL_CUTOFF["lbm-trt-corrected-12-tangential0.15"] = 0.15
 # The lattice keys of each collision name (../Allrun options)
@@ -119,6 +117,22 @@ def dem_substeps(name, run):
         return s["demFactor"] * int(json.load(f)["demSubSteps"])
 
 
+def allrun_args(name, run, end, output):
+    """../Allrun's command line for one run of the set name to end, its
+    output in the folder output"""
+    s = set_settings(name)
+    args = ["./Allrun", "-end", str(end), "-method", s["method"], "-cells", str(s["cells"]),
+            "-tau", str(s["tau"]), "-lubrication", s["lubrication"], "-runs", run,
+            "-output", os.path.relpath(output, TUTORIAL)]
+    if s["method"] == "lbm":
+        args += COLLISION_ARGS[s["collision"]]
+    if s["tangentialCutoff"] is not None:
+        args += ["-tangential-cutoff", f"{s['tangentialCutoff']:g}"]
+    if s["shiftX"] or s["shiftZ"]:
+        args += ["-grid-shift", f"{s['shiftX']:g} {s['shiftZ']:g}"]
+    return args
+
+
 def run_set(name, runs, end):
     s = set_settings(name)
     output = os.path.join(RESULTS, name)
@@ -126,15 +140,7 @@ def run_set(name, runs, end):
         print(f"{name}: kept (results exist)")
         return
     for run in runs:
-        args = ["./Allrun", "-end", str(end), "-method", s["method"], "-cells", str(s["cells"]),
-                "-tau", str(s["tau"]), "-lubrication", s["lubrication"], "-runs", run,
-                "-output", os.path.relpath(os.path.join(output, run + ".tmp"), TUTORIAL)]
-        if s["method"] == "lbm":
-            args += COLLISION_ARGS[s["collision"]]
-        if s["tangentialCutoff"] is not None:
-            args += ["-tangential-cutoff", f"{s['tangentialCutoff']:g}"]
-        if s["shiftX"] or s["shiftZ"]:
-            args += ["-grid-shift", f"{s['shiftX']:g} {s['shiftZ']:g}"]
+        args = allrun_args(name, run, end, os.path.join(output, run + ".tmp"))
         n = dem_substeps(name, run)
         if n:
             args += ["-dem-substeps", str(n)]
@@ -159,6 +165,14 @@ def read_history(name, run):
             **{fine: [float(r[f"{fine}_dx_m"]) for r in rows] for fine in FINES}}
 
 
+def mean_std(values):
+    """The mean and the sample standard deviation (None for one value)"""
+    m = sum(values) / len(values)
+    if len(values) < 2:
+        return m, None
+    return m, math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1))
+
+
 def phase_mean(histories, base, run):
     """The mean x history over the grid phases of base that ran, on the
     unshifted set's samples, with the phases' standard deviation (std_<fine>)
@@ -176,11 +190,9 @@ def phase_mean(histories, base, run):
             break
         mean["time"].append(time)
         for f in FINES:
-            m = sum(values[f]) / len(values[f])
-            var = (sum((v - m) ** 2 for v in values[f]) / (len(values[f]) - 1)
-                   if len(values[f]) > 1 else 0.0)
+            m, std = mean_std(values[f])
             mean[f].append(m)
-            mean["std_" + f].append(math.sqrt(var))
+            mean["std_" + f].append(std or 0.0)
     return mean
 
 
@@ -299,9 +311,7 @@ def detachment_time_rows(histories, runs):
                 if not members or any(t is None for t in times):
                     means.append(None)
                     continue
-                m = sum(times) / len(times)
-                std = (math.sqrt(sum((t - m) ** 2 for t in times) / (len(times) - 1))
-                       if len(times) > 1 else None)
+                m, std = mean_std(times)
                 means.append(m)
                 stds.append(std)
                 counts.append(len(times))

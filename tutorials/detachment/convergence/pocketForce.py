@@ -6,9 +6,10 @@ already in the force that starts it?
 Usage: convergence/pocketForce [-cells "8 12 16"] [-phases "phase0 phase1 ..."]
                                [-end T] [-analyse-only]
 
-Each (resolution, phase) builds the attractive case with ../Allrun (TRT, Noble
-& Torczynski's weighting, the corrected lubrication, the grid shift of the
-convergence study's phase; phase0 unshifted), holds both fines in place
+Each (resolution, phase) builds the attractive case with ../Allrun and the
+settings of the convergence study's set lbm-trt-corrected-N[-phaseK] (TRT,
+Noble & Torczynski's weighting, the corrected lubrication, the grid shift of
+the phase; phase0 the unshifted set), holds both fines in place
 (lockTranslation; rotation is locked in the case) and runs lbmDem until the
 channel flow is steady (default 3e-4 s: 7 times the slowest viscous mode's
 H^2 / (pi^2 nu) = 4e-5 s). The fines' hydrodynamic force at the end, and its
@@ -35,20 +36,23 @@ import detachmentConvergence as study
 HERE = study.HERE
 RESULTS = study.RESULTS
 RUNS = os.path.join(RESULTS, "pocketForce")
-PHASES = {"phase0": (0.0, 0.0), **study.PHASES}
+PHASES = ("phase0",) + tuple(study.PHASES)
 FINE_IDS = {21: "upstream", 22: "downstream"}
 COMPONENTS = ("fhx_N", "fhy_N")
 
 
+def study_set(cells, phase):
+    """The convergence study's set of this resolution and grid phase (phase0
+    its unshifted set)"""
+    base = f"lbm-trt-corrected-{cells}"
+    return base if phase == "phase0" else f"{base}-{phase}"
+
+
 def build_case(cells, phase, folder):
-    """The case and its scene.json by ../Allrun, with a run of one
-    microsecond (the case is what is wanted, not the run)"""
-    shift = PHASES[phase]
-    out = os.path.relpath(os.path.join(folder, "build"), study.TUTORIAL)
-    args = ["./Allrun", "-end", "1e-6", "-cells", str(cells), "-lubrication", "corrected",
-            "-runs", "attractive", "-output", out] + study.COLLISION_ARGS["trt"]
-    if shift != (0.0, 0.0):
-        args += ["-grid-shift", f"{shift[0]:g} {shift[1]:g}"]
+    """The case and its scene.json by ../Allrun with the study set's settings,
+    with a run of one microsecond (the case is what is wanted, not the run)"""
+    args = study.allrun_args(study_set(cells, phase), "attractive", 1e-6,
+                             os.path.join(folder, "build"))
     subprocess.run(args, cwd=study.TUTORIAL, check=True, stdout=subprocess.DEVNULL)
     return os.path.join(folder, "build", "attractive", "case", "scene.json")
 
@@ -110,12 +114,11 @@ def summary_rows(rows, cells_list):
             means, stds, counts = [], [], []
             for cells in cells_list:
                 values = [r[comp] for r in rows if r["cells"] == cells and r["fine"] == fine]
-                m = sum(values) / len(values) if values else float("nan")
-                std = (math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1))
-                       if len(values) > 1 else float("nan"))
+                m, std = study.mean_std(values) if values else (float("nan"), None)
                 means.append(m)
-                stds.append(std if std == std else None)
+                stds.append(std)
                 counts.append(len(values))
+                std = float("nan") if std is None else std
                 out.append({"fine": fine, "component": comp, "cells": cells,
                             "phases": len(values), "mean_N": m, "std_N": std,
                             "relStd": abs(std / m) if m else float("nan")})
@@ -168,10 +171,12 @@ def main():
     parser.add_argument("-end", type=float, default=3e-4)
     parser.add_argument("-analyse-only", action="store_true")
     args = parser.parse_args()
-    try:
-        cells_list = [int(c) for c in args.cells.split()]
-    except ValueError:
-        sys.exit(f"convergence/pocketForce: -cells '{args.cells}': expected even integers")
+    cells_list = args.cells.split()
+    for cells in cells_list:
+        if study_set(cells, "phase0") not in study.SETS:
+            sys.exit(f"convergence/pocketForce: -cells: no study set at '{cells}' cells per "
+                     "diameter (expected 8, 12 or 16)")
+    cells_list = [int(c) for c in cells_list]
     phases = args.phases.split()
     for phase in phases:
         if phase not in PHASES:
