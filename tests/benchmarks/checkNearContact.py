@@ -116,11 +116,43 @@ def check_committed(folder):
     return failures
 
 
+# The tangential cut-off calibrated for TRT with Noble and Torczynski's
+# weighting at every tau (calibrate.py, results/calibration/best.csv) and the
+# largest predicted error with it over 0.01-2 a (measured 2.8%, 10.0%, 12.6%
+# at tau 0.6, 1, 1.5: the tau-independence of the calibrated cut-off)
+TANGENTIAL_CUTOFF_CELLS = 0.15
+TANGENTIAL_CALIBRATED_WORST = 0.13
+
+
+def check_calibration(folder):
+    """The committed calibration picks the same tangential cut-off at every
+    tau, within its measured worst error"""
+    failures = []
+    best = os.path.join(folder, "calibration", "best.csv")
+    if not os.path.exists(best):
+        return failures
+    rows = [r for r in rows_of(best)
+            if r["collision"] == "trt-nobleTorczynski" and r["kind"] == "tangential"]
+    taus = sorted(float(r["tau"]) for r in rows)
+    if taus != [0.6, 1.0, 1.5]:
+        failures.append(f"{best}: the tangential calibration has tau {taus}, not 0.6, 1, 1.5")
+    for r in rows:
+        cutoff, worst = number(r, "cutoff_cells"), number(r, "worst")
+        print(f"{best}: tangential cut-off at tau {r['tau']}: {cutoff} cells, worst {worst:.3f}")
+        if cutoff != TANGENTIAL_CUTOFF_CELLS or worst > TANGENTIAL_CALIBRATED_WORST:
+            failures.append(f"{best}: tau {r['tau']}: cut-off {cutoff} cells with worst {worst}, "
+                            f"not {TANGENTIAL_CUTOFF_CELLS} within {TANGENTIAL_CALIBRATED_WORST}")
+    return failures
+
+
 def main(argv):
     if len(argv) != 2 or argv[0] not in ("reduced", "committed"):
         print("usage: checkNearContact.py reduced|committed RESULTS_DIR", file=sys.stderr)
         return 1
-    failures = (check_reduced if argv[0] == "reduced" else check_committed)(argv[1])
+    if argv[0] == "reduced":
+        failures = check_reduced(argv[1])
+    else:
+        failures = check_committed(argv[1]) + check_calibration(argv[1])
     for f in failures:
         print("FAILED: " + f)
     return 1 if failures else 0
