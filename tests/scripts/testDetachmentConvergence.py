@@ -10,6 +10,7 @@ Richardson rows with finite values and steady held-fine forces."""
 import json
 import math
 import os
+import re
 import sys
 
 PROJECT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -59,6 +60,65 @@ check(dc.phase_mean({}, base, "r") is None, "no phase mean without the unshifted
 check(abs(dc.crossing_time(history, "upstream", 1.5) - 1.5) < 1e-12, "crossing at 1.5")
 check(dc.crossing_time(history, "upstream", 5.0) is None, "no crossing past the largest value")
 
+# Committed rows of a set with no history here are kept; a fresh set's replace
+# its committed ones; a phase mean needs every committed phase's history
+fresh = [{"set": "a", "run": "r", "fine": "upstream", "x": 2}]
+committed = [{"set": "a", "run": "r", "fine": "upstream", "x": 1},
+             {"set": "b", "run": "r", "fine": "upstream", "x": 3},
+             {"set": "b", "run": "other", "fine": "upstream", "x": 4}]
+check([(r["set"], r["run"], r["x"]) for r in dc.carried(fresh, committed)]
+      == [("a", "r", 2), ("b", "other", 4), ("b", "r", 3)],
+      f"carried rows: {dc.carried(fresh, committed)}")
+phases = [{"set": base + "-phase1", "run": "r"}]
+check(not dc.complete_phases({(base, "r"): history}, phases, base, "r")
+      and dc.complete_phases({(base, "r"): history, (base + "-phase1", "r"): shifted},
+                             phases, base, "r"),
+      "a phase mean waits for the history of every committed phase")
+points = [{"set": s_, "run": "attractive", "fine": "upstream", "dx_0.5ms_um": v,
+           "dx_1ms_um": v, "dx_2ms_um": v} for s_, v in ((base, 1.0), (base + "-phase2", 3.0))]
+times = [{"set": s_, "run": "attractive", "fine": "upstream", "t_detach_ms": t}
+         for s_, t in ((base, 1.0), (base + "-phase2", 2.0))]
+stats = dc.family_stats(points, times, [base])[0]
+check(stats["phases"] == 2 and stats["dx_2ms_um"] == 2.0
+      and abs(stats["std_2ms_um"] - math.sqrt(2.0)) < 1e-5 and stats["t_detach_ms"] == 1.5,
+      f"family statistics of 1 and 3 um, 1 and 2 ms: {stats}")
+
+# The paired difference: each calibrated set against the 1/2-cell set of the
+# same grid phase (+10% and +30% at two phases, whatever their own scatter)
+calibrated = base + "-tangential0.15"
+pairs = [{"set": s_, "run": "attractive", "fine": "upstream", "dx_2ms_um": v}
+         for s_, v in ((base, 1.0), (calibrated, 1.1), (base + "-phase1", 2.0),
+                       (calibrated + "-phase1", 2.6), (calibrated + "-phase2", 9.0))]
+paired = dc.paired_difference(pairs, calibrated, base)
+check(paired["pairs"] == 2 and abs(paired["pairedDifference"] - 0.2) < 1e-9
+      and abs(paired["std_pairedDifference"] - math.sqrt(0.02)) < 1e-4,
+      f"paired difference of +10% and +30%: {paired}")
+
+# A finished set's history and summary are archived, and read from the
+# archive once its run folder is gone (as in a fresh clone)
+import shutil  # noqa: E402
+import tempfile  # noqa: E402
+scratch = tempfile.mkdtemp()
+dc.RESULTS, dc.HISTORIES = scratch, os.path.join(scratch, "histories")
+runDir = os.path.join(scratch, base, "attractive")
+os.makedirs(os.path.join(runDir, "case", "lbmDem"))
+with open(os.path.join(runDir, "displacement_lbm.csv"), "w") as f:
+    f.write("time_s,upstream_dx_m,downstream_dx_m\n0,0,0\n1e-3,1e-7,2e-7\n")
+with open(os.path.join(runDir, "summary.json"), "w") as f:
+    json.dump({"runs": {"attractive": {"lbm": {"upstreamId": 21, "downstreamId": 22}}}}, f)
+with open(os.path.join(runDir, "case", "lbmDem", "summary.json"), "w") as f:
+    json.dump({"wallTime_s": 12.5}, f)
+dc.archive(base, "attractive")
+shutil.rmtree(os.path.join(scratch, base))
+archived = dc.read_history(base, "attractive")
+check(archived is not None and archived["downstream"] == [0.0, 2e-7]
+      and dc.wall_time(base, "attractive") == 12.5
+      and dc.fine_ids(base, "attractive") == {"upstream": 21, "downstream": 22},
+      f"archived history: {archived}")
+shutil.rmtree(scratch)
+dc.RESULTS, dc.HISTORIES = os.path.join(STUDY, "results"), os.path.join(STUDY, "results",
+                                                                        "histories")
+
 goals = os.path.join(STUDY, "results", "goals.json")
 if os.path.exists(goals):
     with open(goals) as f:
@@ -95,6 +155,30 @@ if os.path.exists(table):
         for r in csv.DictReader(f):
             check(float(r["lastChange"]) < 1e-3 and float(r["fhx_N"]) > 0,
                   f"pocketForce.csv: a run not steady or a fine pushed upstream: {r}")
+
+# The committed tangential cut-off table: each resolution's mean is that of
+# its sets' rows in convergence.csv
+tangential = os.path.join(STUDY, "results", "tangentialCutoff.csv")
+if os.path.exists(tangential):
+    with open(os.path.join(STUDY, "results", "convergence.csv")) as f:
+        sets = list(csv.DictReader(f))
+    with open(tangential) as f:
+        for r in csv.DictReader(f):
+            if r["set"] == "converged":
+                # The 0.5-cell family from its sets' rows is the committed reference
+                if float(r["tangentialCutoff"]) == 0.5:
+                    check(abs(float(r["dx_2ms_um"]) - float(r["reference_2ms_um"])) < 1e-4
+                          and abs(float(r["uncertainty_2ms_um"])
+                                  - float(r["referenceUncertainty_2ms_um"])) < 1e-4,
+                          f"tangentialCutoff.csv: the 0.5-cell family's converged value {r}"
+                          " is not richardson.csv's")
+                continue
+            members = [float(x["dx_2ms_um"]) for x in sets if x["run"] == "attractive"
+                       and x["fine"] == "upstream" and re.fullmatch(
+                           re.escape(r["set"]) + r"(-phase[0-9])?", x["set"])]
+            check(len(members) == int(r["phases"])
+                  and abs(sum(members) / len(members) - float(r["dx_2ms_um"])) < 1e-4,
+                  f"tangentialCutoff.csv: {r['set']}: {r['dx_2ms_um']} against {members}")
 
 if failures:
     print("\n".join(failures))

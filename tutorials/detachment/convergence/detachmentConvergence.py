@@ -3,7 +3,8 @@
 below through ../Allrun, one at a time, and analyses them.
 
 Usage (through ./run): detachmentConvergence.py [-sets "NAME ..."]
-    [-runs "attractive noLubrication"] [-end T] [-analyse-only] [-list]
+    [-runs "attractive noLubrication"] [-end T] [-analyse-only] [-run-only]
+    [-list]
 
 The reference is a convergence study, not the other method: the x
 displacement of each fine at 0.5, 1 and 2 ms from lbmDem with TRT and the
@@ -26,12 +27,14 @@ import json
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TUTORIAL = os.path.dirname(HERE)
 RESULTS = os.path.join(HERE, "results")
+HISTORIES = os.path.join(RESULTS, "histories")
 TIMES = (5e-4, 1e-3, 2e-3)
 # The detachment time: when a fine has moved 0.25 um (an eighth of its
 # radius) downstream, past the 0.5 ms creep in its pocket and into the
@@ -71,14 +74,15 @@ SETS["lbm-trt-corrected-8-tau0.6-phase2"] = SETS["lbm-trt-corrected-8-tau0.6"] +
 # The corrected law's tangential cut-off calibrated against Chaoui &
 # Feuillebois's wall-parallel resistance (benchmarks/nearContact: 0.15 cells
 # for TRT, tau 1, 8 cells per diameter, against the case's 0.5), at every
-# grid phase of the 8-cell family and unshifted at 12
+# grid phase of the family's resolutions
 TANGENTIAL_CUTOFF = {}
-CALIBRATED = "lbm-trt-corrected-8-tangential0.15"
-for _suffix in [""] + [f"-{p}" for p in PHASES]:
-    SETS[CALIBRATED + _suffix] = SETS["lbm-trt-corrected-8" + _suffix]
-    TANGENTIAL_CUTOFF[CALIBRATED + _suffix] = 0.15
-SETS["lbm-trt-corrected-12-tangential0.15"] = SETS["lbm-trt-corrected-12"]
-TANGENTIAL_CUTOFF["lbm-trt-corrected-12-tangential0.15"] = 0.15
+CALIBRATED_BASES = tuple(f"{base}-tangential0.15" for base in
+                         ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16"))
+for _base in CALIBRATED_BASES:
+    for _suffix in [""] + [f"-{p}" for p in PHASES]:
+        SETS[_base + _suffix] = SETS[_base.replace("-tangential0.15", "") + _suffix]
+        TANGENTIAL_CUTOFF[_base + _suffix] = 0.15
+CALIBRATED = CALIBRATED_BASES[0]
 # The lattice keys of each collision name (../Allrun options)
 COLLISION_ARGS = {"bgk": [],
                   "trt": ["-collision", "trt", "-solid-weighting", "nobleTorczynski"],
@@ -152,11 +156,41 @@ def run_set(name, runs, end):
         os.rename(os.path.join(tmp, run), os.path.join(output, run))
         os.rename(os.path.join(tmp, "summary.json"), os.path.join(output, run, "summary.json"))
         subprocess.run(["rm", "-rf", tmp], check=True)
+        archive(name, run)
+
+
+def archive(name, run):
+    """Keeps a set's history and summary (the fines' ids, its wall time) in
+    results/histories/<set>/<run>/, which is committed: the run folders are
+    not, and the analysis then runs from a fresh clone"""
+    source = os.path.join(RESULTS, name, run)
+    history = os.path.join(source, CSV_FILE[set_settings(name)["method"]])
+    if not os.path.exists(history):
+        return
+    target = os.path.join(HISTORIES, name, run)
+    os.makedirs(target, exist_ok=True)
+    shutil.copyfile(history, os.path.join(target, os.path.basename(history)))
+    with open(os.path.join(source, "summary.json")) as f:
+        summary = json.load(f)
+    summary["wallTime_s"] = wall_time(name, run)
+    with open(os.path.join(target, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=1)
+        f.write("\n")
+
+
+def set_file(name, run, filename):
+    """A file of a set's run: in its run folder, else in its archive
+    (archive); None where neither has it"""
+    for folder in (os.path.join(RESULTS, name, run), os.path.join(HISTORIES, name, run)):
+        path = os.path.join(folder, filename)
+        if os.path.exists(path):
+            return path
+    return None
 
 
 def read_history(name, run):
-    path = os.path.join(RESULTS, name, run, CSV_FILE[set_settings(name)["method"]])
-    if not os.path.exists(path):
+    path = set_file(name, run, CSV_FILE[set_settings(name)["method"]])
+    if path is None:
         return None
     with open(path) as f:
         rows = list(csv.DictReader(f))
@@ -226,6 +260,12 @@ def wall_time(name, run):
     if name.endswith(MEAN):
         return float("nan")
     case = os.path.join(RESULTS, name, run, "case")
+    if not os.path.isdir(case):
+        archived = set_file(name, run, "summary.json")
+        if archived is None:
+            return float("nan")
+        with open(archived) as f:
+            return float(json.load(f).get("wallTime_s", "nan"))
     summary = os.path.join(case, "lbmDem", "summary.json")
     if os.path.exists(summary):
         with open(summary) as f:
@@ -487,7 +527,7 @@ def goals(histories, richardsonRows, detachRows, runs):
 
 def fine_ids(name, run):
     """The particle ids of the upstream and downstream fine (analyseDetachment)"""
-    with open(os.path.join(RESULTS, name, run, "summary.json")) as f:
+    with open(set_file(name, run, "summary.json")) as f:
         r = json.load(f)["runs"][run][set_settings(name)["method"]]
     return {"upstream": r["upstreamId"], "downstream": r["downstreamId"]}
 
@@ -646,30 +686,252 @@ def plot_speed_accuracy(rows, path):
     fig.savefig(path, dpi=120)
 
 
-def analyse(runs):
+def read_committed(filename):
+    """The rows of a committed table (strings), [] where there is none"""
+    path = os.path.join(RESULTS, filename)
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def carried(rows, committed, order=lambda r: (r["set"], r["run"])):
+    """rows with the committed rows of each set and run they lack added: a
+    set whose history is not here (run before the histories were kept), or
+    a run not analysed this time, keeps its committed figures instead of
+    leaving the tables"""
+    have = {(r["set"], r["run"]) for r in rows}
+    kept = [r for r in committed if (r["set"], r["run"]) not in have]
+    return sorted(rows + kept, key=order)
+
+
+def table_order(row):
+    """detachment_time_rows' order: each set's rows by name, then the
+    phase means and the converged values by run, fine and resolution"""
+    if row["set"] == "converged" or row["set"].endswith(MEAN):
+        mean = row["set"].endswith(MEAN)
+        return (1, row["run"], FINES.index(row["fine"]),
+                BASES.index(row["set"][:-len(MEAN)]) if mean else len(BASES))
+    return (0, row["set"], row["run"])
+
+
+def complete_phases(histories, committed, base, run):
+    """True where every grid phase of base the committed table names (and
+    the unshifted set) has its history here: a phase mean of fewer members
+    would replace the committed one with a different mean"""
+    names = {r["set"] for r in committed if r["run"] == run}
+    members = [base] + [f"{base}-{p}" for p in PHASES if f"{base}-{p}" in names]
+    return all((n, run) in histories for n in members)
+
+
+def family_stats(rows, detachRows, bases, fine="upstream"):
+    """Per resolution of a family (bases, coarse to fine): the grid phases
+    run, the mean and sample standard deviation of the fine's x at 0.5, 1
+    and 2 ms and of its detachment time, from each set's own row (committed
+    or fresh)"""
+    out = []
+    for base in bases:
+        members = [base] + [f"{base}-{p}" for p in PHASES]
+        points = [r for r in rows if r["set"] in members and r["run"] == "attractive"
+                  and r["fine"] == fine]
+        times = [float(r["t_detach_ms"]) for r in detachRows if r["set"] in members
+                 and r["run"] == "attractive" and r["fine"] == fine and r.get("t_detach_ms")]
+        if not points:
+            continue
+        row = {"set": base, "cells": set_settings(base)["cells"],
+               "tangentialCutoff": set_settings(base)["tangentialCutoff"] or 0.5,
+               "phases": len(points)}
+        for time in TIMES:
+            key = f"dx_{time * 1e3:g}ms_um"
+            m, std = mean_std([float(r[key]) for r in points])
+            row[key], row[key.replace("dx_", "std_")] = round(m, 5), std and round(std, 5)
+        if len(times) == len(points):
+            m, std = mean_std(times)
+            row["t_detach_ms"], row["std_t_detach_ms"] = round(m, 5), std and round(std, 5)
+        out.append(row)
+    return out
+
+
+def family_converged(stats):
+    """The Richardson value of a family's phase means at 8, 12 and 16 cells
+    per diameter (family_stats), x at 2 ms and the detachment time, each
+    with its uncertainty: the GCI plus the finest's grid-phase noise
+    (finest_noise); [] without the three"""
+    if [r["cells"] for r in stats] != [8, 12, 16]:
+        return []
+    row = {"set": "converged", "cells": None, "tangentialCutoff": stats[0]["tangentialCutoff"],
+           "phases": "/".join(str(r["phases"]) for r in stats)}
+    for key, std in (("dx_2ms_um", "std_2ms_um"), ("t_detach_ms", "std_t_detach_ms")):
+        if any(r.get(key) is None for r in stats):
+            continue
+        p, value, uncertainty = richardson(*[r[key] for r in stats])
+        noise = finest_noise([r.get(std) for r in stats], [r["phases"] for r in stats])
+        row[key] = round(value, 5)
+        row[key.replace("dx_", "uncertainty_").replace("t_detach", "uncertainty_t_detach")] = \
+            round(uncertainty + noise, 5)
+        row["order_" + key] = p and round(p, 3)
+    return [row]
+
+
+def paired_difference(rows, changed, base, key="dx_2ms_um", fine="upstream"):
+    """The set changed against the set base at the same grid phase (the
+    unshifted sets and each -phaseK both have), relative to base: the mean
+    and sample standard deviation over the pairs. A pair shares its cells'
+    coverage, so the grid-phase scatter, which is most of a single run's
+    uncertainty, largely cancels in it"""
+    def value(name):
+        return next((float(r[key]) for r in rows if r["set"] == name and r["run"] == "attractive"
+                     and r["fine"] == fine and r.get(key) not in (None, "")), None)
+    diffs = []
+    for suffix in [""] + [f"-{p}" for p in PHASES]:
+        a, b = value(changed + suffix), value(base + suffix)
+        if a is not None and b is not None:
+            diffs.append((a - b) / b)
+    if not diffs:
+        return {}
+    m, std = mean_std(diffs)
+    return {"pairs": len(diffs), "pairedDifference": round(m, 4),
+            "std_pairedDifference": std and round(std, 4)}
+
+
+#: The settings compared pair by pair (paired_difference): each changed set
+#: against its base, at 2 ms and on the detachment time
+PAIRS = ([(f"{c}", c.replace("-tangential0.15", "")) for c in CALIBRATED_BASES]
+         + [("lbm-trt-corrected-8-tau0.6", "lbm-trt-corrected-8"),
+            ("lbm-trt-corrected-8-tau1.5", "lbm-trt-corrected-8"),
+            ("lbm-bgk-corrected-8", "lbm-trt-corrected-8"),
+            ("lbm-bgk-paper-8", "lbm-trt-corrected-8")])
+
+
+def paired_rows(rows, detachRows):
+    """paired_difference of each PAIRS entry on x at 2 ms and on the
+    detachment time"""
+    out = []
+    for changed, base in PAIRS:
+        x = paired_difference(rows, changed, base)
+        t = paired_difference(detachRows, changed, base, key="t_detach_ms")
+        if x:
+            out.append({"set": changed, "base": base, "pairs": x["pairs"],
+                        "difference_2ms": x["pairedDifference"],
+                        "std_difference_2ms": x["std_pairedDifference"],
+                        "difference_tDetach": t.get("pairedDifference"),
+                        "std_difference_tDetach": t.get("std_pairedDifference")})
+    return out
+
+
+def tangential_rows(rows, detachRows, richardsonRows):
+    """The 0.5-cell family against the calibrated tangential cut-off's
+    (CALIBRATED_BASES) at each resolution, each with its error at 2 ms from
+    the converged reference of the 0.5-cell family (richardsonRows)"""
+    ref = next((r for r in richardsonRows if r["run"] == "attractive"
+                and r["fine"] == "upstream" and float(r["time_ms"]) == TIMES[-1] * 1e3), None)
+    out = []
+    for bases in (BASES, CALIBRATED_BASES):
+        stats = family_stats(rows, detachRows, bases)
+        out += stats + family_converged(stats)
+    for row in out:
+        if row["set"] in CALIBRATED_BASES:
+            pair = paired_difference(rows, row["set"], row["set"].replace("-tangential0.15", ""))
+            if pair:
+                row.update({"pairs": pair["pairs"],
+                            "pairedDifference_2ms": pair["pairedDifference"],
+                            "std_pairedDifference_2ms": pair["std_pairedDifference"]})
+    paired = [r.get("pairedDifference_2ms") for r in out if r["set"] in CALIBRATED_BASES]
+    converged = next((r for r in out if r["set"] == "converged"
+                      and r["tangentialCutoff"] == 0.15), None)
+    if converged is not None and len(paired) == 3 and None not in paired:
+        # Do the two families meet as the cell shrinks? The paired
+        # difference's own Richardson value (0 where they do)
+        p, value, uncertainty = richardson(*paired)
+        converged.update({"pairedDifference_2ms": round(value, 4),
+                          "uncertainty_pairedDifference_2ms": round(uncertainty, 4),
+                          "order_pairedDifference_2ms": p and round(p, 3)})
+    for row in out:
+        if ref is not None:
+            value = float(ref["extrapolated_um"])
+            row["reference_2ms_um"] = round(value, 5)
+            row["referenceUncertainty_2ms_um"] = round(float(ref["uncertainty_um"]), 5)
+            row["error_2ms"] = round((row["dx_2ms_um"] - value) / value, 4)
+    return out
+
+
+def plot_tangential(rows, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.3))
+    for cutoff, colour, offset in ((0.5, "C0", -0.1), (0.15, "C1", 0.1)):
+        family = [r for r in rows if r["tangentialCutoff"] == cutoff and r["cells"]]
+        for ax, key, std in zip(axes, ("dx_2ms_um", "t_detach_ms"),
+                                ("std_2ms_um", "std_t_detach_ms")):
+            pts = [r for r in family if r.get(key) is not None]
+            ax.errorbar([r["cells"] + offset for r in pts], [r[key] for r in pts],
+                        yerr=[r.get(std) or 0.0 for r in pts],
+                        fmt="o-", color=colour, capsize=3,
+                        label=f"tangential cut-off {cutoff:g} cells "
+                              f"({'/'.join(str(r['phases']) for r in pts)} phases)")
+    if rows and "reference_2ms_um" in rows[0]:
+        ref, err = rows[0]["reference_2ms_um"], rows[0]["referenceUncertainty_2ms_um"]
+        axes[0].axhspan(ref - err, ref + err, color="0.85",
+                        label="converged reference (0.5 cells) and its uncertainty")
+    axes[0].set_ylabel("upstream fine's x at 2 ms [um]")
+    axes[1].set_ylabel("detachment time (x = 0.25 um) [ms]")
+    for ax in axes:
+        ax.set_xlabel("cells per diameter")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle("Detachment (TRT, corrected lubrication, tau 1): phase mean +- standard "
+                 "deviation", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+def read_histories(runs):
     histories = {}
     for name in SETS:
         for run in runs:
             h = read_history(name, run)
             if h is not None:
                 histories[(name, run)] = h
-    if not histories:
+    return histories
+
+
+def analyse(runs):
+    histories = read_histories(runs)
+    for name, run in list(histories):
+        if os.path.isdir(os.path.join(RESULTS, name, run)):
+            archive(name, run)
+    committed = {f: read_committed(f) for f in ("convergence.csv", "detachmentTime.csv",
+                                                "richardson.csv")}
+    if not histories and not committed["convergence.csv"]:
         sys.exit("detachmentConvergence: no results under " + RESULTS)
-    for base in BASES + (CALIBRATED,):
+    for base in BASES + CALIBRATED_BASES:
         for run in runs:
             mean = phase_mean(histories, base, run)
-            if mean is not None:
+            if mean is not None and complete_phases(histories, committed["convergence.csv"],
+                                                    base, run):
                 histories[(base + MEAN, run)] = mean
     rRows = richardson_rows(histories, runs)
-    write_csv(os.path.join(RESULTS, "convergence.csv"), displacement_rows(histories, runs))
-    if rRows:
-        write_csv(os.path.join(RESULTS, "richardson.csv"), rRows)
+    rows = carried(displacement_rows(histories, runs), committed["convergence.csv"])
+    write_csv(os.path.join(RESULTS, "convergence.csv"), rows)
+    detachRows = carried(detachment_time_rows(histories, runs), committed["detachmentTime.csv"],
+                         table_order)
+    write_csv(os.path.join(RESULTS, "detachmentTime.csv"), detachRows)
+    tangential = tangential_rows(rows, detachRows, rRows or committed["richardson.csv"])
+    write_csv(os.path.join(RESULTS, "tangentialCutoff.csv"), tangential)
+    write_csv(os.path.join(RESULTS, "pairedDifference.csv"), paired_rows(rows, detachRows))
+    plot_tangential(tangential, os.path.join(RESULTS, "tangentialCutoff.png"))
+    if not rRows:
+        print("detachmentConvergence: the family's histories are not all here; its "
+              "converged values (richardson.csv, reference_*.csv, goals.json, "
+              "speedAccuracy.*, convergence.png) are kept as committed")
+        print("Results: " + RESULTS)
+        return
+    write_csv(os.path.join(RESULTS, "richardson.csv"), rRows)
     for run in runs:
         reference = reference_history(histories, rRows, run)
         if reference:
             write_csv(os.path.join(RESULTS, f"reference_{run}.csv"), reference)
-    detachRows = detachment_time_rows(histories, runs)
-    write_csv(os.path.join(RESULTS, "detachmentTime.csv"), detachRows)
     speed = speed_accuracy_rows(histories, rRows, "attractive")
     if speed:
         write_csv(os.path.join(RESULTS, "speedAccuracy.csv"), speed)
@@ -693,6 +955,8 @@ def main():
     parser.add_argument("-runs", default="attractive noLubrication")
     parser.add_argument("-end", type=float, default=2e-3)
     parser.add_argument("-analyse-only", action="store_true")
+    parser.add_argument("-run-only", action="store_true",
+                        help="run the sets and leave the analysis to a later -analyse-only")
     parser.add_argument("-list", action="store_true")
     args = parser.parse_args()
     if args.list:
@@ -707,7 +971,8 @@ def main():
     if not args.analyse_only:
         for name in sets:
             run_set(name, runs, args.end)
-    analyse(runs)
+    if not args.run_only:
+        analyse(runs)
 
 
 if __name__ == "__main__":
