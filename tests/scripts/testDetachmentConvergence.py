@@ -69,6 +69,16 @@ committed = [{"set": "a", "run": "r", "fine": "upstream", "x": 1},
 check([(r["set"], r["run"], r["x"]) for r in dc.carried(fresh, committed)]
       == [("a", "r", 2), ("b", "other", 4), ("b", "r", 3)],
       f"carried rows: {dc.carried(fresh, committed)}")
+# A rerun's figure that needs an absent family (L2_vs_16) comes from its
+# committed row, only where that row is of the same run
+same = {"set": "a", "run": "r", "fine": "upstream", "L2_vs_16": None,
+        **{f"dx_{t}ms_um": 0.5 for t in ("0.5", "1", "2")}}
+committedRow = {**{k: str(v) for k, v in same.items()}, "L2_vs_16": "0.17"}
+other = {**same, "dx_2ms_um": 0.6}
+dc.keep_uncomputed(same, [committedRow])
+dc.keep_uncomputed(other, [committedRow])
+check(same["L2_vs_16"] == "0.17" and other["L2_vs_16"] is None,
+      f"uncomputed figures kept only for the same run: {same}, {other}")
 phases = [{"set": base + "-phase1", "run": "r"}]
 check(not dc.complete_phases({(base, "r"): history}, phases, base, "r")
       and dc.complete_phases({(base, "r"): history, (base + "-phase1", "r"): shifted},

@@ -83,6 +83,10 @@ for _base in CALIBRATED_BASES:
         SETS[_base + _suffix] = SETS[_base.replace("-tangential0.15", "") + _suffix]
         TANGENTIAL_CUTOFF[_base + _suffix] = 0.15
 CALIBRATED = CALIBRATED_BASES[0]
+# The tangential cut-off of every other set with the corrected law: the 1/2
+# cell the case had when the family was run (the case now has the
+# calibrated 0.15), passed explicitly so that the sets keep their meaning
+HALF_CELL = 0.5
 # The lattice keys of each collision name (../Allrun options)
 COLLISION_ARGS = {"bgk": [],
                   "trt": ["-collision", "trt", "-solid-weighting", "nobleTorczynski"],
@@ -105,7 +109,8 @@ def set_settings(name):
     return {"method": method, "cells": cells, "tau": tau, "collision": collision,
             "lubrication": lubrication, "demFactor": demFactor,
             "shiftX": shift[0], "shiftZ": shift[1],
-            "tangentialCutoff": TANGENTIAL_CUTOFF.get(name)}
+            "tangentialCutoff": TANGENTIAL_CUTOFF.get(
+                name, HALF_CELL if lubrication == "corrected" else None)}
 
 
 def dem_substeps(name, run):
@@ -702,7 +707,27 @@ def carried(rows, committed, order=lambda r: (r["set"], r["run"])):
     leaving the tables"""
     have = {(r["set"], r["run"]) for r in rows}
     kept = [r for r in committed if (r["set"], r["run"]) not in have]
+    for r in rows:
+        keep_uncomputed(r, committed)
+    for r in kept:
+        if "tangentialCutoff" in r and (r["set"].endswith(MEAN) or r["set"] in SETS):
+            r["tangentialCutoff"] = set_settings(r["set"])["tangentialCutoff"]
     return sorted(rows + kept, key=order)
+
+
+def keep_uncomputed(row, committed):
+    """Fills a fresh row's figures that cannot be computed here (a history
+    against a family whose histories are not here: L2_vs_16) from its
+    committed row, where that row is of the same run (its x at 0.5, 1 and 2 ms
+    equal to the digits written)"""
+    old = next((c for c in committed if (c["set"], c["run"], c.get("fine"))
+                == (row["set"], row["run"], row.get("fine"))), None)
+    keys = [f"dx_{t * 1e3:g}ms_um" for t in TIMES]
+    if old is None or any(k not in row or str(row[k]) != old.get(k) for k in keys):
+        return
+    for key, value in row.items():
+        if value is None and old.get(key) not in (None, ""):
+            row[key] = old[key]
 
 
 def table_order(row):
@@ -739,7 +764,7 @@ def family_stats(rows, detachRows, bases, fine="upstream"):
         if not points:
             continue
         row = {"set": base, "cells": set_settings(base)["cells"],
-               "tangentialCutoff": set_settings(base)["tangentialCutoff"] or 0.5,
+               "tangentialCutoff": set_settings(base)["tangentialCutoff"],
                "phases": len(points)}
         for time in TIMES:
             key = f"dx_{time * 1e3:g}ms_um"
@@ -855,11 +880,36 @@ def tangential_rows(rows, detachRows, richardsonRows):
     return out
 
 
+def plot_paired(ax, rows):
+    """The calibrated cut-off against 1/2 cell at the same grid phases, per
+    resolution, with its Richardson value"""
+    pts = [r for r in rows if r["set"] in CALIBRATED_BASES and "pairedDifference_2ms" in r]
+    ax.errorbar([r["cells"] for r in pts], [100 * r["pairedDifference_2ms"] for r in pts],
+                yerr=[100 * (r.get("std_pairedDifference_2ms") or 0.0) for r in pts],
+                fmt="o-", color="C1", capsize=3,
+                label="0.15 against 1/2 cell, same grid phases (" +
+                      "/".join(str(r["pairs"]) for r in pts) + " pairs)")
+    converged = next((r for r in rows if r["set"] == "converged"
+                      and "uncertainty_pairedDifference_2ms" in r), None)
+    if converged is not None:
+        value, err = (100 * converged[k] for k in ("pairedDifference_2ms",
+                                                   "uncertainty_pairedDifference_2ms"))
+        ax.axhspan(value - err, value + err, color="C1", alpha=0.2,
+                   label=f"Richardson: {value:+.1f} +- {err:.1f}%")
+    ax.axhline(0.0, color="0.5", lw=0.6)
+    ax.set_xlabel("cells per diameter")
+    ax.set_ylabel("paired difference of x at 2 ms [%]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+
+
 def plot_tangential(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.3))
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.3))
+    plot_paired(axes[2], rows)
+    axes = axes[:2]
     for cutoff, colour, offset in ((0.5, "C0", -0.1), (0.15, "C1", 0.1)):
         family = [r for r in rows if r["tangentialCutoff"] == cutoff and r["cells"]]
         for ax, key, std in zip(axes, ("dx_2ms_um", "t_detach_ms"),
