@@ -73,8 +73,8 @@ for _base in ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-
 SETS["lbm-trt-corrected-8-tau0.6-phase2"] = SETS["lbm-trt-corrected-8-tau0.6"] + (PHASES["phase2"],)
 # The corrected law's tangential cut-off calibrated against Chaoui &
 # Feuillebois's wall-parallel resistance (benchmarks/nearContact: 0.15 cells
-# for TRT, tau 1, 8 cells per diameter, against the case's 0.5), at every
-# grid phase of the family's resolutions
+# for TRT at tau 0.6, 1 and 1.5), at every grid phase of the family's
+# resolutions
 TANGENTIAL_CUTOFF = {}
 CALIBRATED_BASES = tuple(f"{base}-tangential0.15" for base in
                          ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16"))
@@ -82,7 +82,6 @@ for _base in CALIBRATED_BASES:
     for _suffix in [""] + [f"-{p}" for p in PHASES]:
         SETS[_base + _suffix] = SETS[_base.replace("-tangential0.15", "") + _suffix]
         TANGENTIAL_CUTOFF[_base + _suffix] = 0.15
-CALIBRATED = CALIBRATED_BASES[0]
 # The tangential cut-off of every other set with the corrected law: the 1/2
 # cell the case had when the family was run (the case now has the
 # calibrated 0.15), passed explicitly so that the sets keep their meaning
@@ -821,7 +820,7 @@ def paired_difference(rows, changed, base, key="dx_2ms_um", fine="upstream"):
 
 #: The settings compared pair by pair (paired_difference): each changed set
 #: against its base, at 2 ms and on the detachment time
-PAIRS = ([(f"{c}", c.replace("-tangential0.15", "")) for c in CALIBRATED_BASES]
+PAIRS = ([(c, c.replace("-tangential0.15", "")) for c in CALIBRATED_BASES]
          + [("lbm-trt-corrected-8-tau0.6", "lbm-trt-corrected-8"),
             ("lbm-trt-corrected-8-tau1.5", "lbm-trt-corrected-8"),
             ("lbm-bgk-corrected-8", "lbm-trt-corrected-8"),
@@ -844,10 +843,11 @@ def paired_rows(rows, detachRows):
     return out
 
 
-def tangential_rows(rows, detachRows, richardsonRows):
+def tangential_rows(rows, detachRows, richardsonRows, pairedRows):
     """The 0.5-cell family against the calibrated tangential cut-off's
     (CALIBRATED_BASES) at each resolution, each with its error at 2 ms from
-    the converged reference of the 0.5-cell family (richardsonRows)"""
+    the converged reference of the 0.5-cell family (richardsonRows) and the
+    calibrated sets' paired difference (pairedRows, paired_rows)"""
     ref = next((r for r in richardsonRows if r["run"] == "attractive"
                 and r["fine"] == "upstream" and float(r["time_ms"]) == TIMES[-1] * 1e3), None)
     out = []
@@ -855,12 +855,10 @@ def tangential_rows(rows, detachRows, richardsonRows):
         stats = family_stats(rows, detachRows, bases)
         out += stats + family_converged(stats)
     for row in out:
-        if row["set"] in CALIBRATED_BASES:
-            pair = paired_difference(rows, row["set"], row["set"].replace("-tangential0.15", ""))
-            if pair:
-                row.update({"pairs": pair["pairs"],
-                            "pairedDifference_2ms": pair["pairedDifference"],
-                            "std_pairedDifference_2ms": pair["std_pairedDifference"]})
+        pair = next((p for p in pairedRows if p["set"] == row["set"]), None)
+        if row["set"] in CALIBRATED_BASES and pair is not None:
+            row.update({"pairs": pair["pairs"], "pairedDifference_2ms": pair["difference_2ms"],
+                        "std_pairedDifference_2ms": pair["std_difference_2ms"]})
     paired = [r.get("pairedDifference_2ms") for r in out if r["set"] in CALIBRATED_BASES]
     converged = next((r for r in out if r["set"] == "converged"
                       and r["tangentialCutoff"] == 0.15), None)
@@ -967,9 +965,10 @@ def analyse(runs):
     detachRows = carried(detachment_time_rows(histories, runs), committed["detachmentTime.csv"],
                          table_order)
     write_csv(os.path.join(RESULTS, "detachmentTime.csv"), detachRows)
-    tangential = tangential_rows(rows, detachRows, rRows or committed["richardson.csv"])
+    paired = paired_rows(rows, detachRows)
+    write_csv(os.path.join(RESULTS, "pairedDifference.csv"), paired)
+    tangential = tangential_rows(rows, detachRows, rRows or committed["richardson.csv"], paired)
     write_csv(os.path.join(RESULTS, "tangentialCutoff.csv"), tangential)
-    write_csv(os.path.join(RESULTS, "pairedDifference.csv"), paired_rows(rows, detachRows))
     plot_tangential(tangential, os.path.join(RESULTS, "tangentialCutoff.png"))
     if not rRows:
         print("detachmentConvergence: the family's histories are not all here; its "
