@@ -448,7 +448,7 @@ def parse(argv):
     p.add_argument("-tau", type=float, default=1.0)
     p.add_argument("-collision", default="bgk", choices=["bgk", "trt"])
     p.add_argument("-solidWeighting", default=None,
-                   choices=["nobleTorczynski", "fixedPermeability"],
+                   choices=["nobleTorczynski", "fixedPermeability", "nobleTorczynskiTau1"],
                    help="fluid.solidWeighting (default: the collision's own)")
     p.add_argument("-magic", type=float, default=None)
     p.add_argument("-lubrication", default="paper", choices=["paper", "corrected", "none"])

@@ -243,7 +243,9 @@ DragResult measureK(double phi, double Kref, double cellsPerDiameter, SolidColli
     s.centre = Eigen::Vector3d::Constant(0.5*L*units.dx);
     s.radius = r.a*units.dx;
     ib.update({s});
-    const double fluidWeight = L3 - ib.totalWeight();
+    // The cells the body force acts on: the uncovered ones and each covered
+    // cell's share (1 - B_n with Noble and Torczynski's weighting)
+    const double fluidWeight = L3 - double(ib.cellCount()) + ib.totalForceShare();
 
     auto superficial = [&]() {
         const MacroscopicFields f = lattice.fields();
@@ -385,7 +387,12 @@ namespace
 
 const char* name(PartialWeighting w)
 {
-    return w == PartialWeighting::fixedPermeability ? "fixedPermeability" : "nobleTorczynski";
+    switch (w)
+    {
+        case PartialWeighting::fixedPermeability: return "fixedPermeability";
+        case PartialWeighting::nobleTorczynskiTau1: return "nobleTorczynskiTau1";
+        default: return "nobleTorczynski";
+    }
 }
 
 struct StudyRow
@@ -417,6 +424,86 @@ TEST(ImmersedBoundary, ZickHomsyDragTrtFixedPermeability)
             EXPECT_NEAR(r.balance, 1.0, 1e-3);
             EXPECT_LT(std::abs(err), 0.06) << "tau " << tau << ", phi " << ref.phi;
         }
+}
+
+// Noble and Torczynski's tau-1 cell at every tau: at tau 1 their B and the
+// bulk's rates; elsewhere the Darcy friction D = B/(1 - B/2) and the
+// effective tau+ - 1/2 scale as t = tau - 1/2, the effective tau- - 1/2 as
+// 1/t, so the cell's Lambda is the one it has at tau 1; a fully covered cell
+// is solid only from tau 1 on
+TEST(ImmersedBoundary, NobleTorczynskiTau1Cell)
+{
+    const double magic = trtMagicDefault;
+    auto friction = [](double B) { return B/(1.0 - 0.5*B); };
+    struct Effective
+    {
+        double tauPlus, tauMinus;
+    };
+    auto effective = [&](double eps, double tau) {
+        const double B = nobleTorczynskiTau1Weight(eps, tau);
+        const RelaxationRates r = nobleTorczynskiTau1Rates(eps, tau, magic);
+        return Effective{1.0/((1.0 - B)*r.omega), 1.0/((1.0 - B)*r.omegaMinus + 2.0*B)};
+    };
+    for (const double eps : {0.0, 0.1, 0.5, 0.9, 0.999})
+    {
+        EXPECT_NEAR(nobleTorczynskiTau1Weight(eps, 1.0), noblePartialWeight(eps, 1.0), 1e-15);
+        const RelaxationRates one = nobleTorczynskiTau1Rates(eps, 1.0, magic);
+        EXPECT_NEAR(one.omega, 1.0, 1e-12) << "eps " << eps;
+        EXPECT_NEAR(one.omegaMinus, trtOmegaMinus(1.0, magic), 1e-12) << "eps " << eps;
+        const Effective e1 = effective(eps, 1.0);
+        for (const double tau : {0.51, 0.6, 0.8})
+        {
+            const double t = tau - 0.5;
+            EXPECT_NEAR(friction(nobleTorczynskiTau1Weight(eps, tau))/t,
+                        friction(noblePartialWeight(eps, 1.0))/0.5, 1e-12)
+                << "eps " << eps << ", tau " << tau;
+            const Effective e = effective(eps, tau);
+            EXPECT_NEAR((e.tauPlus - 0.5)/t, (e1.tauPlus - 0.5)/0.5, 1e-9*(e1.tauPlus/t));
+            EXPECT_NEAR((e.tauPlus - 0.5)*(e.tauMinus - 0.5),
+                        (e1.tauPlus - 0.5)*(e1.tauMinus - 0.5), 1e-9)
+                << "eps " << eps << ", tau " << tau << ": the cell's Lambda";
+        }
+        EXPECT_LE(nobleTorczynskiTau1Weight(eps, 3.0), 1.0);
+    }
+    // Fully covered: D = 4 t, B = 4 t/(1 + 2 t): 1/3 at tau 0.6, 1 at tau 1
+    EXPECT_NEAR(nobleTorczynskiTau1Weight(1.0, 0.6), 1.0/3.0, 1e-15);
+    EXPECT_NEAR(nobleTorczynskiTau1Weight(1.0, 1.0), 1.0, 1e-15);
+    EXPECT_DOUBLE_EQ(nobleTorczynskiTau1Weight(0.9, 1.5), 1.0);
+    EXPECT_DOUBLE_EQ(partialWeight(PartialWeighting::nobleTorczynskiTau1, 0.3, 0.7),
+                     nobleTorczynskiTau1Weight(0.3, 0.7));
+}
+
+// With Noble and Torczynski's tau-1 cell at every tau, the TRT array drag
+// moves by 0.6 and 3.4 points from tau 1 to 0.6 (measured: -12.8, -13.3%
+// at phi 0.064; -24.2, -27.6% at phi 0.216) and by 1.3 and 4.6 points to tau
+// 1.5 (-14.6, -32.2%; the cap at B = 1 ends the invariance there), against
+// 4.8, 10.5 and 5.4, 9.8 points with Noble and Torczynski's weighting. tau 1
+// is theirs exactly. 8 cells per diameter, bounce-back operator
+TEST(ImmersedBoundary, ZickHomsyDragTrtNobleTorczynskiTau1IsTauInvariant)
+{
+    std::printf("Zick & Homsy drag, TRT, bounce-back, Noble-Torczynski tau-1 cells, 8 cells per "
+                "diameter:\n  tau   phi    K_ZH    K_LBM   error   steps\n");
+    for (const int zh : {1, 3})
+    {
+        const ZickHomsy& ref = zickHomsy[zh];
+        double error[3] = {};
+        int k = 0;
+        for (const double tau : {0.6, 1.0, 1.5})
+        {
+            const DragResult r = measureK(ref.phi, ref.K, 8, SolidCollision::bounceBackNonEquilibrium,
+                                          tau, CollisionKind::trt,
+                                          PartialWeighting::nobleTorczynskiTau1);
+            error[k++] = r.K/ref.K - 1.0;
+            std::printf("  %.1f  %.3f  %6.3f  %6.3f  %+7.4f  %6ld\n", tau, ref.phi, ref.K, r.K,
+                        error[k - 1], r.steps);
+            EXPECT_NEAR(r.balance, 1.0, 1e-3);
+        }
+        const DragResult nt = measureK(ref.phi, ref.K, 8, SolidCollision::bounceBackNonEquilibrium,
+                                       1.0, CollisionKind::trt, PartialWeighting::nobleTorczynski);
+        EXPECT_NEAR(error[1], nt.K/ref.K - 1.0, 1e-9) << "tau 1 is Noble and Torczynski's";
+        EXPECT_NEAR(error[0], error[1], 0.04) << "phi " << ref.phi;
+        EXPECT_NEAR(error[2], error[1], 0.06) << "phi " << ref.phi;
+    }
 }
 
 // Noble and Torczynski's weighting from tau+ under TRT: the drag is low, and

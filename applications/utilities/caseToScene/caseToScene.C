@@ -32,7 +32,7 @@ Description
     (writeControl runTime or adjustableRunTime). The optional system/lbmDict
     may also give the lbmDem keys vtkInterval, maxMach, solidCollision,
     collision (bgk or trt), magic (TRT's Lambda, with collision trt),
-    solidWeighting (nobleTorczynski or fixedPermeability),
+    solidWeighting (nobleTorczynski, fixedPermeability or nobleTorczynskiTau1),
     demSubSteps, driveOnParticles, and outputDirectory (output.directory,
     relative to the scene file; default lbmDem).
 
@@ -55,8 +55,8 @@ Description
 
 #include <nlohmann/json.hpp>
 
-#include <array>
 #include <cmath>
+#include <utility>
 
 using namespace Foam;
 
@@ -71,14 +71,20 @@ nlohmann::json toJson(const vector& v)
 }
 
 //- A word entry that must be one of two
-word oneOf(const dictionary& dict, const word& key, const word& a, const word& b)
+word oneOf(const dictionary& dict, const word& key, const wordList& allowed)
 {
     const word w = dict.get<word>(key);
-    if (w != a && w != b)
+    if (!allowed.found(w))
     {
+        string choices;
+        forAll(allowed, i)
+        {
+            choices += (i == 0 ? "" : (i + 1 == allowed.size() ? " or " : ", "))
+                + allowed[i];
+        }
         FatalIOErrorInFunction(dict)
-            << "entry '" << key << "' in " << dict.name() << " must be " << a
-            << " or " << b << ", got " << w << exit(FatalIOError);
+            << "entry '" << key << "' in " << dict.name() << " must be "
+            << choices << ", got " << w << exit(FatalIOError);
     }
     return w;
 }
@@ -288,19 +294,19 @@ nlohmann::json fluidSection
     {
         fluid["solidCollision"] = lbmDict.get<word>("solidCollision");
     }
-    for
-    (
-        const auto& [key, a, b] :
+    const std::pair<word, wordList> choices[] =
+    {
+        {"collision", {"bgk", "trt"}},
         {
-            std::array<const char*, 3>{"collision", "bgk", "trt"},
-            std::array<const char*, 3>
-            {"solidWeighting", "nobleTorczynski", "fixedPermeability"}
+            "solidWeighting",
+            {"nobleTorczynski", "fixedPermeability", "nobleTorczynskiTau1"}
         }
-    )
+    };
+    for (const auto& [key, allowed] : choices)
     {
         if (lbmDict.found(key))
         {
-            fluid[key] = oneOf(lbmDict, key, a, b);
+            fluid[key] = oneOf(lbmDict, key, allowed);
         }
     }
     if (lbmDict.found("magic"))

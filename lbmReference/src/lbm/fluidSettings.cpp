@@ -94,10 +94,34 @@ void readCollision(const SceneSection& f, FluidSettings& s)
     s.solidWeighting = PartialWeighting::nobleTorczynski;
     if (f.has("solidWeighting"))
     {
-        s.solidWeighting = f.word("solidWeighting", {"nobleTorczynski", "fixedPermeability"})
-                                   == "fixedPermeability"
-                               ? PartialWeighting::fixedPermeability
-                               : PartialWeighting::nobleTorczynski;
+        const std::string w = f.word(
+            "solidWeighting", {"nobleTorczynski", "fixedPermeability", "nobleTorczynskiTau1"});
+        s.solidWeighting = w == "fixedPermeability"     ? PartialWeighting::fixedPermeability
+                           : w == "nobleTorczynskiTau1" ? PartialWeighting::nobleTorczynskiTau1
+                                                        : PartialWeighting::nobleTorczynski;
+        if (s.solidWeighting == PartialWeighting::nobleTorczynskiTau1
+            && s.fluidCollision != CollisionKind::trt)
+        {
+            f.fail("solidWeighting", "\"nobleTorczynskiTau1\" scales the partial cells' TRT "
+                                     "rates and needs fluid.collision \"trt\"; the collision "
+                                     "is \"bgk\"");
+        }
+        // Above tau 1 the weight is capped at 1 from eps = 6/7 at tau 1.5: the
+        // cells of a sub-cell gap turn solid and glue the surfaces (the
+        // detachment's fines stop)
+        if (s.solidWeighting == PartialWeighting::nobleTorczynskiTau1 && s.units.tau > 1.0)
+        {
+            f.fail("solidWeighting", "\"nobleTorczynskiTau1\" holds Noble and Torczynski's "
+                                     "tau-1 cells for tau <= 1 only; fluid.tau is "
+                                         + format(s.units.tau));
+        }
+        if (s.solidWeighting == PartialWeighting::nobleTorczynskiTau1
+            && s.collision != SolidCollision::bounceBackNonEquilibrium)
+        {
+            f.fail("solidWeighting", "\"nobleTorczynskiTau1\" scales the cells of the "
+                                     "bounce-back operator; fluid.solidCollision is "
+                                     "\"superposition\"");
+        }
     }
     if (!f.has("magic")) return;
     if (s.fluidCollision != CollisionKind::trt)

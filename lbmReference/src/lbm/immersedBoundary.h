@@ -38,7 +38,9 @@
 // lbmpy PSM take it), and the superposition operator's (1 - omega)(f_i -
 // f_i^eq) becomes TRT's relaxed non-equilibrium part: its symmetric part times
 // (1 - omega+), its antisymmetric part times (1 - omega-). The weighting itself
-// is Noble and Torczynski's or the fixed-permeability one (solidCells.h,
+// is Noble and Torczynski's, the fixed-permeability one, or Noble and
+// Torczynski's tau-1 cells, which with the bounce-back operator also give the
+// fluid part rates of its own and the body force's tau-1 share (solidCells.h,
 // setWeighting). With several particles p in one
 // cell, each with its share eps_p of the cell (sum_p eps_p = eps_sum),
 //     B_n Omega^s_i = sum_p B_n (eps_p / eps_sum) Omega^s_i(u_s,p)
@@ -184,6 +186,8 @@ class ImmersedBoundary
     double totalSolidFraction() const { return solid_.totalSolidFraction(); }
     //- Sum of B_n over the cells
     double totalWeight() const { return solid_.totalWeight(); }
+    //- Sum over the covered cells of the body force's share each takes
+    double totalForceShare() const { return solid_.totalForceShare(); }
 
     SolidCollision collision() const { return collision_; }
     std::size_t particleCount() const { return nParticles_; }
@@ -228,17 +232,21 @@ class ImmersedBoundary::Policy
         using namespace d3q15;
         const SolidCells& solid = ib_.solid_;
         const std::int32_t slot = solid.slotOf(cell.index);
-        // Fluid part: (1 - B) times the bulk's update (BGK or TRT) with Guo's term
+        // Fluid part: (1 - B) times the bulk's update (BGK or TRT) with Guo's
+        // term, or with the cell's own rates (nobleTorczynskiTau1)
         double fluidPost[q];
-        collideMarked(cell, fluidPost);
         if (slot < 0)
         {
-            for (int i = 0; i < q; ++i) fPost[i] = fluidPost[i];
+            collideMarked(cell, fPost);
             return;
         }
         const detail::SolidCell& sc = solid.cell(slot);
+        const bool own = sc.ownRates && S == SolidCollision::bounceBackNonEquilibrium;
+        if (own) collideOwnRates(cell, sc.rates, fluidPost);
+        else collideMarked(cell, fluidPost);
         const double fluid = 1.0 - sc.B;
         for (int i = 0; i < q; ++i) fPost[i] = cell.f[i] + fluid * (fluidPost[i] - cell.f[i]);
+        if (own && cell.forced) addForceTerm(cell, sc.forceShare, fPost);
 
         double feqU[q];
         equilibrium(cell.rho, cell.u, feqU);
@@ -288,6 +296,41 @@ class ImmersedBoundary::Policy
     }
 
   private:
+    //- The cell without the body force: unforced, its momentum without
+    //  Guo's half-force shift (a collision of it conserves momentum)
+    static MarkedCell unforced(const MarkedCell& cell)
+    {
+        MarkedCell bare = cell;
+        bare.forced = false;
+        if (!cell.forced) return bare;
+        for (int k = 0; k < 3; ++k)
+        {
+            bare.j[k] = cell.j[k] - 0.5 * cell.F[k];
+            bare.u[k] = bare.j[k] / cell.rho;
+        }
+        return bare;
+    }
+
+    //- The collision of a cell with rates of its own, without the body force
+    static void collideOwnRates(const MarkedCell& cell, const RelaxationRates& rates,
+                                double (&fPost)[d3q15::q])
+    {
+        MarkedCell own = unforced(cell);
+        own.omega = rates.omega;
+        own.omegaMinus = rates.omegaMinus;
+        collideMarked(own, fPost);
+    }
+
+    //- share times the bulk's body-force term: its collision of the cell less
+    //  that of the cell without the force (the momentum F per step)
+    static void addForceTerm(const MarkedCell& cell, double share, double (&fPost)[d3q15::q])
+    {
+        double withForce[d3q15::q], without[d3q15::q];
+        collideMarked(cell, withForce);
+        collideMarked(unforced(cell), without);
+        for (int i = 0; i < d3q15::q; ++i) fPost[i] += share * (withForce[i] - without[i]);
+    }
+
     //- The non-equilibrium part f_i - f_i^eq(rho, u) relaxed by the bulk's
     //  collision, without the force: (1 - omega)(f_i - f_i^eq) by BGK, each
     //  pair's symmetric part by (1 - omega+) and antisymmetric part by

@@ -231,6 +231,16 @@ void SolidCells::computeSlot(std::size_t k, const std::vector<ImmersedSphere>& s
     for (int t = sc.first; t < end; ++t) epsSum += touches_[std::size_t(t)].fraction;
     const double eps = std::min(1.0, epsSum);
     sc.B = partialWeight(weighting_, eps, lattice_.tau());
+    // At tau 1 the tau-1 cell is Noble and Torczynski's: the bulk's rates and
+    // force, the same bits as their weighting
+    sc.ownRates = weighting_ == PartialWeighting::nobleTorczynskiTau1
+                  && lattice_.collision() == CollisionKind::trt && sc.B < 1.0
+                  && lattice_.tau() != 1.0;
+    if (sc.ownRates)
+    {
+        sc.rates = nobleTorczynskiTau1Rates(eps, lattice_.tau(), lattice_.magic());
+        sc.forceShare = 1.0 - noblePartialWeight(eps, 1.0);
+    }
     const CellCoordinates at = d.coordinates(cellIndex_[k]);
     const double xn[3] = {at.ix + 0.5, at.iy + 0.5, at.iz + 0.5};
     int t = sc.first;
@@ -420,6 +430,13 @@ double SolidCells::totalWeight() const
 {
     double sum = 0.0;
     for (const detail::SolidCell& c : cells_) sum += c.B;
+    return sum;
+}
+
+double SolidCells::totalForceShare() const
+{
+    double sum = 0.0;
+    for (const detail::SolidCell& c : cells_) sum += c.ownRates ? c.forceShare : 1.0 - c.B;
     return sum;
 }
 

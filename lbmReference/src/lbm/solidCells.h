@@ -66,7 +66,10 @@ enum class PartialWeighting
     nobleTorczynski,
     //- fixedPermeabilityWeight: the partial cell's permeability fixed in
     //  cells^2 whatever tau
-    fixedPermeability
+    fixedPermeability,
+    //- nobleTorczynskiTau1Weight: the permeability Noble and Torczynski's
+    //  weighting gives at tau 1, held at every tau
+    nobleTorczynskiTau1
 };
 
 //- The scale s of fixedPermeabilityWeight, measured: with TRT (Lambda 3/16)
@@ -89,10 +92,63 @@ inline double fixedPermeabilityWeight(double eps, double tau)
     return std::min(1.0, fixedPermeabilityScale * eps * (tau - 0.5) / (1.0 - eps));
 }
 
+//- Noble and Torczynski's partial cells at tau 1, the same at every tau
+//  under TRT. A partial cell of weight B under TRT with the bounce-back
+//  operator is a TRT cell of its own: its symmetric non-equilibrium part
+//  relaxes at (1 - B) omega+, its antisymmetric one at (1 - B) omega- + 2 B
+//  (the operator reverses it), it loses the momentum B rho (u - u_s) per step
+//  and takes (1 - B) of the body force. A steady Stokes flow is the same at
+//  every tau when every cell keeps its Lambda and its viscous, friction and
+//  force terms scale alike (Ginzburg's TRT invariance; t^2 in lattice units).
+//  So, with B1 Noble and Torczynski's weight at tau 1 and t = tau - 1/2:
+//      D = B/(1 - B/2) = 2 t B1/(1 - B1/2)     (the friction of the mid-step
+//                                               velocity; the weight below)
+//      tau+_cell - 1/2 = (tau+_1 - 1/2) t/(1/2)    (nobleTorczynskiTau1Rates)
+//      tau-_cell - 1/2 = (tau-_1 - 1/2) (1/2)/t
+//      body force term: (1 - B1) times the bulk's  (SolidCell::forceShare)
+//  with tau+_1, tau-_1 the cell's effective relaxation times at tau 1; a
+//  fully covered cell too (no symmetric relaxation, the antisymmetric part
+//  reversed, B = 4 t/(1 + 2 t)). At tau 1 this is Noble and Torczynski's cell
+//  exactly, so everything calibrated there (the near-contact cut-offs)
+//  holds, and a sub-cell gap stays as open as it is there (the
+//  fixed-permeability weighting closes it). Above tau 1, B is capped at 1
+//  near eps = 1, where the invariance ends. Each part is needed: the weight
+//  alone moves the drag the other way (lbmReference/README.md).
+inline double nobleTorczynskiTau1Weight(double eps, double tau)
+{
+    const double B1 = noblePartialWeight(std::min(eps, 1.0), 1.0);
+    if (tau == 1.0) return B1;
+    const double D = 2.0 * (tau - 0.5) * B1 / (1.0 - 0.5 * B1);
+    return std::min(1.0, D / (1.0 + 0.5 * D));
+}
+
+//- The rates the fluid part (1 - B) of a nobleTorczynskiTau1 cell collides
+//  with under TRT, so that its effective rates are those above (magic: the
+//  bulk's Lambda); the bulk's rates where the cell is solid (B = 1)
+inline RelaxationRates nobleTorczynskiTau1Rates(double eps, double tau, double magic)
+{
+    const double B = nobleTorczynskiTau1Weight(eps, tau);
+    if (!(B < 1.0)) return {1.0 / tau, trtOmegaMinus(tau, magic)};
+    const double t = tau - 0.5;
+    const double B1 = noblePartialWeight(std::min(eps, 1.0), 1.0);
+    const double tauPlus1 = 1.0 / (1.0 - B1);
+    const double tauMinus1 = 1.0 / ((1.0 - B1) * trtOmegaMinus(1.0, magic) + 2.0 * B1);
+    const double tauPlus = 0.5 + (tauPlus1 - 0.5) * t / 0.5;
+    const double tauMinus = 0.5 + (tauMinus1 - 0.5) * 0.5 / t;
+    return {1.0 / tauPlus / (1.0 - B), (1.0 / tauMinus - 2.0 * B) / (1.0 - B)};
+}
+
 inline double partialWeight(PartialWeighting w, double eps, double tau)
 {
-    return w == PartialWeighting::fixedPermeability ? fixedPermeabilityWeight(eps, tau)
-                                                    : noblePartialWeight(eps, tau);
+    switch (w)
+    {
+    case PartialWeighting::fixedPermeability:
+        return fixedPermeabilityWeight(eps, tau);
+    case PartialWeighting::nobleTorczynskiTau1:
+        return nobleTorczynskiTau1Weight(eps, tau);
+    default:
+        return noblePartialWeight(eps, tau);
+    }
 }
 
 namespace detail
@@ -117,6 +173,12 @@ struct SolidCell
     double B = 0.0;
     int first = 0;
     int count = 0;
+    //- Whether the fluid part collides with rates of its own
+    //  (nobleTorczynskiTau1Rates), those rates, and the share of the body
+    //  force's term the cell takes (1 - B at tau 1)
+    bool ownRates = false;
+    RelaxationRates rates;
+    double forceShare = 0.0;
 };
 
 } // namespace detail
@@ -157,6 +219,9 @@ class SolidCells
     //- Sum of eps and of B_n over the covered cells
     double totalSolidFraction() const;
     double totalWeight() const;
+    //- Sum over the covered cells of the share of the body force each takes
+    //  (1 - B_n, or forceShare with rates of its own)
+    double totalForceShare() const;
     //- Covered (marked) cells, and the spheres of the last update
     std::size_t cellCount() const { return cells_.size(); }
     std::size_t sphereCount() const { return nSpheres_; }

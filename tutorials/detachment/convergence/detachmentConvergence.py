@@ -44,7 +44,9 @@ DETACHED = 2.5e-7
 GOAL = 0.05
 
 # name: (method, cells per diameter, tau, collision (bgk, trt with Noble &
-# Torczynski's weighting, trtFP with the fixed-permeability weighting),
+# Torczynski's weighting, trtFP with the fixed-permeability weighting, trtNT1
+# with Noble and Torczynski's tau-1 cells at every tau (tau <= 1; at tau 1
+# it is trt)),
 # lubrication, DEM step factor)
 SETS = {
     "lbm-trt-corrected-8": ("lbm", 8, 1.0, "trt", "corrected", 1),
@@ -52,6 +54,7 @@ SETS = {
     "lbm-trt-corrected-8-tau1.5": ("lbm", 8, 1.5, "trt", "corrected", 1),
     "lbm-trt-corrected-8-halfDemStep": ("lbm", 8, 1.0, "trt", "corrected", 2),
     "lbm-trtFP-corrected-8": ("lbm", 8, 1.0, "trtFP", "corrected", 1),
+    "lbm-trtNT1-corrected-8-tau0.6": ("lbm", 8, 0.6, "trtNT1", "corrected", 1),
     "lbm-bgk-paper-8": ("lbm", 8, 1.0, "bgk", "paper", 1),
     "lbm-bgk-paper-8-tau0.6": ("lbm", 8, 0.6, "bgk", "paper", 1),
     "lbm-bgk-corrected-8": ("lbm", 8, 1.0, "bgk", "corrected", 1),
@@ -68,9 +71,12 @@ PHASES = {"phase1": (0.5, 0.5), "phase2": (0.25, 0.75), "phase3": (0.75, 0.25)}
 for _base in ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16"):
     for _phase, _shift in PHASES.items():
         SETS[f"{_base}-{_phase}"] = SETS[_base] + (_shift,)
-# tau 0.6 at the phase that moves tau 1 furthest: is the tau spread the
-# grid phase's?
-SETS["lbm-trt-corrected-8-tau0.6-phase2"] = SETS["lbm-trt-corrected-8-tau0.6"] + (PHASES["phase2"],)
+# tau 0.6 and 1.5 at every grid phase of 8 cells per diameter: the tau
+# spread paired phase by phase, free of the grid phase's scatter
+for _base in ("lbm-trt-corrected-8-tau0.6", "lbm-trt-corrected-8-tau1.5",
+              "lbm-trtNT1-corrected-8-tau0.6"):
+    for _phase, _shift in PHASES.items():
+        SETS[f"{_base}-{_phase}"] = SETS[_base] + (_shift,)
 # The corrected law's tangential cut-off calibrated against Chaoui &
 # Feuillebois's wall-parallel resistance (benchmarks/nearContact: 0.15 cells
 # for TRT at tau 0.6, 1 and 1.5), at every grid phase of the family's
@@ -89,7 +95,8 @@ HALF_CELL = 0.5
 # The lattice keys of each collision name (../Allrun options)
 COLLISION_ARGS = {"bgk": [],
                   "trt": ["-collision", "trt", "-solid-weighting", "nobleTorczynski"],
-                  "trtFP": ["-collision", "trt", "-solid-weighting", "fixedPermeability"]}
+                  "trtFP": ["-collision", "trt", "-solid-weighting", "fixedPermeability"],
+                  "trtNT1": ["-collision", "trt", "-solid-weighting", "nobleTorczynskiTau1"]}
 BASES = ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16")
 # The family of the convergence study: at each resolution the mean over the
 # grid phases run (the unshifted set and its -phaseN sets)
@@ -823,6 +830,7 @@ def paired_difference(rows, changed, base, key="dx_2ms_um", fine="upstream"):
 PAIRS = ([(c, c.replace("-tangential0.15", "")) for c in CALIBRATED_BASES]
          + [("lbm-trt-corrected-8-tau0.6", "lbm-trt-corrected-8"),
             ("lbm-trt-corrected-8-tau1.5", "lbm-trt-corrected-8"),
+            ("lbm-trtNT1-corrected-8-tau0.6", "lbm-trt-corrected-8"),
             ("lbm-bgk-corrected-8", "lbm-trt-corrected-8"),
             ("lbm-bgk-paper-8", "lbm-trt-corrected-8")])
 

@@ -4,7 +4,8 @@ resolution and sub-cell grid phase: is the detachment's grid-phase scatter
 already in the force that starts it?
 
 Usage: convergence/pocketForce [-cells "8 12 16"] [-phases "phase0 phase1 ..."]
-                               [-end T] [-analyse-only]
+                               [-tau "1 0.6 ..."] [-collision trt|trtNT1] [-end T]
+                               [-analyse-only]
 
 Each (resolution, phase) builds the attractive case with ../Allrun and the
 settings of the convergence study's set lbm-trt-corrected-N[-phaseK] (TRT,
@@ -12,16 +13,29 @@ Noble & Torczynski's weighting, the corrected lubrication, the grid shift of
 the phase; phase0 the unshifted set), holds both fines in place
 (lockTranslation; rotation is locked in the case) and runs lbmDem until the
 channel flow is steady (default 3e-4 s: 7 times the slowest viscous mode's
-H^2 / (pi^2 nu) = 4e-5 s). The fines' hydrodynamic force at the end, and its
-change over the last tenth of the run (how steady it is), go to
-    results/pocketForce.csv          per resolution, phase and fine
-    results/pocketForceSummary.csv   per fine, component and resolution: the
-                                     phase mean, standard deviation and count;
-                                     the Richardson value of the phase means
-                                     with its uncertainty (the GCI plus the
-                                     16-cell phase noise)
+H^2 / (pi^2 nu) = 4e-5 s). -tau runs the study's tau sets
+(lbm-trt-corrected-8-tau0.6[-phaseK], ...) instead, -collision trtNT1 its sets
+with Noble and Torczynski's tau-1 permeability held
+(lbm-trtNT1-corrected-8-tau0.6, ...). The fines' hydrodynamic
+force at the end, and its change over the last tenth of the run (how steady
+it is), go to
+    results/pocketForce.csv          per collision, tau, resolution, phase and
+                                     fine (the
+                                     committed rows of runs not made this
+                                     time are kept)
+    results/pocketForceSummary.csv   per fine, component and resolution at
+                                     tau 1 (trt): the phase mean, standard deviation
+                                     and count; the Richardson value of the
+                                     phase means with its uncertainty (the GCI
+                                     plus the 16-cell phase noise)
+    results/pocketForceTau.csv       per collision and tau other than 1,
+                                     resolution and component: the held force
+                                     against trt's at tau 1 at the same grid
+                                     phase (mean and standard deviation over
+                                     the phases both have)
     results/pocketForce.png
-Run folders: results/pocketForce/<cells>-<phase>/ (not committed).
+Run folders: results/pocketForce/<cells>[-tau<T>][-trtNT1]-<phase>/ (not
+committed).
 """
 import argparse
 import csv
@@ -41,17 +55,23 @@ FINE_IDS = {21: "upstream", 22: "downstream"}
 COMPONENTS = ("fhx_N", "fhy_N")
 
 
-def study_set(cells, phase):
-    """The convergence study's set of this resolution and grid phase (phase0
-    its unshifted set)"""
-    base = f"lbm-trt-corrected-{cells}"
+def study_set(cells, phase, tau=1.0, collision="trt"):
+    """The convergence study's set of this resolution, grid phase (phase0 its
+    unshifted set), tau and collision"""
+    base = f"lbm-{collision}-corrected-{cells}" + ("" if tau == 1.0 else f"-tau{tau:g}")
     return base if phase == "phase0" else f"{base}-{phase}"
 
 
-def build_case(cells, phase, folder):
+def run_folder(cells, phase, tau=1.0, collision="trt"):
+    name = str(cells) + ("" if tau == 1.0 else f"-tau{tau:g}") \
+        + ("" if collision == "trt" else f"-{collision}") + f"-{phase}"
+    return os.path.join(RUNS, name)
+
+
+def build_case(cells, phase, tau, collision, folder):
     """The case and its scene.json by ../Allrun with the study set's settings,
     with a run of one microsecond (the case is what is wanted, not the run)"""
-    args = study.allrun_args(study_set(cells, phase), "attractive", 1e-6,
+    args = study.allrun_args(study_set(cells, phase, tau, collision), "attractive", 1e-6,
                              os.path.join(folder, "build"))
     subprocess.run(args, cwd=study.TUTORIAL, check=True, stdout=subprocess.DEVNULL)
     return os.path.join(folder, "build", "attractive", "case", "scene.json")
@@ -69,17 +89,18 @@ def held_scene(path, end):
     return scene
 
 
-def run_held(cells, phase, end):
-    folder = os.path.join(RUNS, f"{cells}-{phase}")
+def run_held(cells, phase, tau, collision, end):
+    folder = run_folder(cells, phase, tau, collision)
+    name = os.path.basename(folder)
     result = os.path.join(folder, "held", "particles.csv")
     if os.path.exists(result):
-        print(f"{cells}-{phase}: kept (results exist)")
+        print(f"{name}: kept (results exist)")
         return folder
     os.makedirs(folder, exist_ok=True)
-    scene = held_scene(build_case(cells, phase, folder), end)
+    scene = held_scene(build_case(cells, phase, tau, collision, folder), end)
     with open(os.path.join(folder, "scene.json"), "w") as f:
         json.dump(scene, f, indent=1)
-    print(f"{cells}-{phase}: lbmDem to {end:g} s", flush=True)
+    print(f"{name}: lbmDem to {end:g} s", flush=True)
     with open(os.path.join(folder, "log.lbmDem"), "w") as log:
         subprocess.run(["lbmDem", "scene.json"], cwd=folder, check=True, stdout=log,
                        stderr=subprocess.STDOUT)
@@ -163,44 +184,116 @@ def write(path, rows):
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
 
 
-def main():
+def committed_rows(path):
+    """The committed table's rows, typed as main builds them (tau 1 where
+    the table predates the tau column)"""
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return [{"collision": r.get("collision") or "trt", "tau": float(r.get("tau") or 1.0),
+             "cells": int(r["cells"]), "phase": r["phase"],
+             "fine": r["fine"], **{c: float(r[c]) for c in COMPONENTS + ("lastChange",)}}
+            for r in rows]
+
+
+def tau_rows(rows):
+    """Per collision and tau other than 1, resolution, fine and component: the
+    held force relative to trt's at tau 1 at the same grid phase, mean and
+    sample standard deviation over the phases both have"""
+    def force(collision, tau, cells, phase, fine, comp):
+        return next((r[comp] for r in rows if (r["collision"], r["tau"], r["cells"], r["phase"],
+                                                r["fine"]) == (collision, tau, cells, phase, fine)),
+                    None)
+    out = []
+    for collision, tau, cells in sorted({(r["collision"], r["tau"], r["cells"]) for r in rows
+                                         if r["tau"] != 1.0}):
+        for fine in FINE_IDS.values():
+            for comp in COMPONENTS:
+                diffs = []
+                for phase in PHASES:
+                    a = force(collision, tau, cells, phase, fine, comp)
+                    b = force("trt", 1.0, cells, phase, fine, comp)
+                    if a is not None and b is not None:
+                        diffs.append((a - b) / b)
+                if diffs:
+                    m, std = study.mean_std(diffs)
+                    out.append({"collision": collision, "tau": tau, "cells": cells,
+                                "fine": fine, "component": comp,
+                                "phases": len(diffs), "difference": m,
+                                "std_difference": float("nan") if std is None else std})
+    return out
+
+
+def arguments():
     parser = argparse.ArgumentParser(prog="convergence/pocketForce",
                                      description=__doc__.split("\n")[0])
     parser.add_argument("-cells", default="8 12 16")
     parser.add_argument("-phases", default=" ".join(PHASES))
+    parser.add_argument("-tau", default="1")
+    parser.add_argument("-collision", default="trt", choices=["trt", "trtNT1"])
     parser.add_argument("-end", type=float, default=3e-4)
     parser.add_argument("-analyse-only", action="store_true")
     args = parser.parse_args()
-    cells_list = args.cells.split()
-    for cells in cells_list:
-        if study_set(cells, "phase0") not in study.SETS:
-            sys.exit(f"convergence/pocketForce: -cells: no study set at '{cells}' cells per "
-                     "diameter (expected 8, 12 or 16)")
-    cells_list = [int(c) for c in cells_list]
-    phases = args.phases.split()
-    for phase in phases:
+    try:
+        args.tau = [float(t) for t in args.tau.split()]
+        args.cells = [int(c) for c in args.cells.split()]
+    except ValueError as e:
+        sys.exit(f"convergence/pocketForce: -tau, -cells: expected numbers ({e})")
+    for tau in args.tau:
+        for cells in args.cells:
+            if study_set(cells, "phase0", tau, args.collision) not in study.SETS:
+                sys.exit(f"convergence/pocketForce: -cells, -tau, -collision: no study set at "
+                         f"{cells} cells per diameter, tau {tau:g}, {args.collision} (expected "
+                         "trt at 8, 12 or 16 at tau 1, 8 at tau 0.6 or 1.5; trtNT1 at 8, tau 0.6)")
+    args.phases = args.phases.split()
+    for phase in args.phases:
         if phase not in PHASES:
             sys.exit(f"convergence/pocketForce: -phases: unknown phase '{phase}' "
                      f"(expected {', '.join(PHASES)})")
+    return args
+
+
+def main():
+    args = arguments()
+    table = os.path.join(RESULTS, "pocketForce.csv")
     rows = []
-    for cells in cells_list:
-        for phase in phases:
-            folder = os.path.join(RUNS, f"{cells}-{phase}")
-            if not args.analyse_only:
-                run_held(cells, phase, args.end)
-            if not os.path.exists(os.path.join(folder, "held", "particles.csv")):
-                continue
-            for fine, f in forces(folder).items():
-                rows.append({"cells": cells, "phase": phase, "fine": fine, **f})
+    for tau in args.tau:
+        for cells in args.cells:
+            for phase in args.phases:
+                folder = run_folder(cells, phase, tau, args.collision)
+                if not args.analyse_only:
+                    run_held(cells, phase, tau, args.collision, args.end)
+                if not os.path.exists(os.path.join(folder, "held", "particles.csv")):
+                    continue
+                for fine, f in forces(folder).items():
+                    rows.append({"collision": args.collision, "tau": tau, "cells": cells,
+                                 "phase": phase, "fine": fine, **f})
+
+    def run_key(r):
+        return r["collision"], r["tau"], r["cells"], r["phase"]
+    made = {run_key(r) for r in rows}
+    rows += [r for r in committed_rows(table) if run_key(r) not in made]
     if not rows:
-        sys.exit("convergence/pocketForce: no results under " + RUNS)
-    write(os.path.join(RESULTS, "pocketForce.csv"), rows)
-    summary = summary_rows(rows, cells_list)
+        sys.exit(f"convergence/pocketForce: no results under {RUNS} and no {table}")
+    rows.sort(key=lambda r: (r["collision"] != "trt", r["collision"], r["tau"] != 1.0, r["tau"],
+                             r["cells"], r["phase"], list(FINE_IDS.values()).index(r["fine"])))
+    write(table, rows)
+    at_tau1 = [r for r in rows if r["tau"] == 1.0 and r["collision"] == "trt"]
+    summary = summary_rows(at_tau1, sorted({r["cells"] for r in at_tau1}))
     write(os.path.join(RESULTS, "pocketForceSummary.csv"), summary)
-    plot(rows, os.path.join(RESULTS, "pocketForce.png"))
+    taus = tau_rows(rows)
+    if taus:
+        write(os.path.join(RESULTS, "pocketForceTau.csv"), taus)
+    plot(at_tau1, os.path.join(RESULTS, "pocketForce.png"))
     for r in summary:
         print(f"{r['fine']:10s} {r['component']} {r['cells']}: {r['mean_N']:.4g} N, "
               f"std {r['std_N']:.3g} ({100 * r['relStd']:.1f}%), {r['phases']} phases")
+    for r in taus:
+        print(f"{r['collision']} tau {r['tau']:g} against trt 1, {r['cells']} cells, "
+              f"{r['fine']:10s} {r['component']}: "
+              f"{100 * r['difference']:+.2f}% (std {100 * r['std_difference']:.2f}%, "
+              f"{r['phases']} phases)")
 
 
 if __name__ == "__main__":
