@@ -241,12 +241,19 @@ class ImmersedBoundary::Policy
             return;
         }
         const detail::SolidCell& sc = solid.cell(slot);
-        const bool own = sc.ownRates && S == SolidCollision::bounceBackNonEquilibrium;
-        if (own) collideOwnRates(cell, sc.rates, fluidPost);
-        else collideMarked(cell, fluidPost);
         const double fluid = 1.0 - sc.B;
-        for (int i = 0; i < q; ++i) fPost[i] = cell.f[i] + fluid * (fluidPost[i] - cell.f[i]);
-        if (own && cell.forced) addForceTerm(cell, sc.forceShare, fPost);
+        if (sc.ownRates && S == SolidCollision::bounceBackNonEquilibrium)
+        {
+            const MarkedCell bare = unforced(cell);
+            collideOwnRates(bare, sc.rates, fluidPost);
+            for (int i = 0; i < q; ++i) fPost[i] = cell.f[i] + fluid * (fluidPost[i] - cell.f[i]);
+            if (cell.forced) addForceTerm(cell, bare, sc.forceShare, fPost);
+        }
+        else
+        {
+            collideMarked(cell, fluidPost);
+            for (int i = 0; i < q; ++i) fPost[i] = cell.f[i] + fluid * (fluidPost[i] - cell.f[i]);
+        }
 
         double feqU[q];
         equilibrium(cell.rho, cell.u, feqU);
@@ -311,23 +318,24 @@ class ImmersedBoundary::Policy
         return bare;
     }
 
-    //- The collision of a cell with rates of its own, without the body force
-    static void collideOwnRates(const MarkedCell& cell, const RelaxationRates& rates,
+    //- The collision of an unforced cell with rates of its own
+    static void collideOwnRates(const MarkedCell& bare, const RelaxationRates& rates,
                                 double (&fPost)[d3q15::q])
     {
-        MarkedCell own = unforced(cell);
+        MarkedCell own = bare;
         own.omega = rates.omega;
         own.omegaMinus = rates.omegaMinus;
         collideMarked(own, fPost);
     }
 
     //- share times the bulk's body-force term: its collision of the cell less
-    //  that of the cell without the force (the momentum F per step)
-    static void addForceTerm(const MarkedCell& cell, double share, double (&fPost)[d3q15::q])
+    //  that of the cell without the force, bare (the momentum F per step)
+    static void addForceTerm(const MarkedCell& cell, const MarkedCell& bare, double share,
+                             double (&fPost)[d3q15::q])
     {
         double withForce[d3q15::q], without[d3q15::q];
         collideMarked(cell, withForce);
-        collideMarked(unforced(cell), without);
+        collideMarked(bare, without);
         for (int i = 0; i < d3q15::q; ++i) fPost[i] += share * (withForce[i] - without[i]);
     }
 

@@ -66,14 +66,12 @@ SETS = {
 }
 # The grid-phase sets: the family's sets with the lattice moved by a
 # fraction of a cell along the periodic x and z (../Allrun -grid-shift), the
-# three shifts with the unshifted one a 4 x 4 Latin square of sub-cell phases
+# three shifts with the unshifted one a 4 x 4 Latin square of sub-cell phases.
+# With them, tau 0.6 and 1.5 at every grid phase of 8 cells per diameter:
+# the tau spread paired phase by phase, free of the grid phase's scatter
 PHASES = {"phase1": (0.5, 0.5), "phase2": (0.25, 0.75), "phase3": (0.75, 0.25)}
-for _base in ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16"):
-    for _phase, _shift in PHASES.items():
-        SETS[f"{_base}-{_phase}"] = SETS[_base] + (_shift,)
-# tau 0.6 and 1.5 at every grid phase of 8 cells per diameter: the tau
-# spread paired phase by phase, free of the grid phase's scatter
-for _base in ("lbm-trt-corrected-8-tau0.6", "lbm-trt-corrected-8-tau1.5",
+for _base in ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16",
+              "lbm-trt-corrected-8-tau0.6", "lbm-trt-corrected-8-tau1.5",
               "lbm-trtNT1-corrected-8-tau0.6"):
     for _phase, _shift in PHASES.items():
         SETS[f"{_base}-{_phase}"] = SETS[_base] + (_shift,)
