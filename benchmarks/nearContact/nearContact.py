@@ -111,7 +111,7 @@ def box(lengths, boundaries, s):
 
 def stokes_speed(s):
     dx, dt = lattice(s)
-    return LATTICE_SPEED * dx / dt
+    return s.latticeSpeed * dx / dt
 
 
 def lateral_centre(s, L):
@@ -343,7 +343,9 @@ def steady_value(case, rows):
 # One case
 # ----------------------------------------------------------------------------
 def phase_label(s):
-    return f"_phase{s.phase:g}" if s.phase else ""
+    """The grid phase and a start speed other than the default"""
+    speed = f"_speed{s.latticeSpeed:g}" if s.latticeSpeed != LATTICE_SPEED else ""
+    return (f"_phase{s.phase:g}" if s.phase else "") + speed
 
 
 def settings_text(s):
@@ -398,6 +400,8 @@ def result_row(case, s, gap, raw, calibration, ref, rc, wall, note):
     if case in LEADING_TERM_ONLY:
         err = float("nan")
         note = (note + "; " if note else "") + "reference: leading term only, no error claimed"
+    if s.latticeSpeed != LATTICE_SPEED:
+        note = (note + "; " if note else "") + f"latticeSpeed {s.latticeSpeed:g}"
     row = {"case": case, "gap_a": gap, "measured": measured, "reference": ref,
            "relError": err, "calibration": calibration, "raw": raw,
            "exitCode": rc, "wall_s": round(wall, 1), "note": note}
@@ -463,6 +467,9 @@ def parse(argv):
                    help="the lateral grid phase: the spheres moved by this fraction of a "
                         "cell along the two axes across the line of centres (two spheres) or "
                         "parallel to the wall, in [0, 1)")
+    p.add_argument("-latticeSpeed", type=float, default=LATTICE_SPEED,
+                   help="start velocity in cells per step (the particle Reynolds number "
+                        "scales with it over tau - 1/2: 0.0004 at tau 0.6 is tau 1's 0.002)")
     p.add_argument("-work", default=None)
     p.add_argument("-results", default=None)
     s = p.parse_args(argv)
@@ -475,6 +482,9 @@ def parse(argv):
         s.gaps = [float(g) for g in s.gaps.split(",")] if s.gaps else None
     except ValueError:
         p.error(f"-gaps '{s.gaps}': expected gaps in radii, comma separated")
+    if s.latticeSpeed <= 0 or s.latticeSpeed > 0.1:
+        p.error(f"-latticeSpeed {s.latticeSpeed}: expected a start velocity in (0, 0.1] "
+                "cells per step")
     if s.gaps and min(s.gaps) <= 0:
         p.error(f"-gaps: every gap must be positive, not {min(s.gaps)}")
     s.cpds = [int(c) for c in s.cpd.split(",")] if s.cpd else ([8] if s.reduced else [8, 16])

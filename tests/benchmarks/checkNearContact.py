@@ -14,7 +14,8 @@
       (RECOMMENDED, with its worst error plus a margin), so that a change
       that makes it worse fails, and the lattice alone at resolved gaps
       (>= RESOLVED_GAP radii, TRT or BGK with Noble and Torczynski's
-      weighting) within RESOLVED_TOLERANCE of Brenner's series.
+      weighting) within RESOLVED_TOLERANCE of Brenner's series; and the
+      tau-1 cells' resistance at tau 0.6 within TAU_INVARIANCE of tau 1's.
 
 REDUCED_TOLERANCE is the recommended setting's worst error at the reduced
 gaps (measured 19.1%: two spheres at 0.25 a in the 12-radius box), with margin.
@@ -28,7 +29,10 @@ import sys
 REDUCED_TOLERANCE = 0.25
 # collision label, lubrication -> the largest |error| held at 8 cells per
 # diameter (measured 18.0% for the normal sweeps at tau 1, normal cut-off 1 cell, benchmarks/nearContact/results/calibration)
-RECOMMENDED = {("trt-nobleTorczynski", "corrected"): 0.20}
+# (and 14.1% with 1.1 cells at tau 1, 13.9% with the tau-1 cells at tau 0.6,
+# results/calibration/normalCutoff1.1, results/tau1Cells)
+RECOMMENDED = {("trt-nobleTorczynski", "corrected"): 0.20,
+               ("trt-nobleTorczynskiTau1", "corrected"): 0.20}
 # the same for the sphere driven along the wall, the tangential cut-off 0.15
 # cells (measured worst 7.6%, at 0.05 a: the issue's 10% at 8 cells per
 # diameter, results/calibration/tangentialCutoff0.15)
@@ -145,6 +149,39 @@ def check_calibration(folder):
     return failures
 
 
+# Noble and Torczynski's tau-1 cells at tau 0.6 against their cell at tau 1
+# (Noble and Torczynski's weighting, results/calibration/lattice), the
+# sphere's speed in cells per step scaled by tau - 1/2 so that both run at
+# one particle Reynolds number: the lattice's resistance, raw, at every gap
+# (measured within 0.3%; Noble and Torczynski's weighting at tau 0.6 is
+# 2.2% above at 2 a, and at tau 1's lattice speed inertia takes 1.8% off)
+TAU1_CELLS = os.path.join("tau1Cells", "{case}_trt-nobleTorczynskiTau1_tau0.6_none_speed0.0004.csv")
+TAU1_BASE = os.path.join("calibration", "lattice", "{case}_trt-nobleTorczynski_tau1_none.csv")
+TAU_INVARIANCE = 0.01
+
+
+def check_tau_invariance(folder):
+    """The tau-1 cells' committed runs at tau 0.6 give tau 1's raw
+    resistance at each gap both ran"""
+    failures = []
+    for case in ("wallNormal", "twoSpheres", "wallParallel"):
+        cells, base = (os.path.join(folder, f.format(case=case)) for f in (TAU1_CELLS, TAU1_BASE))
+        if not (os.path.exists(cells) and os.path.exists(base)):
+            failures.append(f"{case}: no {cells} or {base}")
+            continue
+        tau1 = {number(r, "gap_a"): number(r, "raw") for r in rows_of(base)}
+        for r in rows_of(cells):
+            gap = number(r, "gap_a")
+            if gap not in tau1:
+                continue
+            change = number(r, "raw") / tau1[gap] - 1.0
+            print(f"{case} gap {gap} a: tau-1 cells at tau 0.6 against tau 1, raw {change:+.4f}")
+            if not abs(change) <= TAU_INVARIANCE:
+                failures.append(f"{cells}: gap {gap} a: raw resistance {change:+.4f} from tau 1's, "
+                                f"above {TAU_INVARIANCE}")
+    return failures
+
+
 def main(argv):
     if len(argv) != 2 or argv[0] not in ("reduced", "committed"):
         print("usage: checkNearContact.py reduced|committed RESULTS_DIR", file=sys.stderr)
@@ -152,7 +189,8 @@ def main(argv):
     if argv[0] == "reduced":
         failures = check_reduced(argv[1])
     else:
-        failures = check_committed(argv[1]) + check_calibration(argv[1])
+        failures = (check_committed(argv[1]) + check_calibration(argv[1])
+                    + check_tau_invariance(argv[1]))
     for f in failures:
         print("FAILED: " + f)
     return 1 if failures else 0
