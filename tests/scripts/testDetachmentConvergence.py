@@ -103,6 +103,17 @@ paired = dc.paired_difference(pairs, calibrated, base)
 check(paired["pairs"] == 2 and abs(paired["pairedDifference"] - 0.2) < 1e-9
       and abs(paired["std_pairedDifference"] - math.sqrt(0.02)) < 1e-4,
       f"paired difference of +10% and +30%: {paired}")
+check(paired["worstPairedDifference"] == 0.3, f"the worst pair of +10% and +30%: {paired}")
+# The tau spread's goal is the worst pair's, per weighting
+tauGoals = dc.tau_goals([{"set": "lbm-trtNT1-corrected-8-tau0.6", "pairs": 3,
+                          "worst_difference_2ms": -0.06, "worst_difference_tDetach": 0.01},
+                         {"set": "lbm-bgk-corrected-8", "pairs": 1,
+                          "worst_difference_2ms": 0.5, "worst_difference_tDetach": 0.1}])
+check(sorted(v["met"] for v in tauGoals.values()) == [False, True] and len(tauGoals) == 2
+      and all(v["pairs"] == 3 for v in tauGoals.values())
+      and abs(tauGoals["tau 0.6 vs 1 at 8 cells, Noble and Torczynski's tau-1 cells, "
+                       "x at 2 ms"]["measured"] - 0.06) < 1e-12,
+      f"tau goals from the paired table: {tauGoals}")
 
 # A finished set's history and summary are archived, and read from the
 # archive once its run folder is gone (as in a fresh clone)
@@ -136,6 +147,9 @@ if os.path.exists(goals):
     for key, v in g.items():
         check(math.isfinite(v["measured"]) and v["met"] == (v["measured"] <= v["goal"]),
               f"goals.json: {key}: {v}")
+        # The tau-1 cells keep the tau spread within the goal, pair by pair
+        if "tau-1 cells" in key:
+            check(v["met"] and v["pairs"] >= 3, f"goals.json: {key}: {v}")
         if "demonstrated" in v:
             check(v["demonstrated"] == (v["met"] and v["phaseNoise"] <= v["goal"]),
                   f"goals.json: {key}: a goal is shown only above the grid-phase noise: {v}")
@@ -193,12 +207,13 @@ if os.path.exists(tangential):
     with open(tangential) as f:
         for r in csv.DictReader(f):
             if r["set"] == "converged":
-                # The 0.5-cell family from its sets' rows is the committed reference
-                if float(r["tangentialCutoff"]) == 0.5:
+                # The study's family (the calibrated cut-off) from its sets'
+                # rows is the committed reference
+                if float(r["tangentialCutoff"]) == dc.TANGENTIAL_CUTOFF[dc.BASES[0]]:
                     check(abs(float(r["dx_2ms_um"]) - float(r["reference_2ms_um"])) < 1e-4
                           and abs(float(r["uncertainty_2ms_um"])
                                   - float(r["referenceUncertainty_2ms_um"])) < 1e-4,
-                          f"tangentialCutoff.csv: the 0.5-cell family's converged value {r}"
+                          f"tangentialCutoff.csv: the study family's converged value {r}"
                           " is not richardson.csv's")
                 continue
             members = [float(x["dx_2ms_um"]) for x in sets if x["run"] == "attractive"

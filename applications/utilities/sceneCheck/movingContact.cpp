@@ -102,6 +102,7 @@ std::vector<MovingContactSetting> readMovingContactTable(const std::string& file
         s.error = value("error_2ms");
         s.referenceUncertainty = value("referenceUncertainty");
         if (col.at.count("phaseNoise")) s.phaseNoise = value("phaseNoise");
+        if (col.at.count("caseLaw")) s.caseLaw = value("caseLaw") != 0.0;
         rows.push_back(s);
     }
     if (rows.empty()) throw std::runtime_error(file + ": the moving-contact table has no rows");
@@ -130,6 +131,7 @@ MovingContactAdvice movingContactAdvice(const std::vector<MovingContactSetting>&
     const MovingContactSetting* best = nullptr;
     for (const MovingContactSetting& s : settings)
     {
+        if (!s.caseLaw) continue;
         const double bound = s.error + s.phaseNoise;
         if (!best || bound < best->error + best->phaseNoise) best = &s;
         if (bound <= within && (!cheapest || s.wallTime < cheapest->wallTime)) cheapest = &s;
@@ -145,9 +147,10 @@ MovingContactAdvice movingContactAdvice(const std::vector<MovingContactSetting>&
     if (cheapest)
         t << "The cheapest setting measured within " << percent(within) << ": "
           << describe(*cheapest) << ".";
-    else
+    else if (best)
         t << "No setting measured is within " << percent(within)
           << "; the most accurate: " << describe(*best) << ".";
+    else t << "No setting of the reference's lubrication law is in the table.";
     a.text = t.str();
     return a;
 }

@@ -27,6 +27,10 @@ struct MovingContactSetting
     double phaseNoise = 0.0;
     //- The converged value's relative uncertainty
     double referenceUncertainty = 0.0;
+    //- Run with the reference's own lubrication law (column caseLaw,
+    //  optional, 1 without it): a setting with another law is charted, not
+    //  advised, since its error may be one bias cancelling another
+    bool caseLaw = true;
 };
 
 struct MovingContactAdvice
@@ -42,9 +46,9 @@ struct MovingContactAdvice
 //  and the missing column or bad value
 std::vector<MovingContactSetting> readMovingContactTable(const std::string& file);
 
-//- The advice for the requested relative accuracy: the cheapest setting
-//  whose error plus phase noise is within it, where the study's uncertainty
-//  resolves it (else within that uncertainty)
+//- The advice for the requested relative accuracy: the cheapest setting of
+//  the reference's law whose error plus phase noise is within it, where the
+//  study's uncertainty resolves it (else within that uncertainty)
 MovingContactAdvice movingContactAdvice(const std::vector<MovingContactSetting>& settings,
                                         double accuracy, const std::string& source);
 

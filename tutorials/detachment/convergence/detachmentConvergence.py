@@ -8,7 +8,8 @@ Usage (through ./run): detachmentConvergence.py [-sets "NAME ..."]
 
 The reference is a convergence study, not the other method: the x
 displacement of each fine at 0.5, 1 and 2 ms from lbmDem with TRT and the
-corrected lubrication at 8, 12 and 16 cells per diameter (N), each N the mean
+case's corrected lubrication (the calibrated tangential cut-off, 0.15
+cells) at 8, 12 and 16 cells per diameter (N), each N the mean
 over the grid phases run (the unshifted set and its -phaseN sets, the lattice
 moved by a fraction of a cell), with the observed order p from the three
 (refinement ratios 1.5 and 4/3, solved for p), the Richardson value
@@ -86,6 +87,11 @@ for _base in CALIBRATED_BASES:
     for _suffix in [""] + [f"-{p}" for p in PHASES]:
         SETS[_base + _suffix] = SETS[_base.replace("-tangential0.15", "") + _suffix]
         TANGENTIAL_CUTOFF[_base + _suffix] = 0.15
+# resolvedDemFoam with the case's law, compared with the reference
+FOAM_CALIBRATED = ("foam-corrected-8-tangential0.15",)
+for _name in FOAM_CALIBRATED:
+    SETS[_name] = SETS[_name.replace("-tangential0.15", "")]
+    TANGENTIAL_CUTOFF[_name] = 0.15
 # The tangential cut-off of every other set with the corrected law: the 1/2
 # cell the case had when the family was run (the case now has the
 # calibrated 0.15), passed explicitly so that the sets keep their meaning
@@ -95,11 +101,16 @@ COLLISION_ARGS = {"bgk": [],
                   "trt": ["-collision", "trt", "-solid-weighting", "nobleTorczynski"],
                   "trtFP": ["-collision", "trt", "-solid-weighting", "fixedPermeability"],
                   "trtNT1": ["-collision", "trt", "-solid-weighting", "nobleTorczynskiTau1"]}
-BASES = ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16")
-# The family of the convergence study: at each resolution the mean over the
+# The family run with waLBerla's tangential cut-off of 1/2 cell, compared
+# with the calibrated one pair by pair (tangential_rows)
+HALF_CELL_BASES = ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16")
+# The family of the convergence study, the case's lubrication law (the
+# calibrated tangential cut-off): at each resolution the mean over the
 # grid phases run (the unshifted set and its -phaseN sets)
+BASES = CALIBRATED_BASES
 MEAN = "-phaseMean"
 FAMILY = tuple(base + MEAN for base in BASES)
+FAMILIES = HALF_CELL_BASES + CALIBRATED_BASES
 PAPER = "lbm-bgk-paper-8"
 FINES = ("upstream", "downstream")
 CSV_FILE = {"lbm": "displacement_lbm.csv", "foam": "displacement_foam.csv"}
@@ -395,6 +406,7 @@ def displacement_rows(histories, runs):
                 row[f"dx_{time * 1e3:g}ms_um"] = None if value is None else round(value * 1e6, 5)
             row["L2_vs_16"] = (round(relative_l2(h, finest, fine), 4)
                                if finest is not None and name != FAMILY[-1] else None)
+            row["L2_against"] = FAMILY[-1] if row["L2_vs_16"] is not None else None
             row["phases"] = h.get("count", 1)
             row["phaseStd_2ms_um"] = (round(at({"time": h["time"], fine: h["std_" + fine]},
                                                fine, TIMES[-1]) * 1e6, 5)
@@ -464,10 +476,10 @@ def extrapolated_at_end(richardsonRows, run, fine):
     return None
 
 
-def goals(histories, richardsonRows, detachRows, runs):
+def goals(histories, richardsonRows, detachRows, pairedRows, runs):
     """Each goal with its measured value (worst over runs and fines): the
     issue's, on x at 2 ms and the history, and the same on the detachment
-    time"""
+    time; the tau spread's from the paired table (tau_goals)"""
     end = TIMES[-1]
     out = {}
 
@@ -496,21 +508,19 @@ def goals(histories, richardsonRows, detachRows, runs):
     worst("12 vs 16, x at 2 ms", [pair(FAMILY[1], FAMILY[2], r, f) for r, f in combos], xNoise)
     worst("12 vs 16, history L2", [pair(FAMILY[1], FAMILY[2], r, f, True) for r, f in combos],
           xNoise)
-    for finest in (FAMILY[-1], "foam-corrected-8", "foam-corrected-12"):
+    for finest in (FAMILY[-1],) + FOAM_CALIBRATED:
         values = []
         for run, fine in combos:
             h, ref = histories.get((finest, run)), extrapolated_at_end(richardsonRows, run, fine)
             if h is not None and ref is not None and at(h, fine, end) is not None:
                 values.append(relative(at(h, fine, end), ref))
         worst(f"{finest} vs extrapolated, x at 2 ms", values, xNoise)
-    for n in (8, 12):
-        worst(f"tau 0.6 vs 1 at {n} cells, x at 2 ms",
-              [pair(f"lbm-trt-corrected-{n}-tau0.6", f"lbm-trt-corrected-{n}", r, f)
-               for r, f in combos])
 
     def detach(name, run, fine):
-        return next((r["t_detach_ms"] for r in detachRows if r["set"] == name
-                     and r["run"] == run and r["fine"] == fine), None)
+        """The set's detachment time (a committed row's too), None if none"""
+        value = next((r["t_detach_ms"] for r in detachRows if r["set"] == name
+                      and r["run"] == run and r["fine"] == fine), None)
+        return None if value in (None, "") else float(value)
 
     def detach_pair(a, b, run, fine):
         ta, tb = detach(a, run, fine), detach(b, run, fine)
@@ -524,13 +534,10 @@ def goals(histories, richardsonRows, detachRows, runs):
                if r["set"] == "converged" and r.get("order")]
     worst(f"{FAMILY[-1]} vs extrapolated, detachment time",
           [detach_pair(FAMILY[2], "converged", r, f) for r, f in ordered])
-    for foam in ("foam-corrected-8", "foam-corrected-12"):
+    for foam in FOAM_CALIBRATED:
         worst(f"{foam} vs converged, detachment time",
               [detach_pair(foam, "converged", r, f) for r, f in combos], tNoise)
-    for n in (8, 12):
-        worst(f"tau 0.6 vs 1 at {n} cells, detachment time",
-              [detach_pair(f"lbm-trt-corrected-{n}-tau0.6", f"lbm-trt-corrected-{n}", r, f)
-               for r, f in combos])
+    out.update(tau_goals(pairedRows))
     return out
 
 
@@ -625,43 +632,55 @@ def phase_scatter(scatter, cells):
     return scatter[max(known)] if known else 0.0
 
 
-def speed_accuracy_rows(histories, richardsonRows, run):
+def speed_accuracy_rows(rows, richardsonRows, run):
     """Each setting's error of the x displacement at 2 ms from the converged
     value (the mean over the fines; the worst over the grid phases run of
     it) against its wall time (the mean over them), with the reference's
     relative uncertainty (errors below it are not resolved) and, for a
-    setting run at one phase, the phase scatter at its resolution"""
+    setting run at one phase, the phase scatter at its resolution. rows:
+    the displacement table (displacement_rows with the committed rows
+    carried), so a set run before histories were kept still counts"""
     refs = {f: next((r for r in richardsonRows if r["run"] == run and r["fine"] == f
-                     and r["time_ms"] == TIMES[-1] * 1e3), None) for f in FINES}
+                     and float(r["time_ms"]) == TIMES[-1] * 1e3), None) for f in FINES}
     if any(r is None for r in refs.values()):
         return []
-    uncertainty = max(refs[f]["uncertainty_um"] / refs[f]["extrapolated_um"] for f in FINES)
-    settings = {}
-    for (name, r), h in sorted(histories.items()):
-        if r != run or name.endswith(MEAN) or any(at(h, f, TIMES[-1]) is None for f in FINES):
+    converged = {f: float(refs[f]["extrapolated_um"]) for f in FINES}
+    uncertainty = max(float(refs[f]["uncertainty_um"]) / converged[f] for f in FINES)
+    errors, walls = {}, {}
+    for r in rows:
+        if (r["run"] != run or r["set"].endswith(MEAN) or r["fine"] not in FINES
+                or r["dx_2ms_um"] in (None, "")):
             continue
-        errors = [relative(at(h, f, TIMES[-1]), refs[f]["extrapolated_um"] * 1e-6)
-                  for f in FINES]
-        base = re.sub(r"-phase[0-9]+$", "", name)
-        settings.setdefault(base, []).append((sum(errors) / len(errors), wall_time(name, run)))
+        errors.setdefault(r["set"], {})[r["fine"]] = relative(float(r["dx_2ms_um"]),
+                                                              converged[r["fine"]])
+        walls[r["set"]] = float(r["wall_s"])
+    settings = {}
+    for name, e in sorted(errors.items()):
+        if len(e) == len(FINES):
+            base = re.sub(r"-phase[0-9]+$", "", name)
+            settings.setdefault(base, []).append((sum(e.values()) / len(e), walls[name]))
     # A setting run at one phase scatters as the family does at its
     # resolution (twice the relative standard deviation there)
     scatter = {}
-    for base in BASES:
-        h = histories.get((base + MEAN, run))
-        if h is not None and h["count"] > 1 and at(h, FINES[0], TIMES[-1]):
-            std = at({"time": h["time"], FINES[0]: h["std_" + FINES[0]]}, FINES[0], TIMES[-1])
-            scatter[set_settings(base)["cells"]] = 2.0 * std / at(h, FINES[0], TIMES[-1])
-    rows = []
+    for r in rows:
+        if (r["run"] == run and r["fine"] == FINES[0] and r["set"] in FAMILY
+                and int(r["phases"]) > 1 and r["phaseStd_2ms_um"] not in (None, "")):
+            scatter[int(r["cells"])] = 2.0 * float(r["phaseStd_2ms_um"]) / float(r["dx_2ms_um"])
+    # The reference's own law (or a model without the cut-off): a setting
+    # with another is charted, but sceneCheck does not advise it, since its
+    # error may be one bias cancelling another
+    law = set_settings(BASES[0])["tangentialCutoff"]
+    out = []
     for base, runs_ in settings.items():
         s = {k: v for k, v in set_settings(base).items() if not k.startswith("shift")}
-        rows.append({"set": base, "run": run, **s, "phases": len(runs_),
-                     "wall_s": round(sum(w for _, w in runs_) / len(runs_), 1),
-                     "error_2ms": round(max(e for e, _ in runs_), 4),
-                     "phaseNoise": round(phase_scatter(scatter, s["cells"]) if len(runs_) == 1
-                                         else 0.0, 4),
-                     "referenceUncertainty": round(uncertainty, 4)})
-    return rows
+        out.append({"set": base, "run": run, **s, "phases": len(runs_),
+                    "caseLaw": int(s["tangentialCutoff"] in (None, law)),
+                    "wall_s": round(sum(w for _, w in runs_) / len(runs_), 1),
+                    "error_2ms": round(max(e for e, _ in runs_), 4),
+                    "phaseNoise": round(phase_scatter(scatter, s["cells"]) if len(runs_) == 1
+                                        else 0.0, 4),
+                    "referenceUncertainty": round(uncertainty, 4)})
+    return out
 
 
 def plot_speed_accuracy(rows, path):
@@ -674,7 +693,8 @@ def plot_speed_accuracy(rows, path):
         colour = "C1" if r["method"] == "foam" else ("C0" if r["lubrication"] == "corrected"
                                                      else "C3")
         ax.errorbar(r["wall_s"], max(r["error_2ms"], 1e-3), yerr=[[0.0], [r["phaseNoise"]]],
-                    fmt=marker.get(r["collision"], "o"), color=colour, ms=7, capsize=2, lw=0.8)
+                    fmt=marker.get(r["collision"], "o"), color=colour, ms=7, capsize=2, lw=0.8,
+                    mfc=colour if r["caseLaw"] else "none")
         ax.annotate(r["set"], (r["wall_s"], max(r["error_2ms"], 1e-3)), fontsize=6,
                     xytext=(4, 3), textcoords="offset points")
     if rows:
@@ -688,7 +708,8 @@ def plot_speed_accuracy(rows, path):
     ax.set_ylabel("|x(2 ms) - converged| / converged")
     ax.set_title("Detachment (attractive): error against cost\n"
                  "o TRT, s BGK, ^ TRT fixed permeability; blue corrected, red eq (23), "
-                 "orange resolvedDemFoam;\nbar: a one-phase run's grid-phase scatter", fontsize=8)
+                 "orange resolvedDemFoam;\nbar: a one-phase run's grid-phase scatter; hollow: "
+                 "another lubrication law than the reference's (not advised)", fontsize=8)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7)
     fig.tight_layout()
@@ -716,6 +737,11 @@ def carried(rows, committed, order=lambda r: (r["set"], r["run"])):
     for r in kept:
         if "tangentialCutoff" in r and (r["set"].endswith(MEAN) or r["set"] in SETS):
             r["tangentialCutoff"] = set_settings(r["set"])["tangentialCutoff"]
+    for r in rows + kept:
+        # A committed L2 without the set it was taken against is the 1/2-cell
+        # family's: the study's family before the calibrated cut-off
+        if r.get("L2_vs_16") not in (None, "") and not r.get("L2_against"):
+            r["L2_against"] = HALF_CELL_BASES[-1] + MEAN
     return sorted(rows + kept, key=order)
 
 
@@ -740,7 +766,7 @@ def table_order(row):
     if row["set"] == "converged" or row["set"].endswith(MEAN):
         mean = row["set"].endswith(MEAN)
         return (1, row["run"], FINES.index(row["fine"]),
-                BASES.index(row["set"][:-len(MEAN)]) if mean else len(BASES))
+                FAMILIES.index(row["set"][:-len(MEAN)]) if mean else len(FAMILIES))
     return (0, row["set"], row["run"])
 
 
@@ -820,7 +846,8 @@ def paired_difference(rows, changed, base, key="dx_2ms_um", fine="upstream"):
         return {}
     m, std = mean_std(diffs)
     return {"pairs": len(diffs), "pairedDifference": round(m, 4),
-            "std_pairedDifference": std and round(std, 4)}
+            "std_pairedDifference": std and round(std, 4),
+            "worstPairedDifference": round(max(diffs, key=abs), 4)}
 
 
 #: The settings compared pair by pair (paired_difference): each changed set
@@ -830,7 +857,8 @@ PAIRS = ([(c, c.replace("-tangential0.15", "")) for c in CALIBRATED_BASES]
             ("lbm-trt-corrected-8-tau1.5", "lbm-trt-corrected-8"),
             ("lbm-trtNT1-corrected-8-tau0.6", "lbm-trt-corrected-8"),
             ("lbm-bgk-corrected-8", "lbm-trt-corrected-8"),
-            ("lbm-bgk-paper-8", "lbm-trt-corrected-8")])
+            ("lbm-bgk-paper-8", "lbm-trt-corrected-8")]
+         + [(c, c.replace("-tangential0.15", "")) for c in FOAM_CALIBRATED])
 
 
 def paired_rows(rows, detachRows):
@@ -844,20 +872,57 @@ def paired_rows(rows, detachRows):
             out.append({"set": changed, "base": base, "pairs": x["pairs"],
                         "difference_2ms": x["pairedDifference"],
                         "std_difference_2ms": x["std_pairedDifference"],
+                        "worst_difference_2ms": x["worstPairedDifference"],
                         "difference_tDetach": t.get("pairedDifference"),
-                        "std_difference_tDetach": t.get("std_pairedDifference")})
+                        "std_difference_tDetach": t.get("std_pairedDifference"),
+                        "worst_difference_tDetach": t.get("worstPairedDifference")})
     return out
+
+
+#: The tau spread's goal, per partial-cell weighting: tau 0.6 against tau 1
+#: at 8 cells per diameter, pair by pair (the grid phase's scatter, 12% of a
+#: single run, would otherwise hide a 5% goal)
+TAU_PAIRS = {"lbm-trt-corrected-8-tau0.6": "Noble and Torczynski's weighting",
+             "lbm-trtNT1-corrected-8-tau0.6": "Noble and Torczynski's tau-1 cells"}
+
+
+def tau_goals(pairedRows):
+    """The tau spread's goals from the paired table (paired_rows): the worst
+    pair's difference on x at 2 ms and on the detachment time"""
+    out = {}
+    for row in pairedRows:
+        label = TAU_PAIRS.get(row["set"])
+        for key, column in (("x at 2 ms", "worst_difference_2ms"),
+                            ("detachment time", "worst_difference_tDetach")):
+            if label is None or row.get(column) in (None, ""):
+                continue
+            worst = abs(float(row[column]))
+            out[f"tau 0.6 vs 1 at 8 cells, {label}, {key}"] = {
+                "measured": worst, "goal": GOAL, "met": worst <= GOAL,
+                "pairs": int(row["pairs"])}
+    return out
+
+
+def carried_goals(pairedRows):
+    """The committed goals.json with its tau entries from the paired table:
+    those need no family histories"""
+    path = os.path.join(RESULTS, "goals.json")
+    committed = {}
+    if os.path.exists(path):
+        with open(path) as f:
+            committed = {k: v for k, v in json.load(f).items() if not k.startswith("tau ")}
+    return {**committed, **tau_goals(pairedRows)}
 
 
 def tangential_rows(rows, detachRows, richardsonRows, pairedRows):
     """The 0.5-cell family against the calibrated tangential cut-off's
-    (CALIBRATED_BASES) at each resolution, each with its error at 2 ms from
-    the converged reference of the 0.5-cell family (richardsonRows) and the
-    calibrated sets' paired difference (pairedRows, paired_rows)"""
+    (CALIBRATED_BASES, the study's family) at each resolution, each with its
+    error at 2 ms from the study's converged reference (richardsonRows) and
+    the calibrated sets' paired difference (pairedRows, paired_rows)"""
     ref = next((r for r in richardsonRows if r["run"] == "attractive"
                 and r["fine"] == "upstream" and float(r["time_ms"]) == TIMES[-1] * 1e3), None)
     out = []
-    for bases in (BASES, CALIBRATED_BASES):
+    for bases in (HALF_CELL_BASES, CALIBRATED_BASES):
         stats = family_stats(rows, detachRows, bases)
         out += stats + family_converged(stats)
     for row in out:
@@ -959,7 +1024,7 @@ def analyse(runs):
                                                 "richardson.csv")}
     if not histories and not committed["convergence.csv"]:
         sys.exit("detachmentConvergence: no results under " + RESULTS)
-    for base in BASES + CALIBRATED_BASES:
+    for base in FAMILIES:
         for run in runs:
             mean = phase_mean(histories, base, run)
             if mean is not None and complete_phases(histories, committed["convergence.csv"],
@@ -978,8 +1043,9 @@ def analyse(runs):
     plot_tangential(tangential, os.path.join(RESULTS, "tangentialCutoff.png"))
     if not rRows:
         print("detachmentConvergence: the family's histories are not all here; its "
-              "converged values (richardson.csv, reference_*.csv, goals.json, "
-              "speedAccuracy.*, convergence.png) are kept as committed")
+              "converged values (richardson.csv, reference_*.csv, goals.json but its "
+              "tau entries, speedAccuracy.*, convergence.png) are kept as committed")
+        write_goals(carried_goals(paired))
         print("Results: " + RESULTS)
         return
     write_csv(os.path.join(RESULTS, "richardson.csv"), rRows)
@@ -987,21 +1053,25 @@ def analyse(runs):
         reference = reference_history(histories, rRows, run)
         if reference:
             write_csv(os.path.join(RESULTS, f"reference_{run}.csv"), reference)
-    speed = speed_accuracy_rows(histories, rRows, "attractive")
+    speed = speed_accuracy_rows(rows, rRows, "attractive")
     if speed:
         write_csv(os.path.join(RESULTS, "speedAccuracy.csv"), speed)
         plot_speed_accuracy(speed, os.path.join(RESULTS, "speedAccuracy.png"))
-    g = goals(histories, rRows, detachRows, runs)
+    write_goals(goals(histories, rRows, detachRows, paired, runs))
+    plot(histories, rRows, runs, os.path.join(RESULTS, "convergence.png"))
+    print("Results: " + RESULTS)
+
+
+def write_goals(g):
+    """goals.json, and each goal on the terminal"""
     with open(os.path.join(RESULTS, "goals.json"), "w") as f:
         json.dump(g, f, indent=2)
-    plot(histories, rRows, runs, os.path.join(RESULTS, "convergence.png"))
     for key, v in g.items():
         shown = ""
         if "demonstrated" in v and v["met"] and not v["demonstrated"]:
             shown = f", not shown: below the finest's grid-phase noise {v['phaseNoise']:.3f}"
         print(f"{key}: {v['measured']:.4f} (goal {v['goal']}) "
               f"{'met' if v['met'] else 'NOT met'}{shown}")
-    print("Results: " + RESULTS)
 
 
 def main():
