@@ -36,7 +36,9 @@ RECOMMENDED = {("trt-nobleTorczynski", "corrected"): 0.20,
 # the same for the sphere driven along the wall, the tangential cut-off 0.15
 # cells (measured worst 7.6%, at 0.05 a: the 10% at 8 cells per
 # diameter, results/calibration/tangentialCutoff0.15)
-RECOMMENDED_TANGENTIAL = {("trt-nobleTorczynski", "corrected"): 0.10}
+# (the tau-1 cells at tau 0.6: the same 7.6%, results/tau1Cells)
+RECOMMENDED_TANGENTIAL = {("trt-nobleTorczynski", "corrected"): 0.10,
+                          ("trt-nobleTorczynskiTau1", "corrected"): 0.10}
 TANGENTIAL_CASES = ("wallParallel",)
 RESOLVED_GAP = 0.5
 RESOLVED_TOLERANCE = 0.20  # measured worst 19.5%: TRT tau 0.6, two spheres at 0.5 a
