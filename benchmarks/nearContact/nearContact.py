@@ -342,8 +342,9 @@ def steady_value(case, rows):
 # ----------------------------------------------------------------------------
 # One case
 # ----------------------------------------------------------------------------
-def phase_label(s):
-    """The grid phase and a start speed other than the default"""
+def run_label(s):
+    """The suffix of run folders and result files: the grid phase and a
+    start speed other than the default"""
     speed = f"_speed{s.latticeSpeed:g}" if s.latticeSpeed != LATTICE_SPEED else ""
     return (f"_phase{s.phase:g}" if s.phase else "") + speed
 
@@ -357,7 +358,7 @@ def run_case(case, s, gaps):
     """Rows of the case's CSV."""
     reference = references.CASES[case]
     base = os.path.join(s.work, f"{case}_cpd{s.cpd}_tau{s.tau}_{collision_label(s)}_{s.lubrication}"
-                        + phase_label(s))
+                        + run_label(s))
     rows = []
     if case in SWEEPS:
         rc, wall = run_lbm(SCENES[case](s), base)
@@ -505,7 +506,7 @@ def main(argv):
     gaps = s.gaps or (REDUCED_GAPS if s.reduced else FULL_GAPS)
     os.makedirs(s.work, exist_ok=True)
     os.makedirs(s.results, exist_ok=True)
-    suffix = f"_{collision_label(s)}_tau{s.tau:g}_{s.lubrication}" + phase_label(s) + \
+    suffix = f"_{collision_label(s)}_tau{s.tau:g}_{s.lubrication}" + run_label(s) + \
         ("_reduced" if s.reduced else "")
     for case in s.cases:
         rows, curves = [], []
