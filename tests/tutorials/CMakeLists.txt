@@ -108,6 +108,13 @@ fines_add_tutorial_test(dislodgement
     ARGS -quick
     CHECK checkDislodgement.py
     FILES ${dislodgement_files})
+# The same with the lattice recommended for a moving contact (TRT, the tau-1
+# cells, the corrected lubrication on the free runs)
+fines_add_tutorial_test(dislodgementRecommended
+    TUTORIAL dislodgement
+    ARGS "-quick -lattice recommended"
+    CHECK checkDislodgement.py
+    FILES ${dislodgement_files})
 
 # Paper section 4.2, Figs 14-15: the detachment tests through the OpenFOAM case
 # (blockMesh, placeParticles, caseToScene) with lbmDem; the quick length
@@ -123,11 +130,13 @@ fines_add_tutorial_test(detachment
     CHECK checkDetachment.py
     FILES ${detachment_files})
 
-# The detachment's Allrun refuses bad options (exit 1, the option named)
-# before it removes or runs anything
-add_test(NAME tutorials.detachment.options
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checkDetachmentOptions.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(tutorials.detachment.options PROPERTIES TIMEOUT 60 LABELS tutorial)
+# The tutorials' Allrun refuse bad options (exit 1, the option named) before
+# they remove or run anything
+foreach(tutorial detachment liberation dislodgement)
+    add_test(NAME tutorials.${tutorial}.options
+        COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checkAllrunOptions.sh ${PROJECT_SOURCE_DIR} ${tutorial})
+    set_tests_properties(tutorials.${tutorial}.options PROPERTIES TIMEOUT 60 LABELS tutorial)
+endforeach()
 
 # Paper section 4.3, Figs 19-24, Tables 6-7: liberation through the OpenFOAM
 # case with lbmDem; the quick set (75 Pa, both brines, 1e-4 s)
@@ -143,6 +152,12 @@ foreach(run attractive_75 repulsive_75)
 endforeach()
 fines_add_tutorial_test(liberation
     ARGS -quick
+    CHECK checkLiberation.py
+    FILES ${liberation_files})
+# The same with the lattice recommended for a moving contact
+fines_add_tutorial_test(liberationRecommended
+    TUTORIAL liberation
+    ARGS "-quick -collision trt -solid-weighting nobleTorczynskiTau1 -lubrication corrected"
     CHECK checkLiberation.py
     FILES ${liberation_files})
 

@@ -13,6 +13,9 @@
 - the free particle moves downstream, slower than the fastest fluid, and the
   drag on it is below that on the fixed particle at the same pressure
   difference;
+- the recommended lattice (Allrun -lattice recommended): every scene runs TRT
+  with the tau-1 cells, and only the free runs carry the corrected
+  lubrication;
 - the full set only: the fixed runs are steady (drag change over the last
   fifth below 1e-3) and the drag at 8 cells per diameter is within 5% of that
   at 16.
@@ -31,6 +34,17 @@ def check(ok, what):
     if not ok:
         failures.append(what)
 
+
+runs = json.load(open("results/runs/runs.json"))["runs"]
+for run in runs:
+    if run.get("lattice", "paper") != "recommended":
+        continue
+    scene = json.load(open("results/runs/%s/scene.json" % run["name"]))
+    lubrication = scene["forces"].get("lubrication", {}).get("model")
+    check(scene["fluid"].get("collision") == "trt"
+          and scene["fluid"].get("solidWeighting") == "nobleTorczynskiTau1"
+          and lubrication == (None if run["topFixed"] else "corrected"),
+          "%s: TRT with the tau-1 cells, lubrication %s" % (run["name"], lubrication))
 
 tau = summary["defaultTau"]
 fit = summary["fits"]["fixed_tau%g" % tau]

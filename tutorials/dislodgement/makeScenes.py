@@ -32,10 +32,16 @@ drag error grows with tau, see lbmReference/README.md) and the paper's
 tau = 1 (reported beside it); and one grid check, the fixed particle at the
 largest dP at 16 cells per diameter (dx = 0.25 um, tau = 0.6).
 
-Usage: makeScenes.py FOLDER [--quick]
+Usage: makeScenes.py FOLDER [--quick] [--lattice paper|recommended]
   writes FOLDER/<run>/scene.json (outputs next to each scene) and
   FOLDER/runs.json (the list, with each run's parameters).
   --quick: two pressure differences, tau = 0.6 only, short runs (a smoke test).
+  --lattice recommended: the lattice and lubrication recommended for a moving
+  contact (benchmarks/nearContact/README.md): TRT with Noble and Torczynski's
+  tau-1 cells, whose drag and near-contact resistance hardly move with tau,
+  and, on the free runs, whose particle starts 20 nm from the bed, the
+  corrected lubrication at its calibrated cut-offs. The default, paper, is
+  the paper's collision (BGK) without lubrication.
 """
 import json
 import math
@@ -76,14 +82,25 @@ def top_centre():
     return [x, RADIUS + rise, 0.5 * DEPTH]
 
 
-def scene(dp, fixed_top, tau, spacing, end, interval):
+# The recommended moving-contact setting at 8 cells per diameter: the lattice
+# keys and the corrected lubrication's cut-offs in cells, calibrated against
+# Brenner's and Chaoui & Feuillebois's resistances (benchmarks/nearContact)
+RECOMMENDED_FLUID = {"collision": "trt", "solidWeighting": "nobleTorczynskiTau1"}
+RECOMMENDED_LUBRICATION = {"model": "corrected", "viscosity": RHO_FLUID * NU,
+                           "normalCutoff": 1.1, "tangentialCutoff": 0.15,
+                           "innerCutoff": GAP}
+LATTICES = ("paper", "recommended")
+
+
+def scene(dp, fixed_top, tau, spacing, end, interval, lattice="paper"):
     g = dp / (RHO_FLUID * LENGTH)
     particles = [{"id": i + 1, "radius": RADIUS, "position": bed_centre(i), "fixed": True}
                  for i in range(BED_COUNT)]
     particles.append({"id": 0, "radius": RADIUS, "position": top_centre(), "fixed": fixed_top})
-    return {
+    result = {
         "description": "dislodgement test (paper 4.1): dP = %g Pa, top particle %s, tau = %g, "
-                       "dx = %g m" % (dp, "fixed" if fixed_top else "free", tau, spacing),
+                       "dx = %g m, %s lattice" % (dp, "fixed" if fixed_top else "free", tau,
+                                                  spacing, lattice),
         "box": {"lo": [0, 0, 0], "hi": [LENGTH, HEIGHT, DEPTH],
                 "boundaries": ["periodic", "wall", "periodic"]},
         "material": {"density": RHO_PARTICLE, "normalStiffness": 0.5, "friction": 0.3,
@@ -96,11 +113,24 @@ def scene(dp, fixed_top, tau, spacing, end, interval):
         "fluid": {"density": RHO_FLUID, "viscosity": NU, "spacing": spacing, "tau": tau,
                   "bodyForce": [g, 0, 0]},
     }
+    if lattice == "recommended":
+        result["fluid"].update(RECOMMENDED_FLUID)
+        if not fixed_top:
+            result["forces"]["lubrication"] = dict(RECOMMENDED_LUBRICATION)
+    return result
 
 
 def main():
-    args = [a for a in sys.argv[1:] if not a.startswith("--")]
-    quick = "--quick" in sys.argv[1:]
+    argv = sys.argv[1:]
+    lattice = "paper"
+    if "--lattice" in argv:
+        i = argv.index("--lattice")
+        lattice = argv[i + 1] if i + 1 < len(argv) else ""
+        del argv[i:i + 2]
+        if lattice not in LATTICES:
+            sys.exit("makeScenes.py: --lattice takes %s, not '%s'" % (" or ".join(LATTICES), lattice))
+    args = [a for a in argv if not a.startswith("--")]
+    quick = "--quick" in argv
     if len(args) != 1:
         sys.exit(__doc__)
     folder = args[0]
@@ -109,9 +139,9 @@ def main():
     def add(name, dp, fixed_top, tau, spacing, end, interval):
         os.makedirs(os.path.join(folder, name), exist_ok=True)
         with open(os.path.join(folder, name, "scene.json"), "w") as f:
-            json.dump(scene(dp, fixed_top, tau, spacing, end, interval), f, indent=1)
+            json.dump(scene(dp, fixed_top, tau, spacing, end, interval, lattice), f, indent=1)
         runs.append({"name": name, "pressureDifference_Pa": dp, "topFixed": fixed_top,
-                     "tau": tau, "spacing_m": spacing,
+                     "tau": tau, "spacing_m": spacing, "lattice": lattice,
                      "cellsPerDiameter": round(2 * RADIUS / spacing)})
 
     dps = [0.2, 1.0] if quick else PRESSURE_DIFFERENCES
