@@ -29,7 +29,9 @@ case "$tutorial" in
         refuse "-tangential-cutoff takes a cut-off in cells >= 0, not '-1'" -tangential-cutoff -1
         refuse "-tangential-cutoff takes a cut-off in cells >= 0, not 'x'" -tangential-cutoff x
         refuse "-cells takes an even number" -cells 7
-        refuse "-layout takes pockets or offPeriod" -layout nowhere ;;
+        refuse "-layout takes pockets or offPeriod" -layout nowhere
+        refuse "-solid-weighting takes nobleTorczynski, fixedPermeability or nobleTorczynskiTau1, not 'x'" \
+            -solid-weighting x ;;
     liberation)
         refuse "-collision takes bgk or trt, not 'mrt'" -collision mrt
         refuse "-solid-weighting takes nobleTorczynski, fixedPermeability or nobleTorczynskiTau1, not 'x'" \
