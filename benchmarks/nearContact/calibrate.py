@@ -13,7 +13,12 @@ same term lbmDem's DEM adds in a run with the corrected law:
                                                           relative speed 2U)
     wall, parallel:      (8/15) ln(eps_c/eps)            (force, rotation locked)
     wall, rotation:      (2/5) ln(eps_c/eps)             (torque, translation locked)
-in units of the Stokes resistance, zero at and beyond eps_c. The resistance
+in units of the Stokes resistance, zero at and beyond eps_c. The normal
+part's widened-gap form (src/colloid/lubrication.h) is calibrated too: a
+trial widening g per sphere surface (n = 1 at the wall, 2 between the
+spheres), within the range h_r of 8 cells,
+    (1/eps - 1/(eps + n g/a)) - (1/eps_r - 1/(eps_r + n g/a))
+times the same factors (kind normalWidened). The resistance
 is additive in the quasi-steady sweep (the correction is an added force), so
 the best cut-off per collision operator and tau follows without a run per
 trial; a run with the chosen cut-off then checks it (README). The measured
@@ -35,6 +40,9 @@ import re
 NORMAL = {"wallNormal": 1.0, "twoSpheres": 0.5}
 TANGENTIAL = {"wallParallel": 8.0 / 15.0, "wallRotation": 2.0 / 5.0}
 TRIALS = [round(0.05 + 0.05 * k, 2) for k in range(50)]  # 0.05 .. 2.5 cells
+WIDENED_RANGE = 8.0  # cells: 2 a at 8 cells per diameter, the normalisation's gap
+WIDENED_TRIALS = [round(0.05 * k, 2) for k in range(1, 21)]  # 0.05 .. 1 cell per surface
+SURFACES = {"wallNormal": 1, "twoSpheres": 2}
 
 
 def read(path):
@@ -50,9 +58,18 @@ def correction(case, eps, epsC):
     return TANGENTIAL[case] * math.log(epsC / eps)
 
 
-def worst_error(rows, cutoffCells):
+def widened_correction(case, eps, epsG, epsR):
+    """The widened-gap form's normal term, epsG the widening per surface"""
+    if eps >= epsR:
+        return 0.0
+    g = SURFACES[case] * epsG
+    return NORMAL[case] * ((1.0 / eps - 1.0 / (eps + g)) - (1.0 / epsR - 1.0 / (epsR + g)))
+
+
+def worst_error(rows, cutoffCells, widenedCells=None):
     """Largest |relative error| over the gaps with a reference, the cut-off
-    in cells (a = cellsPerDiameter / 2 cells)"""
+    in cells (a = cellsPerDiameter / 2 cells), or with widenedCells the
+    widened-gap form's widening in cells within WIDENED_RANGE"""
     worst = 0.0
     for r in rows:
         ref, raw, cal = float(r["reference"]), float(r["raw"]), float(r["calibration"])
@@ -60,9 +77,21 @@ def worst_error(rows, cutoffCells):
             continue
         radiusCells = 0.5 * float(r["cellsPerDiameter"])
         eps, epsC = float(r["gap_a"]), cutoffCells / radiusCells
-        value = (raw + correction(r["case"], eps, epsC)) * cal
+        if widenedCells is None:
+            term = correction(r["case"], eps, epsC)
+        else:
+            term = widened_correction(r["case"], eps, widenedCells / radiusCells,
+                                      WIDENED_RANGE / radiusCells)
+        value = (raw + term) * cal
         worst = max(worst, abs(value - ref) / ref)
     return worst
+
+
+def trial_columns(widened, trial):
+    """The cut-off (the widened-gap form: its range) and the widening, cells"""
+    if widened:
+        return {"cutoff_cells": WIDENED_RANGE, "widening_cells": trial}
+    return {"cutoff_cells": trial, "widening_cells": ""}
 
 
 def main():
@@ -81,24 +110,28 @@ def main():
             groups.setdefault((lattice, m.group(3)), {})[m.group(1)] = read(path)
     rows, best = [], []
     for (collision, tau), cases in sorted(groups.items()):
-        for kind, names in (("normal", NORMAL), ("tangential", TANGENTIAL)):
+        for kind, names in (("normal", NORMAL), ("normalWidened", NORMAL),
+                            ("tangential", TANGENTIAL)):
             present = [c for c in names if c in cases]
             if not present:
                 continue
             scores = []
-            for trial in TRIALS:
-                per_case = {c: worst_error(cases[c], trial) for c in present}
+            widened = kind == "normalWidened"
+            for trial in (WIDENED_TRIALS if widened else TRIALS):
+                per_case = {c: (worst_error(cases[c], WIDENED_RANGE, trial) if widened
+                                else worst_error(cases[c], trial)) for c in present}
                 rows.append({"collision": collision, "tau": tau, "kind": kind,
-                             "cutoff_cells": trial,
+                             **trial_columns(widened, trial),
                              **{f"worst_{c}": round(v, 4) for c, v in per_case.items()}})
                 scores.append((max(per_case.values()), trial, per_case))
             score, trial, per_case = min(scores)
             none = {c: worst_error(cases[c], 0.0) for c in present}
             best.append({"collision": collision, "tau": tau, "kind": kind,
-                         "cutoff_cells": trial, "worst": round(score, 4),
+                         **trial_columns(widened, trial), "worst": round(score, 4),
                          **{f"worst_{c}": round(v, 4) for c, v in per_case.items()},
                          **{f"latticeAlone_{c}": round(v, 4) for c, v in none.items()}})
-            print(f"{collision:28s} tau {tau:4s} {kind:10s}: cut-off {trial:.2f} cells, "
+            what = "widening" if widened else "cut-off"
+            print(f"{collision:28s} tau {tau:4s} {kind:13s}: {what} {trial:.2f} cells, "
                   f"worst error {100 * score:.1f}% (lattice alone "
                   + ", ".join(f"{c} {100 * v:.1f}%" for c, v in none.items()) + ")")
     for name, table in (("cutoffs.csv", rows), ("best.csv", best)):

@@ -18,18 +18,18 @@ Cases
   wallRotation  a sphere turned about y by a torque, translation locked, one
                 run per gap; reference Chaoui & Feuillebois (2003)
   sliding       two spheres sliding at +-F along x, line of centres z, rotation
-                locked, one run per gap; reference the leading term of Jeffrey
-                & Onishi (1984) below 0.05 a, plotted only: without its O(1)
-                constant (not in the project) no error is claimed
+                locked, one run per gap; reference Jeffrey & Onishi (1984),
+                plotted only: the spheres are free across their line of
+                centres and drift together, so no error is claimed
 
 Box and normalisation: the boxes are small (the machine has 2 cores), so the
 measured resistance is normalised by the same sphere's resistance far from the
 contact in the same box: measured * reference(far) / measured(far), far = 2 a
 (the wall-normal and two-sphere sweeps read it from the same run as it passes
-2 a; the parallel and rotation cases run one more gap at 2 a). That one factor
+2 a; the parallel, rotation and sliding cases run one more gap at 2 a). That one factor
 (the 'calibration' column) takes up the finite box and the hydrodynamic radius
 of the discretised sphere; it is reported beside every row. The sliding case
-has no far reference and is not normalised (calibration 1).
+is normalised the same way, by Jeffrey & Onishi's value at 2 a.
 
 Reduced mode (-reduced, the ctest): wallNormal and twoSpheres at 8 cells per
 diameter, tau 1, three gaps (0.05, 0.25, 1 a), boxes of 6-8 radii.
@@ -99,6 +99,8 @@ def lubrication_section(s):
             l["normalCutoff"] = s.normalCutoff
         if s.tangentialCutoff is not None:
             l["tangentialCutoff"] = s.tangentialCutoff
+        if s.normalGapOffset:
+            l["normalGapOffset"] = s.normalGapOffset
     return l
 
 
@@ -346,12 +348,14 @@ def run_label(s):
     """The suffix of run folders and result files: the grid phase and a
     start speed other than the default"""
     speed = f"_speed{s.latticeSpeed:g}" if s.latticeSpeed != LATTICE_SPEED else ""
-    return (f"_phase{s.phase:g}" if s.phase else "") + speed
+    offset = f"_gapOffset{s.normalGapOffset:g}" if s.normalGapOffset else ""
+    return (f"_phase{s.phase:g}" if s.phase else "") + speed + offset
 
 
 def settings_text(s):
     return {"method": s.method, "cellsPerDiameter": s.cpd, "tau": s.tau,
-            "collision": collision_label(s), "lubrication": s.lubrication, "box_a": s.lateral}
+            "collision": collision_label(s), "lubrication": s.lubrication, "box_a": s.lateral,
+            "normalGapOffset": s.normalGapOffset}
 
 
 def run_case(case, s, gaps):
@@ -391,16 +395,20 @@ def run_case(case, s, gaps):
     return rows, [(g, measured[g][0]) for g in sorted(measured)]
 
 
-#: Cases whose reference is a leading term only: plotted, no error claimed
-LEADING_TERM_ONLY = ("sliding",)
+#: Cases whose gap the scene does not hold: plotted, no error claimed. Two
+#: spheres sliding at +-F are free across their line of centres, and the
+#: lattice draws them together (TRT, tau 1, 8 cells per diameter: from 0.05 a
+#: to contact within the run, 0.15 of the sliding speed across), so the
+#: resistance is not that of the nominal gap
+GAP_NOT_HELD = ("sliding",)
 
 
 def result_row(case, s, gap, raw, calibration, ref, rc, wall, note):
     measured = raw * calibration
     err = measured / ref - 1.0 if ref == ref and measured == measured else float("nan")
-    if case in LEADING_TERM_ONLY:
+    if case in GAP_NOT_HELD:
         err = float("nan")
-        note = (note + "; " if note else "") + "reference: leading term only, no error claimed"
+        note = (note + "; " if note else "") + "the gap is not held, no error claimed"
     if s.latticeSpeed != LATTICE_SPEED:
         note = (note + "; " if note else "") + f"latticeSpeed {s.latticeSpeed:g}"
     row = {"case": case, "gap_a": gap, "measured": measured, "reference": ref,
@@ -411,7 +419,8 @@ def result_row(case, s, gap, raw, calibration, ref, rc, wall, note):
 
 
 FIELDS = ["case", "method", "cellsPerDiameter", "tau", "collision", "lubrication", "box_a", "gap_a",
-          "measured", "reference", "relError", "calibration", "raw", "exitCode", "wall_s", "note"]
+          "measured", "reference", "relError", "calibration", "raw", "exitCode", "wall_s", "note",
+          "normalGapOffset"]
 
 
 def write_csv(path, rows):
@@ -459,6 +468,9 @@ def parse(argv):
     p.add_argument("-lubrication", default="paper", choices=["paper", "corrected", "none"])
     p.add_argument("-normalCutoff", type=float, default=None)
     p.add_argument("-tangentialCutoff", type=float, default=None)
+    p.add_argument("-normalGapOffset", type=float, default=0.0,
+                   help="the corrected law's widened-gap form: the widening per sphere "
+                        "surface [cells] (normalCutoff is then its range)")
     p.add_argument("-lateral", type=float, default=None, help="box side [a]")
     p.add_argument("-clearance", type=float, default=None, help="space beyond the start [a]")
     p.add_argument("-minGap", type=float, default=0.01, help="smallest gap of a sweep [a]")

@@ -24,10 +24,17 @@ Sources
   terms. The constant C is fitted here from Brenner's exact series
   (two_spheres_asymptotic), not quoted.
 - Tangential, equal spheres sliding at +-U without rotation: Jeffrey & Onishi
-  (1984): Y11A = g2 ln(1/xi) + O(1), Y12A = -g2 ln(1/xi) + O(1), g2 =
-  4 l (2 + l + 2 l^2)/(15 (1+l)^3) = 1/6 at l = 1: lambda = (1/3) ln(1/xi) +
-  O(1). The O(1) constant is not tabulated here: the reference is the leading
-  term, meaningful only for xi below about 0.05.
+  (1984) J. Fluid Mech. 139, 261-290: lambda = Y11A - Y12A (at l = 1 their
+  scalings of the 11 and 12 functions agree). Near contact Y11A = g2
+  ln(1/xi) + A11, Y12A = -g2 ln(1/xi) + A12, g2 = 4 l (2 + l + 2 l^2)/(15
+  (1+l)^3) = 1/6 at l = 1, and the constants A11 = 0.998317, A12 = -0.273652
+  (Townsend 2018, arXiv:1802.08226, Phys. Fluids 35 (2023) 127126, who
+  corrects Jeffrey & Onishi's forms), so lambda = (1/3) ln(1/xi) + 1.271969
+  + O(xi). At the study's gaps the values are Jeffrey & Onishi's series
+  summed with the singular terms removed (130 terms, as kichiki/libstokes
+  twobody.c twobody_YA_lub does; 100 and 120 terms agree to 3e-5), which
+  match Wilson's Lamb's-method values that Townsend tabulates at xi = 0.05
+  and 0.1 to 1e-6 and the near-contact form to 0.05% at xi = 0.01.
 - Sphere parallel to a wall, smallest gaps: Goldman, Cox & Brenner (1967a)
   Chem. Eng. Sci. 22, 637-651, eqs for the translating (O'Neill 1964) and the
   rotating (Dean & O'Neill 1963) sphere:
@@ -182,7 +189,8 @@ CF_ROTATION_PADE = (
 )
 
 #: Gaps (h/a) below which the cross terms' small-gap asymptotics are used
-#: (their next terms are O(eps ln eps)), and the sliding spheres' leading term
+#: (their next terms are O(eps ln eps)), and the sliding spheres' near-contact
+#: form (0.3% below the series at 0.05 a)
 PARALLEL_NEAR_LIMIT = 0.1
 SLIDING_NEAR_LIMIT = 0.05
 
@@ -315,11 +323,28 @@ def parallel_rotation_force(eps):
     return _gcb(GCB_ROTATION_FORCE, eps) if eps <= PARALLEL_NEAR_LIMIT else float("nan")
 
 
+#: Two equal spheres sliding at +-U, rotation locked: lambda = Y11A - Y12A
+#: at the study's gaps xi, Jeffrey & Onishi's series summed (module docstring)
+SLIDING_EXACT = {0.01: 2.808397, 0.02: 2.578700, 0.05: 2.277299, 0.1: 2.052882,
+                 0.2: 1.834789, 0.5: 1.565944, 1.0: 1.389278, 2.0: 1.247780}
+#: Townsend's (2018) near-contact constant of lambda, A11 - A12 at l = 1
+SLIDING_CONSTANT = 0.998317 + 0.273652
+
+
+def two_spheres_sliding_asymptotic(eps):
+    """(1/3) ln(1/eps) + A11 - A12: the near-contact form"""
+    return math.log(1.0 / eps) / 3.0 + SLIDING_CONSTANT
+
+
 def two_spheres_sliding(eps):
     """Two equal spheres sliding past each other at +-U, rotation locked: the
-    tangential force on each / (6 pi mu a U), leading term (1/3) ln(1/eps)
-    (Jeffrey & Onishi 1984), for eps below SLIDING_NEAR_LIMIT; NaN above."""
-    return math.log(1.0 / eps) / 3.0 if eps <= SLIDING_NEAR_LIMIT else float("nan")
+    tangential force on each / (6 pi mu a U), from Jeffrey & Onishi's series
+    at the tabulated gaps, the near-contact form below SLIDING_NEAR_LIMIT
+    elsewhere; NaN otherwise"""
+    for gap, value in SLIDING_EXACT.items():
+        if abs(eps - gap) <= 1e-9 * gap:
+            return value
+    return two_spheres_sliding_asymptotic(eps) if eps <= SLIDING_NEAR_LIMIT else float("nan")
 
 
 #: The reference of each study case: the resistance factor (positive: the

@@ -49,6 +49,8 @@ struct CorrectedCoefficients
 {
     double normal, translationForce, translationTorque;
     double rotationForce1, rotationForce2, rotationTorque1, rotationTorque2;
+    //- Sphere surfaces in the gap, whose widening the resolved flow sees
+    int leakySurfaces;
 };
 
 CorrectedCoefficients sphereSphereCoefficients(double kappa)
@@ -60,12 +62,23 @@ CorrectedCoefficients sphereSphereCoefficients(double kappa)
             2.0 * k * (k + 4.0) / (15.0 * k1 * k1),
             2.0 * k * k * (1.0 + 4.0 * k) / (15.0 * k1 * k1),
             2.0 * k / (5.0 * k1),
-            k * k / (10.0 * k1)};
+            k * k / (10.0 * k1),
+            2};
 }
 
 //- kappa -> infinity; the wall does not spin
 constexpr CorrectedCoefficients wallCoefficients{1.0, -8.0 / 15.0, -1.0 / 10.0, 2.0 / 15.0,
-                                                 0.0, 2.0 / 5.0,   0.0};
+                                                 0.0, 2.0 / 5.0,   0.0,         1};
+
+//- The normal part's gap function [1/m] at hEff < h_c: 1/h - 1/h_c, or in the
+//  widened-gap form 1/h - 1/(h + n g) less its value at h_c
+double normalGapFunction(const CorrectedLubricationParameters& p, int leakySurfaces, double hEff)
+{
+    const double hc = p.normalCutoff;
+    if (!(p.normalGapOffset > 0.0)) return 1.0 / hEff - 1.0 / hc;
+    const double g = leakySurfaces * p.normalGapOffset;
+    return (1.0 / hEff - 1.0 / (hEff + g)) - (1.0 / hc - 1.0 / (hc + g));
+}
 
 ForceTorque corrected(const CorrectedLubricationParameters& p, const CorrectedCoefficients& c,
                       double a1, double h, const Eigen::Vector3d& n, const Eigen::Vector3d& u12,
@@ -76,8 +89,8 @@ ForceTorque corrected(const CorrectedLubricationParameters& p, const CorrectedCo
     const double forceScale = 6.0 * constants::pi * p.viscosity * a1;
     if (hEff < p.normalCutoff)
     {
-        out.force =
-            forceScale * c.normal * a1 * (1.0 / hEff - 1.0 / p.normalCutoff) * u12.dot(n) * n;
+        out.force = forceScale * c.normal * a1 * normalGapFunction(p, c.leakySurfaces, hEff)
+                    * u12.dot(n) * n;
     }
     if (hEff < p.tangentialCutoff)
     {
@@ -124,7 +137,7 @@ correctedLubricationCoefficients(const CorrectedLubricationParameters& p, double
     CorrectedLubricationCoefficients out;
     if (h < p.normalCutoff)
     {
-        out.normal = 6.0 * viscous * c.normal * a1 * (1.0 / h - 1.0 / p.normalCutoff);
+        out.normal = 6.0 * viscous * c.normal * a1 * normalGapFunction(p, c.leakySurfaces, h);
     }
     if (h < p.tangentialCutoff)
     {

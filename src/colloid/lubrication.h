@@ -68,12 +68,23 @@ double lubricationForceSpherePlate(const LubricationParameters& p, double a, dou
 //   (-8/15) L u12_t, T = 8 pi mu a^2 (-1/10) L (n x u12); rotation
 //   F = 6 pi mu a^2 (2/15) L (omega x n), T = 8 pi mu a^3 (2/5) L omega_t.
 // Each part is the leading term minus its value at its cut-off: zero at and
-// beyond h_c, continuous there. The gap is clamped from below at h_min, so the
-// law keeps its value at h_min for every h <= h_min, overlap (h < 0) included
-// (the contact law acts there; waLBerla drops the correction at overlap, which
-// would switch a large dashpot off in one step). The normal rotation (spin about
-// n12) has no log term and is left out, as in the references. The forces oppose
-// the relative sliding and approach, the torques the relative spin: the power
+// beyond h_c, continuous there.
+//
+// The widened-gap form of the normal part (normalGapOffset g > 0): a method
+// whose partially covered cells leak resolves a gap as if each sphere surface
+// stood g further off, so it carries the normal resistance of the gap h + n g
+// (n = 2 sphere surfaces between two spheres, 1 at a wall, whose lattice or
+// mesh boundary is sharp), not of a wider cut-off. The normal part is then
+//   (1/eps - 1/(eps + n g/a1)) - (1/eps_c - 1/(eps_c + n g/a1))
+// in place of (1/eps - 1/eps_c): the same 1/eps at contact, and it goes on
+// adding the deficit n g/eps^2 of the resolved range up to h_c, where it is
+// zero and continuous (benchmarks/nearContact: 3% over 0.01-2 a where the
+// cut-off form is 14% off at 0.2 a). g -> infinity is the cut-off form. The gap is clamped from
+// below at h_min, so the law keeps its value at h_min for every h <= h_min, overlap (h < 0)
+// included (the contact law acts there; waLBerla drops the correction at overlap, which would
+// switch a large dashpot off in one step). The normal rotation (spin about n12) has no log term and
+// is left out, as in the references. The forces oppose the relative sliding and approach, the
+// torques the relative spin: the power
 // -(F1.u1 + T1.omega1 + F2.u2 + T2.omega2) is never negative.
 
 struct CorrectedLubricationParameters
@@ -87,6 +98,9 @@ struct CorrectedLubricationParameters
     //- Cut-off h_c of the tangential parts, translation and rotation [m];
     //  0 switches them off
     double tangentialCutoff = 0.0;
+    //- Widening g of the gap per sphere surface the resolved flow sees [m]
+    //  (the widened-gap form above); 0: the cut-off form
+    double normalGapOffset = 0.0;
 };
 
 //- Force [N] and torque [N m] on one sphere

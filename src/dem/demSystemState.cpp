@@ -124,6 +124,9 @@ Configuration configurationOf(const Box& box, const ForceLaws& laws, bool lockRo
             c.emplace_back("laws.lubrication.model", 1.0);
             c.emplace_back("laws.lubrication.normalCutoff", q.normalCutoff);
             c.emplace_back("laws.lubrication.tangentialCutoff", q.tangentialCutoff);
+            // Only when set: a state of the cut-off form reads as before
+            if (q.normalGapOffset > 0.0)
+                c.emplace_back("laws.lubrication.normalGapOffset", q.normalGapOffset);
         }
     }
     c.emplace_back("laws.gravity", laws.gravity ? 1.0 : 0.0);

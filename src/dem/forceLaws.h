@@ -63,21 +63,26 @@ struct LubricationLaw
     //  off); unused by eq (23)
     double normalCutoffCells = 0.0;
     double tangentialCutoffCells = 0.0;
+    //- The widened-gap form's widening per sphere surface in cells (0: the
+    //  cut-off form; src/colloid/lubrication.h)
+    double normalGapOffsetCells = 0.0;
     double cellSize = 0.0;
 
     //- The corrected model's parameters, cut-offs in metres
     colloid::CorrectedLubricationParameters corrected() const
     {
         return {parameters.viscosity, parameters.innerCutoff, normalCutoffCells * cellSize,
-                tangentialCutoffCells * cellSize};
+                tangentialCutoffCells * cellSize, normalGapOffsetCells * cellSize};
     }
-    //- Makes it the corrected model, cut-offs in cells of cell [m], with
-    //  outerRange its reach
-    void setCorrected(double normalCells, double tangentialCells, double cell)
+    //- Makes it the corrected model, cut-offs and gap offset in cells of
+    //  cell [m], with outerRange its reach
+    void setCorrected(double normalCells, double tangentialCells, double cell,
+                      double gapOffsetCells = 0.0)
     {
         model = Model::corrected;
         normalCutoffCells = normalCells;
         tangentialCutoffCells = tangentialCells;
+        normalGapOffsetCells = gapOffsetCells;
         cellSize = cell;
         const colloid::CorrectedLubricationParameters c = corrected();
         parameters.outerRange =

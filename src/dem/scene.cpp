@@ -143,12 +143,19 @@ class JsonLookup : public SectionLookup
 void readCorrectedLubrication(const SceneSection& s, const std::optional<SceneSection>& fluid,
                               LubricationLaw& l)
 {
-    s.allowOnly(
-        {"model", "viscosity", "innerCutoff", "normalCutoff", "tangentialCutoff", "cellSize"});
+    s.allowOnly({"model", "viscosity", "innerCutoff", "normalCutoff", "tangentialCutoff",
+                 "normalGapOffset", "cellSize"});
     const double normal = s.nonNegative("normalCutoff", "normal cut-off [cells]",
                                         defaults::lubricationNormalCutoffCells);
     const double tangential = s.nonNegative("tangentialCutoff", "tangential cut-off [cells]",
                                             defaults::lubricationTangentialCutoffCells);
+    const double gapOffset = s.nonNegative(
+        "normalGapOffset", "widening of the resolved gap per sphere surface [cells]", 0.0);
+    if (gapOffset > 0.0 && !(normal > 0.0))
+    {
+        s.fail("normalGapOffset", "the widened-gap form acts below normalCutoff, its range; "
+                                  "normalCutoff is 0 (the normal part off)");
+    }
     double cell = 0.0;
     if (s.has("cellSize"))
     {
@@ -163,7 +170,7 @@ void readCorrectedLubrication(const SceneSection& s, const std::optional<SceneSe
         s.fail("model", "\"corrected\" gives its cut-offs in cells: the scene needs "
                         "fluid.spacing or forces.lubrication.cellSize [m]");
     }
-    l.setCorrected(normal, tangential, cell);
+    l.setCorrected(normal, tangential, cell, gapOffset);
 }
 
 LubricationLaw readLubrication(const SceneSection& s, double smallestRadius,

@@ -134,6 +134,8 @@ json sceneToJson(const Scene& scene)
                                      {"normalCutoff", law.normalCutoffCells},
                                      {"tangentialCutoff", law.tangentialCutoffCells},
                                      {"cellSize", law.cellSize}};
+            if (law.normalGapOffsetCells > 0.0)
+                forces["lubrication"]["normalGapOffset"] = law.normalGapOffsetCells;
         }
         else
         {

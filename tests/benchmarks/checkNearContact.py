@@ -8,7 +8,8 @@
   checkNearContact.py committed RESULTS_DIR
       the committed results: every file well formed, and every row's error
       printed against the issue's goals (GOALS: 10% at 8 cells per diameter,
-      5% at 16). The goals are not met yet by any setting (README); what is
+      5% at 16). The corrected law's widened-gap normal form is held to
+      them (WIDENED_HELD); for the cut-off form what is
       held is the accuracy measured for the recommended setting, TRT with
       Noble and Torczynski's weighting and the corrected lubrication
       (RECOMMENDED, with its worst error plus a margin), so that a change
@@ -17,8 +18,11 @@
       weighting) within RESOLVED_TOLERANCE of Brenner's series; and the
       tau-1 cells' resistance at tau 0.6 within TAU_INVARIANCE of tau 1's.
 
-REDUCED_TOLERANCE is the recommended setting's worst error at the reduced
-gaps (measured 19.1%: two spheres at 0.25 a in the 12-radius box), with margin.
+REDUCED_TOLERANCE is the issue's goal at 8 cells per diameter, which the
+recommended setting, the widened-gap normal form, meets at the reduced gaps
+(measured -0.9%, -0.3%, -1.9% at the wall and -0.3%, -1.2%, -3.5% for two
+spheres at 0.05, 0.25 and 1 a in the 12-radius box, where the cut-off form at
+1.1 cells was -15.8% and -19.1% at 0.25 a).
 """
 import csv
 import glob
@@ -26,7 +30,7 @@ import math
 import os
 import sys
 
-REDUCED_TOLERANCE = 0.25
+REDUCED_TOLERANCE = 0.10
 # collision label, lubrication -> the largest |error| held at 8 cells per
 # diameter (measured 18.0% for the normal sweeps at tau 1, normal cut-off 1 cell, benchmarks/nearContact/results/calibration)
 # (and 14.1% with 1.1 cells at tau 1, 13.9% with the tau-1 cells at tau 0.6,
@@ -39,6 +43,13 @@ RECOMMENDED = {("trt-nobleTorczynski", "corrected"): 0.20,
 # (the tau-1 cells at tau 0.6: the same 7.6%, results/tau1Cells)
 RECOMMENDED_TANGENTIAL = {("trt-nobleTorczynski", "corrected"): 0.10,
                           ("trt-nobleTorczynskiTau1", "corrected"): 0.10}
+# The widened-gap form of the normal part (normalGapOffset > 0; 0.4 cells
+# within 8, TRT with Noble and Torczynski's weighting or their tau-1 cells),
+# per cells per diameter: held to the goal at 8 (measured 3.6% worst), and at
+# 16 to its measured 6.2% (two spheres at 0.5 a, the lattice's resolved
+# range; the wall 4.3%) with a margin (results/widenedGap)
+WIDENED_COLLISIONS = {"trt-nobleTorczynski", "trt-nobleTorczynskiTau1"}
+WIDENED_HELD = {8: 0.10, 16: 0.07}
 TANGENTIAL_CASES = ("wallParallel",)
 RESOLVED_GAP = 0.5
 RESOLVED_TOLERANCE = 0.20  # measured worst 19.5%: TRT tau 0.6, two spheres at 0.5 a
@@ -113,6 +124,9 @@ def check_committed(folder):
                 held = RECOMMENDED.get(key)
             elif cpd == 8 and r.get("case") in TANGENTIAL_CASES:
                 held = RECOMMENDED_TANGENTIAL.get(key)
+            widened = number(r, "normalGapOffset") > 0
+            if widened and r.get("case") in REDUCED_CASES and key[0] in WIDENED_COLLISIONS:
+                held = WIDENED_HELD.get(cpd)
             if held is not None and abs(err) > held:
                 failures.append(f"{where}: error {err:+.3f} above the measured {held}")
             if (key[1] == "none" and r.get("collision") in ("bgk", "trt-nobleTorczynski")

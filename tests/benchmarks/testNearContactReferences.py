@@ -88,9 +88,22 @@ class ParallelToWall(unittest.TestCase):
         self.assertAlmostEqual(-R.parallel_translation_force(0.5), 1.5957, delta=1e-3)
         self.assertAlmostEqual(-R.parallel_rotation_torque(0.5), 1.1105, delta=1e-3)
 
-    def test_sliding_leading_term(self):
-        self.assertAlmostEqual(R.two_spheres_sliding(0.01), math.log(100) / 3)
-        self.assertTrue(math.isnan(R.two_spheres_sliding(0.5)))
+    def test_sliding_series_meets_its_near_contact_form(self):
+        # Jeffrey & Onishi's series against Townsend's near-contact form:
+        # 0.05% at 0.01 a, 0.3% at 0.05 a (the O(xi) term, about +0.135 xi)
+        for eps, tolerance in ((0.01, 6e-4), (0.02, 1.2e-3), (0.05, 3.5e-3)):
+            exact = R.two_spheres_sliding(eps)
+            near = R.two_spheres_sliding_asymptotic(eps)
+            self.assertLess(abs(near / exact - 1.0), tolerance, eps)
+            self.assertGreater(exact, near, "the O(xi) term is positive")
+        # Wilson's Lamb's-method values in Townsend's tables, 1e-6
+        self.assertAlmostEqual(R.two_spheres_sliding(0.1), 1.39300628 + 0.65987526, delta=2e-6)
+        # far apart each sphere tends to its Stokes drag (1) less the
+        # interaction: monotone, above 1
+        values = [R.two_spheres_sliding(e) for e in sorted(R.SLIDING_EXACT)]
+        self.assertTrue(all(a > b for a, b in zip(values, values[1:])))
+        self.assertGreater(values[-1], 1.0)
+        self.assertTrue(math.isnan(R.two_spheres_sliding(0.3)))
 
 
 if __name__ == "__main__":

@@ -404,3 +404,97 @@ TEST(CorrectedLubrication, StepBoundCoefficientsAreTheLawsAtTheInnerCutoff)
     EXPECT_NEAR(pair.normal, 6.0 * pi * mu * 0.25 * a * a * (1.0 / h - 1.0 / p.normalCutoff),
                 1e-12 * pair.normal);
 }
+
+// ---- The widened-gap form of the normal part: the resolved flow carries the
+// approach resistance of the gap widened by g per sphere surface, so the law
+// adds Brenner's leading term at h less that at h + n g (n = 1 at a wall, 2
+// between two spheres), less their difference at h_c
+
+namespace
+{
+CorrectedLubricationParameters widenedGapLaw()
+{
+    CorrectedLubricationParameters p = correctedLaw();
+    p.normalCutoff = 2.0 * a;
+    p.normalGapOffset = 0.05 * a;
+    return p;
+}
+
+double widened(double h, double g, double hc)
+{
+    return (1.0 / h - 1.0 / (h + g)) - (1.0 / hc - 1.0 / (hc + g));
+}
+} // namespace
+
+TEST(CorrectedLubrication, WidenedGapWallApproachIsBrennerAtHLessAtHPlusG)
+{
+    const CorrectedLubricationParameters p = widenedGapLaw();
+    const double v = 1e-4, g = p.normalGapOffset, hc = p.normalCutoff;
+    for (double h : {1e-3 * a, 1e-2 * a, 0.1 * a, 0.5 * a, 1.5 * a})
+    {
+        const ForceTorque f =
+            correctedLubricationSphereWall(p, a, h, down, {v * down, Vector3d::Zero()},
+                                           Vector3d::Zero());
+        const double expected = 6.0 * pi * mu * a * a * v * widened(h, g, hc);
+        EXPECT_NEAR(f.force.z(), expected, 1e-12 * expected) << "repulsive, +z, at h " << h;
+    }
+    // At 0.5 a the widened gap still adds 17% of the Stokes drag (2 - 1/0.55
+    // - (1/2 - 1/2.05) in eps), where the cut-off form at 0.2 a adds nothing:
+    // the resolved range's deficit
+    const double far = correctedLubricationSphereWall(p, a, 0.5 * a, down,
+                                                      {v * down, Vector3d::Zero()},
+                                                      Vector3d::Zero())
+                           .force.z();
+    EXPECT_NEAR(far / (6.0 * pi * mu * a * v), 0.1696, 1e-3);
+    // and near contact it is Brenner's 1/eps less a constant of order 1/eps_g
+    const double h = 1e-3 * a;
+    const double near = correctedLubricationSphereWall(p, a, h, down, {v * down, Vector3d::Zero()},
+                                                       Vector3d::Zero())
+                            .force.z();
+    EXPECT_NEAR(near / (6.0 * pi * mu * a * v), a / h - a / g, 1.0);
+}
+
+TEST(CorrectedLubrication, WidenedGapBetweenSpheresCountsBothSurfaces)
+{
+    // Two equal spheres: the reduced radius a/2 and the gap widened by 2 g
+    const CorrectedLubricationParameters p = widenedGapLaw();
+    const double v = 1e-4, g = p.normalGapOffset, hc = p.normalCutoff;
+    const Vector3d n(1.0, 0.0, 0.0);
+    for (double h : {1e-2 * a, 0.3 * a})
+    {
+        const ForceTorque f = correctedLubricationSphereSphere(
+            p, a, a, h, n, {Vector3d(0.5 * v, 0, 0), Vector3d::Zero()},
+            {Vector3d(-0.5 * v, 0, 0), Vector3d::Zero()});
+        const double expected = 1.5 * pi * mu * a * a * v * widened(h, 2.0 * g, hc);
+        EXPECT_NEAR(f.force.x(), -expected, 1e-12 * expected) << "pushed apart at h " << h;
+        const double oneSurface = 1.5 * pi * mu * a * a * v * widened(h, g, hc);
+        EXPECT_GT(std::abs(f.force.x() - (-oneSurface)), 0.05 * oneSurface)
+            << "one surface's widening would be another law";
+    }
+}
+
+TEST(CorrectedLubrication, WidenedGapIsContinuousAtItsCutoffAndTheCutoffFormAsGGrows)
+{
+    CorrectedLubricationParameters p = widenedGapLaw();
+    const auto normal = [&](double h) {
+        return correctedLubricationSphereWall(p, a, h, down, {down, Vector3d::Zero()},
+                                              Vector3d::Zero())
+            .force.z();
+    };
+    const double hc = p.normalCutoff;
+    EXPECT_EQ(normal(hc), 0.0);
+    EXPECT_NEAR(normal(hc * (1.0 - 1e-9)), 0.0, 1e-9 * normal(0.5 * hc));
+    EXPECT_GT(normal(0.99 * hc), 0.0) << "repulsive on approach all the way to h_c";
+    // g much larger than h_c: 1/(h + g) - 1/(h_c + g) vanishes, the cut-off form
+    const double h = 0.01 * a;
+    p.normalGapOffset = 1e6 * a;
+    const double large = normal(h);
+    p.normalGapOffset = 0.0;
+    EXPECT_NEAR(large, normal(h), 1e-5 * normal(h));
+    // the step bound's coefficient is the widened law's at h_min
+    p.normalGapOffset = 0.05 * a;
+    p.innerCutoff = 1e-3 * a;
+    const CorrectedLubricationCoefficients c =
+        correctedLubricationCoefficients(p, a, std::numeric_limits<double>::infinity());
+    EXPECT_NEAR(c.normal, normal(p.innerCutoff), 1e-12 * c.normal);
+}

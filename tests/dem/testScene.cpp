@@ -229,6 +229,20 @@ INSTANTIATE_TEST_SUITE_P(
                                                    {"cellSize", 5e-7}, {"normalCutoff", -0.5}};
                  },
                  "forces.lubrication.normalCutoff: expected a number not below zero"},
+        BadScene{"correctedNegativeGapOffset",
+                 [](json& s) {
+                     s["forces"]["lubrication"] = {{"model", "corrected"}, {"viscosity", 1e-3},
+                                                   {"cellSize", 5e-7}, {"normalGapOffset", -0.4}};
+                 },
+                 "forces.lubrication.normalGapOffset: expected a number not below zero"},
+        BadScene{"correctedGapOffsetWithoutRange",
+                 [](json& s) {
+                     s["forces"]["lubrication"] = {{"model", "corrected"}, {"viscosity", 1e-3},
+                                                   {"cellSize", 5e-7}, {"normalCutoff", 0},
+                                                   {"normalGapOffset", 0.4}};
+                 },
+                 "forces.lubrication.normalGapOffset: the widened-gap form acts below "
+                 "normalCutoff, its range; normalCutoff is 0 (the normal part off)"},
         BadScene{"correctedWithOuterRange",
                  [](json& s) {
                      s["forces"]["lubrication"]["model"] = "corrected";
@@ -260,7 +274,16 @@ TEST(Scene, CorrectedLubricationReadsItsCutoffsInCells)
     EXPECT_DOUBLE_EQ(l.corrected().normalCutoff, 5e-7 * 2.0 / 3.0);
     EXPECT_DOUBLE_EQ(l.parameters.outerRange, 5e-7 * 2.0 / 3.0) << "its reach";
     EXPECT_EQ(l.parameters.innerCutoff, 1e-8);
+    EXPECT_EQ(l.normalGapOffsetCells, 0.0) << "the cut-off form unless asked for";
     (void)buildSystem(s);
+
+    // the widened-gap form: its widening in cells too, normalCutoff its range
+    scene["forces"]["lubrication"]["normalGapOffset"] = 0.4;
+    scene["forces"]["lubrication"]["normalCutoff"] = 8;
+    const Scene w = readScene(writeScene(scene, "correctedWidenedGap"));
+    EXPECT_EQ(w.laws.lubrication->normalGapOffsetCells, 0.4);
+    EXPECT_DOUBLE_EQ(w.laws.lubrication->corrected().normalGapOffset, 0.4 * 5e-7);
+    EXPECT_DOUBLE_EQ(w.laws.lubrication->parameters.outerRange, 8 * 5e-7) << "its reach";
 
     scene["forces"]["lubrication"].erase("cellSize");
     scene["fluid"] = {{"spacing", 2.5e-7}};

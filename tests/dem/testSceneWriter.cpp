@@ -134,6 +134,8 @@ std::string differences(const Scene& a, const Scene& b)
         num("normalCutoff", la.lubrication->normalCutoffCells, lb.lubrication->normalCutoffCells);
         num("tangentialCutoff", la.lubrication->tangentialCutoffCells,
             lb.lubrication->tangentialCutoffCells);
+        num("normalGapOffset", la.lubrication->normalGapOffsetCells,
+            lb.lubrication->normalGapOffsetCells);
         num("cellSize", la.lubrication->cellSize, lb.lubrication->cellSize);
     }
     flag("gravity", la.gravity.has_value(), lb.gravity.has_value());
@@ -212,7 +214,7 @@ TEST(SceneWriter, CorrectedLubricationRoundTrips)
     json doc = json::parse(fullScene);
     doc["forces"]["lubrication"] = {{"model", "corrected"}, {"viscosity", 1.002e-3},
                                     {"innerCutoff", 2.1e-8}, {"normalCutoff", 0.6667},
-                                    {"tangentialCutoff", 0.3}};
+                                    {"tangentialCutoff", 0.3}, {"normalGapOffset", 0.4}};
     const Scene original = readScene(writeText(doc.dump(), "corrected.json"));
     const Scene back = roundTrip(original, "correctedBack.json");
     EXPECT_EQ(differences(original, back), "");

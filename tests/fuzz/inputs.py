@@ -75,7 +75,8 @@ FOAM_OPTIONAL_KEYS = {
         "dlvoCoeffs.cutoff", "dlvoCoeffs.range", "dlvoCoeffs.salinity",
         "dlvoCoeffs.wallPotential", "dlvoCoeffs.relativePermittivity",
         "normalCoeffs.innerCutoff", "normalCoeffs.outerRange", "correctedCoeffs.normalCutoff",
-        "correctedCoeffs.tangentialCutoff", "correctedCoeffs.innerCutoff",
+        "correctedCoeffs.tangentialCutoff", "correctedCoeffs.normalGapOffset",
+        "correctedCoeffs.innerCutoff",
         "gravity.fluidDensity"],
     "system/placeParticlesDict": [],
 }

@@ -24,7 +24,11 @@ Foam::lubricationModels::corrected::corrected
 {
     using namespace demCloudDictionary;
     const dictionary& coeffs = coeffDict();
-    allowOnly(coeffs, {"normalCutoff", "tangentialCutoff", "innerCutoff"});
+    allowOnly
+    (
+        coeffs,
+        {"normalCutoff", "tangentialCutoff", "normalGapOffset", "innerCutoff"}
+    );
 
     fines::colloid::LubricationParameters& p = law_.parameters;
     p.viscosity = inputs.viscosity;
@@ -46,7 +50,12 @@ Foam::lubricationModels::corrected::corrected
             coeffs, "tangentialCutoff", "tangential cut-off [cells]",
             fines::dem::defaults::lubricationTangentialCutoffCells
         ),
-        inputs.cellSize
+        inputs.cellSize,
+        nonNegative
+        (
+            coeffs, "normalGapOffset",
+            "widening of the resolved gap per sphere surface [cells]", 0.0
+        )
     );
 }
 
