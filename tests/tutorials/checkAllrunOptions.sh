@@ -26,8 +26,9 @@ case "$tutorial" in
     detachment)
         refuse "-grid-shift takes two fractions of a cell" -grid-shift "1.2 0"
         refuse "-grid-shift takes two fractions of a cell" -grid-shift "0.5"
-        refuse "-tangential-cutoff takes a cut-off in cells >= 0, not '-1'" -tangential-cutoff -1
-        refuse "-tangential-cutoff takes a cut-off in cells >= 0, not 'x'" -tangential-cutoff x
+        refuse "-tangential-cutoff takes a length in cells >= 0, not '-1'" -tangential-cutoff -1
+        refuse "-tangential-cutoff takes a length in cells >= 0, not 'x'" -tangential-cutoff x
+        refuse "-normal-gap-offset takes a length in cells >= 0, not '-0.4'" -normal-gap-offset -0.4
         refuse "-cells takes an even number" -cells 7
         refuse "-layout takes pockets or offPeriod" -layout nowhere
         refuse "-solid-weighting takes nobleTorczynski, fixedPermeability or nobleTorczynskiTau1, not 'x'" \

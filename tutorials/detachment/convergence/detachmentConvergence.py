@@ -92,6 +92,19 @@ FOAM_CALIBRATED = ("foam-corrected-8-tangential0.15",)
 for _name in FOAM_CALIBRATED:
     SETS[_name] = SETS[_name.replace("-tangential0.15", "")]
     TANGENTIAL_CUTOFF[_name] = 0.15
+# The corrected law's widened-gap normal form (src/colloid/lubrication.h):
+# 0.4 cells per sphere surface within a range of 8 cells, calibrated on the
+# approach of a sphere to a wall and of two spheres (benchmarks/nearContact:
+# 3% over 0.01-2 a at 8 cells per diameter, where the case's cut-off of 1.1
+# cells is 14% off), with the calibrated tangential cut-off, at every grid
+# phase of 8 cells per diameter
+WIDENED_GAP = {}
+WIDENED_BASES = ("lbm-trt-corrected-8-widened0.4",)
+for _base in WIDENED_BASES:
+    for _suffix in [""] + [f"-{p}" for p in PHASES]:
+        SETS[_base + _suffix] = SETS["lbm-trt-corrected-8" + _suffix]
+        TANGENTIAL_CUTOFF[_base + _suffix] = 0.15
+        WIDENED_GAP[_base + _suffix] = (8.0, 0.4)
 # The tangential cut-off of every other set with the corrected law: the 1/2
 # cell the case had when the family was run (the case now has the
 # calibrated 0.15), passed explicitly so that the sets keep their meaning
@@ -110,7 +123,7 @@ HALF_CELL_BASES = ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corre
 BASES = CALIBRATED_BASES
 MEAN = "-phaseMean"
 FAMILY = tuple(base + MEAN for base in BASES)
-FAMILIES = HALF_CELL_BASES + CALIBRATED_BASES
+FAMILIES = HALF_CELL_BASES + CALIBRATED_BASES + WIDENED_BASES
 PAPER = "lbm-bgk-paper-8"
 FINES = ("upstream", "downstream")
 CSV_FILE = {"lbm": "displacement_lbm.csv", "foam": "displacement_foam.csv"}
@@ -125,7 +138,8 @@ def set_settings(name):
             "lubrication": lubrication, "demFactor": demFactor,
             "shiftX": shift[0], "shiftZ": shift[1],
             "tangentialCutoff": TANGENTIAL_CUTOFF.get(
-                name, HALF_CELL if lubrication == "corrected" else None)}
+                name, HALF_CELL if lubrication == "corrected" else None),
+            "normalGapOffset": WIDENED_GAP.get(name, (None, None))[1]}
 
 
 def dem_substeps(name, run):
@@ -154,6 +168,9 @@ def allrun_args(name, run, end, output):
         args += ["-tangential-cutoff", f"{s['tangentialCutoff']:g}"]
     if s["shiftX"] or s["shiftZ"]:
         args += ["-grid-shift", f"{s['shiftX']:g} {s['shiftZ']:g}"]
+    if name in WIDENED_GAP:
+        cutoff, offset = WIDENED_GAP[name]
+        args += ["-normal-cutoff", f"{cutoff:g}", "-normal-gap-offset", f"{offset:g}"]
     return args
 
 
@@ -674,7 +691,8 @@ def speed_accuracy_rows(rows, richardsonRows, run):
     for base, runs_ in settings.items():
         s = {k: v for k, v in set_settings(base).items() if not k.startswith("shift")}
         out.append({"set": base, "run": run, **s, "phases": len(runs_),
-                    "caseLaw": int(s["tangentialCutoff"] in (None, law)),
+                    "caseLaw": int(s["tangentialCutoff"] in (None, law)
+                                   and s["normalGapOffset"] is None),
                     "wall_s": round(sum(w for _, w in runs_) / len(runs_), 1),
                     "error_2ms": round(max(e for e, _ in runs_), 4),
                     "phaseNoise": round(phase_scatter(scatter, s["cells"]) if len(runs_) == 1
@@ -690,10 +708,11 @@ def plot_speed_accuracy(rows, path):
     fig, ax = plt.subplots(figsize=(7.5, 5))
     marker = {"trt": "o", "bgk": "s", "trtFP": "^"}
     for r in rows:
+        widened = r.get("normalGapOffset") not in (None, "")
         colour = "C1" if r["method"] == "foam" else ("C0" if r["lubrication"] == "corrected"
                                                      else "C3")
         ax.errorbar(r["wall_s"], max(r["error_2ms"], 1e-3), yerr=[[0.0], [r["phaseNoise"]]],
-                    fmt=marker.get(r["collision"], "o"), color=colour, ms=7, capsize=2, lw=0.8,
+                    fmt="D" if widened else marker.get(r["collision"], "o"), color=colour, ms=7, capsize=2, lw=0.8,
                     mfc=colour if r["caseLaw"] else "none")
         ax.annotate(r["set"], (r["wall_s"], max(r["error_2ms"], 1e-3)), fontsize=6,
                     xytext=(4, 3), textcoords="offset points")
@@ -707,7 +726,8 @@ def plot_speed_accuracy(rows, path):
     ax.set_xlabel("wall time, 2 ms of the detachment on 2 cores [s]")
     ax.set_ylabel("|x(2 ms) - converged| / converged")
     ax.set_title("Detachment (attractive): error against cost\n"
-                 "o TRT, s BGK, ^ TRT fixed permeability; blue corrected, red eq (23), "
+                 "o TRT, s BGK, ^ TRT fixed permeability, D TRT widened-gap normal form; "
+                 "blue corrected, red eq (23), "
                  "orange resolvedDemFoam;\nbar: a one-phase run's grid-phase scatter; hollow: "
                  "another lubrication law than the reference's (not advised)", fontsize=8)
     ax.grid(alpha=0.3, which="both")
@@ -857,7 +877,8 @@ PAIRS = ([(c, c.replace("-tangential0.15", "")) for c in CALIBRATED_BASES]
             ("lbm-trt-corrected-8-tau1.5", "lbm-trt-corrected-8"),
             ("lbm-trtNT1-corrected-8-tau0.6", "lbm-trt-corrected-8"),
             ("lbm-bgk-corrected-8", "lbm-trt-corrected-8"),
-            ("lbm-bgk-paper-8", "lbm-trt-corrected-8")]
+            ("lbm-bgk-paper-8", "lbm-trt-corrected-8"),
+            ("lbm-trt-corrected-8-widened0.4", "lbm-trt-corrected-8-tangential0.15")]
          + [(c, c.replace("-tangential0.15", "")) for c in FOAM_CALIBRATED])
 
 
