@@ -142,6 +142,7 @@ bad shortLockList constant/demParticles 's/^fixed .*/&\nlockRotation 2(1 0);/' "
 bad misspeltDlvoKey constant/demCloudProperties 's/hamaker /hamacker /' "unknown entry .hamacker."
 bad unknownLubricationModel constant/demCloudProperties 's/^lubricationModel .*/lubricationModel resolved;/' "lubricationModel"
 bad negativeCorrectedCutoff constant/demCloudProperties 's/^lubricationModel .*/lubricationModel corrected; correctedCoeffs { tangentialCutoff -0.5; }/' "entry .tangentialCutoff."
+bad gapOffsetWithoutRange constant/demCloudProperties 's/^lubricationModel .*/lubricationModel corrected; correctedCoeffs { normalCutoff 0; normalGapOffset 0.4; }/' "entry .normalGapOffset.*normalCutoff is 0"
 bad outerRangeInCorrected constant/demCloudProperties 's/^lubricationModel .*/lubricationModel corrected; correctedCoeffs { outerRange 2.5e-7; }/' "unknown entry .outerRange."
 
 echo "$passes passed, $failures failed"

@@ -57,5 +57,12 @@ Foam::lubricationModels::corrected::corrected
             "widening of the resolved gap per sphere surface [cells]", 0.0
         )
     );
+    if (law_.normalGapOffsetCells > 0 && !(law_.normalCutoffCells > 0))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "entry 'normalGapOffset' in " << coeffs.name()
+            << ": the widened-gap form acts below normalCutoff, its range;"
+            << " normalCutoff is 0 (the normal part off)" << exit(FatalIOError);
+    }
 }
 
