@@ -97,12 +97,12 @@ for _name in FOAM_CALIBRATED:
 # approach of a sphere to a wall and of two spheres (benchmarks/nearContact:
 # 3% over 0.01-2 a at 8 cells per diameter, where the case's cut-off of 1.1
 # cells is 14% off), with the calibrated tangential cut-off, at every grid
-# phase of 8 cells per diameter
+# phase of 8 and 12 cells per diameter
 WIDENED_GAP = {}
-WIDENED_BASES = ("lbm-trt-corrected-8-widened0.4",)
+WIDENED_BASES = ("lbm-trt-corrected-8-widened0.4", "lbm-trt-corrected-12-widened0.4")
 for _base in WIDENED_BASES:
     for _suffix in [""] + [f"-{p}" for p in PHASES]:
-        SETS[_base + _suffix] = SETS["lbm-trt-corrected-8" + _suffix]
+        SETS[_base + _suffix] = SETS[_base.replace("-widened0.4", "") + _suffix]
         TANGENTIAL_CUTOFF[_base + _suffix] = 0.15
         WIDENED_GAP[_base + _suffix] = (8.0, 0.4)
 # The tangential cut-off of every other set with the corrected law: the 1/2
@@ -878,7 +878,8 @@ PAIRS = ([(c, c.replace("-tangential0.15", "")) for c in CALIBRATED_BASES]
             ("lbm-trtNT1-corrected-8-tau0.6", "lbm-trt-corrected-8"),
             ("lbm-bgk-corrected-8", "lbm-trt-corrected-8"),
             ("lbm-bgk-paper-8", "lbm-trt-corrected-8"),
-            ("lbm-trt-corrected-8-widened0.4", "lbm-trt-corrected-8-tangential0.15")]
+            ("lbm-trt-corrected-8-widened0.4", "lbm-trt-corrected-8-tangential0.15"),
+            ("lbm-trt-corrected-12-widened0.4", "lbm-trt-corrected-12-tangential0.15")]
          + [(c, c.replace("-tangential0.15", "")) for c in FOAM_CALIBRATED])
 
 
