@@ -138,39 +138,15 @@ class JsonLookup : public SectionLookup
     const SceneSection& s_;
 };
 
-//- The corrected model's cut-offs in cells and the cell: cellSize, else the
-//  fluid's spacing, else an error naming forces.lubrication.model
-void readCorrectedLubrication(const SceneSection& s, const std::optional<SceneSection>& fluid,
-                              LubricationLaw& l)
+//- The corrected model's cell: cellSize, else the fluid's spacing, else an
+//  error naming forces.lubrication.model
+double correctedCell(const SceneSection& s, const std::optional<SceneSection>& fluid)
 {
-    s.allowOnly({"model", "viscosity", "innerCutoff", "normalCutoff", "tangentialCutoff",
-                 "normalGapOffset", "cellSize"});
-    const double normal = s.nonNegative("normalCutoff", "normal cut-off [cells]",
-                                        defaults::lubricationNormalCutoffCells);
-    const double tangential = s.nonNegative("tangentialCutoff", "tangential cut-off [cells]",
-                                            defaults::lubricationTangentialCutoffCells);
-    const double gapOffset = s.nonNegative(
-        "normalGapOffset", "widening of the resolved gap per sphere surface [cells]", 0.0);
-    if (gapOffset > 0.0 && !(normal > 0.0))
-    {
-        s.fail("normalGapOffset", "the widened-gap form acts below normalCutoff, its range; "
-                                  "normalCutoff is 0 (the normal part off)");
-    }
-    double cell = 0.0;
-    if (s.has("cellSize"))
-    {
-        cell = s.positive("cellSize", "cell size of the cut-offs [m]");
-    }
-    else if (fluid && fluid->has("spacing"))
-    {
-        cell = fluid->positive("spacing", "lattice spacing dx [m]");
-    }
-    else
-    {
-        s.fail("model", "\"corrected\" gives its cut-offs in cells: the scene needs "
-                        "fluid.spacing or forces.lubrication.cellSize [m]");
-    }
-    l.setCorrected(normal, tangential, cell, gapOffset);
+    if (s.has("cellSize")) return s.positive("cellSize", "cell size of the cut-offs [m]");
+    if (fluid && fluid->has("spacing")) return fluid->positive("spacing", "lattice spacing dx [m]");
+    s.fail("model", "\"corrected\" gives its cut-offs in cells: the scene needs "
+                    "fluid.spacing or forces.lubrication.cellSize [m]");
+    return 0.0;
 }
 
 LubricationLaw readLubrication(const SceneSection& s, double smallestRadius,
@@ -185,7 +161,9 @@ LubricationLaw readLubrication(const SceneSection& s, double smallestRadius,
                                           defaults::lubricationInnerCutoff(smallestRadius));
     if (corrected)
     {
-        readCorrectedLubrication(s, fluid, l);
+        s.allowOnly({"model", "viscosity", "innerCutoff", "normalCutoff", "tangentialCutoff",
+                     "normalGapOffset", "cellSize"});
+        readCorrectedLubrication(JsonLookup(s), correctedCell(s, fluid), l);
         return l;
     }
     l.parameters.outerRange = s.positive("outerRange", "outer range h_N [m]");
@@ -287,6 +265,22 @@ std::string particleName(const Scene& scene, std::size_t k)
 }
 
 } // namespace
+
+void readCorrectedLubrication(const SectionLookup& s, double cell, LubricationLaw& l)
+{
+    const double normal = s.nonNegative("normalCutoff", "normal cut-off [cells]",
+                                        defaults::lubricationNormalCutoffCells);
+    const double tangential = s.nonNegative("tangentialCutoff", "tangential cut-off [cells]",
+                                            defaults::lubricationTangentialCutoffCells);
+    const double gapOffset = s.nonNegative(
+        "normalGapOffset", "widening of the resolved gap per sphere surface [cells]", 0.0);
+    if (gapOffset > 0.0 && !(normal > 0.0))
+    {
+        s.fail("normalGapOffset", "the widened-gap form acts below normalCutoff, its range; "
+                                  "normalCutoff is 0 (the normal part off)");
+    }
+    l.setCorrected(normal, tangential, cell, gapOffset);
+}
 
 DlvoLaw readDlvoLaw(const SectionLookup& s, double smallestRadius)
 {

@@ -97,6 +97,13 @@ class SectionLookup
 //  the default cut-off and range are fractions of the smallest radius
 DlvoLaw readDlvoLaw(const SectionLookup& section, double smallestRadius);
 
+//- The corrected lubrication's cut-offs and widened-gap offset, in cells of
+//  cell [m], into law (forces.lubrication of "model": "corrected" in a JSON
+//  scene, correctedCoeffs of a case's demCloudProperties; the caller checks
+//  the section's other keys and sets the viscosity and innerCutoff): keys,
+//  units and defaults in sceneFormat.md
+void readCorrectedLubrication(const SectionLookup& section, double cell, LubricationLaw& law);
+
 //- Read and check a scene file; throws SceneError naming the key or particle
 Scene readScene(const std::string& file);
 

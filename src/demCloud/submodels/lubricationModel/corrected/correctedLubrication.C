@@ -2,6 +2,7 @@
 #include "demCloudDictionary.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include "dem/scene.h"
 #include "dem/sceneDefaults.h"
 
 namespace Foam
@@ -38,31 +39,10 @@ Foam::lubricationModels::corrected::corrected
         coeffs, "innerCutoff", "inner cut-off h_min [m]",
         fines::dem::defaults::lubricationInnerCutoff(inputs.smallestRadius)
     );
-    law_.setCorrected
+    // The JSON scene's reader of the corrected law's keys, on correctedCoeffs
+    fines::dem::readCorrectedLubrication
     (
-        nonNegative
-        (
-            coeffs, "normalCutoff", "normal cut-off [cells]",
-            fines::dem::defaults::lubricationNormalCutoffCells
-        ),
-        nonNegative
-        (
-            coeffs, "tangentialCutoff", "tangential cut-off [cells]",
-            fines::dem::defaults::lubricationTangentialCutoffCells
-        ),
-        inputs.cellSize,
-        nonNegative
-        (
-            coeffs, "normalGapOffset",
-            "widening of the resolved gap per sphere surface [cells]", 0.0
-        )
+        dictionaryLookup(coeffs), inputs.cellSize, law_
     );
-    if (law_.normalGapOffsetCells > 0 && !(law_.normalCutoffCells > 0))
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "entry 'normalGapOffset' in " << coeffs.name()
-            << ": the widened-gap form acts below normalCutoff, its range;"
-            << " normalCutoff is 0 (the normal part off)" << exit(FatalIOError);
-    }
 }
 
