@@ -90,8 +90,8 @@ if(FINES_OPENFOAM_TESTS)
 endif()
 
 # The near-contact study (benchmarks/nearContact): its references against the
-# published numbers, its reduced set run (lbmDem, 8 cells per diameter, tau 1,
-# wall-normal and two-sphere sweeps) against the references, and the committed
+# published numbers, its reduced set run (lbmDem and resolvedDemFoam, 8 cells
+# per diameter, tau 1, wall-normal and two-sphere sweeps) against the references, and the committed
 # results against the issue's goals
 add_test(NAME benchmarks.nearContact.references
     COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/testNearContactReferences.py)
@@ -99,6 +99,18 @@ add_test(NAME benchmarks.nearContact.reduced
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/runNearContact.sh ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/nearContact)
 set_tests_properties(benchmarks.nearContact.reduced PROPERTIES TIMEOUT 300)
+if(FINES_OPENFOAM_TESTS)
+    # The same reduced set with resolvedDemFoam and its own calibration (about
+    # 7 minutes of one core: the 12-radius box the normalisation needs)
+    add_test(NAME benchmarks.nearContact.reducedResolvedDemFoam
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/runNearContact.sh ${PROJECT_SOURCE_DIR}
+                ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/nearContactResolvedDemFoam resolvedDemFoam)
+    # COST: started first, beside the short tests, not after them
+    set_tests_properties(benchmarks.nearContact.reducedResolvedDemFoam PROPERTIES
+        TIMEOUT 1200
+        COST 1000
+        ENVIRONMENT "WM_PROJECT_DIR=${PROJECT_SOURCE_DIR}/.cache/openfoam/OpenFOAM-v1912")
+endif()
 add_test(NAME benchmarks.nearContact.committed
     COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/checkNearContact.py committed
             ${PROJECT_SOURCE_DIR}/benchmarks/nearContact/results)

@@ -4,8 +4,8 @@
 Usage: calibrate.py RESULTS_DIR [-out DIR]
 
 Reads the near-contact results without lubrication (`-lubrication none`,
-files <case>_<collision>_tau<tau>_none[_phaseS].csv, each grid phase a
-group of its own) and adds to each measured
+files <case>_<collision>_tau<tau>_none[_phaseS].csv, resolvedDemFoam's
+<case>_resolvedDemFoam-D<D>_none.csv, each grid phase a group of its own) and adds to each measured
 resistance the corrected law's term at a trial cut-off h_c (in cells), the
 same term lbmDem's DEM adds in a run with the corrected law:
     wall, normal:        1/eps - 1/eps_c                (eps = h/a)
@@ -13,6 +13,9 @@ same term lbmDem's DEM adds in a run with the corrected law:
                                                           relative speed 2U)
     wall, parallel:      (8/15) ln(eps_c/eps)            (force, rotation locked)
     wall, rotation:      (2/5) ln(eps_c/eps)             (torque, translation locked)
+    two equal spheres    (1/3) ln(eps_c/eps)             (force, towed at +-U, rotation
+      sliding:                                            locked: Jeffrey & Onishi's 1/6 at
+                                                          the relative speed 2U)
 in units of the Stokes resistance, zero at and beyond eps_c. The normal
 part's widened-gap form (src/colloid/lubrication.h) is calibrated too: a
 trial widening g per sphere surface (n = 1 at the wall, 2 between the
@@ -38,7 +41,7 @@ import os
 import re
 
 NORMAL = {"wallNormal": 1.0, "twoSpheres": 0.5}
-TANGENTIAL = {"wallParallel": 8.0 / 15.0, "wallRotation": 2.0 / 5.0}
+TANGENTIAL = {"wallParallel": 8.0 / 15.0, "wallRotation": 2.0 / 5.0, "sliding": 1.0 / 3.0}
 TRIALS = [round(0.05 + 0.05 * k, 2) for k in range(50)]  # 0.05 .. 2.5 cells
 WIDENED_RANGE = 8.0  # cells: 2 a at 8 cells per diameter, the normalisation's gap
 WIDENED_TRIALS = [round(0.05 * k, 2) for k in range(1, 21)]  # 0.05 .. 1 cell per surface
@@ -103,11 +106,13 @@ def main():
     os.makedirs(out, exist_ok=True)
     groups = {}
     for path in sorted(glob.glob(os.path.join(args.results, "*_none*.csv"))):
-        m = re.match(r"(\w+?)_(.+)_tau([0-9.]+)_none(_phase[0-9.]+)?\.csv", os.path.basename(path))
+        # resolvedDemFoam's files have no tau
+        m = re.match(r"(\w+?)_(.+?)(?:_tau([0-9.]+))?_none(_phase[0-9.]+)?\.csv",
+                     os.path.basename(path))
         if m and m.group(1) in {**NORMAL, **TANGENTIAL}:
             # a grid phase's runs are a group of their own
             lattice = m.group(2) + (m.group(4) or "")
-            groups.setdefault((lattice, m.group(3)), {})[m.group(1)] = read(path)
+            groups.setdefault((lattice, m.group(3) or "-"), {})[m.group(1)] = read(path)
     rows, best = [], []
     for (collision, tau), cases in sorted(groups.items()):
         for kind, names in (("normal", NORMAL), ("normalWidened", NORMAL),

@@ -1,4 +1,4 @@
-"""Near-contact validation of lbmDem (and, where given, resolvedDemFoam).
+"""Near-contact validation of lbmDem and resolvedDemFoam.
 
 Each case drives spheres by constant applied forces or torques (the scene's
 per-particle appliedForce / appliedTorque, with lockTranslation /
@@ -17,10 +17,10 @@ Cases
                 run per gap; reference Chaoui & Feuillebois (2003)
   wallRotation  a sphere turned about y by a torque, translation locked, one
                 run per gap; reference Chaoui & Feuillebois (2003)
-  sliding       two spheres sliding at +-F along x, line of centres z, rotation
-                locked, one run per gap; reference Jeffrey & Onishi (1984),
-                plotted only: the spheres are free across their line of
-                centres and drift together, so no error is claimed
+  sliding       two spheres towed past each other at +-U along x (their
+                translation locked at that velocity, so the gap is held), line
+                of centres z, rotation locked, one run per gap; reference
+                Jeffrey & Onishi (1984)
 
 Box and normalisation: the boxes are small (the machine has 2 cores), so the
 measured resistance is normalised by the same sphere's resistance far from the
@@ -33,6 +33,12 @@ is normalised the same way, by Jeffrey & Onishi's value at 2 a.
 
 Reduced mode (-reduced, the ctest): wallNormal and twoSpheres at 8 cells per
 diameter, tau 1, three gaps (0.05, 0.25, 1 a), boxes of 6-8 radii.
+
+resolvedDemFoam (-method resolvedDemFoam) runs the same scenes as OpenFOAM
+cases (foamCase.py) on the lattice's cells, at the physical speeds of tau 1
+(the lattice's tau sets only the speed and the end time), with a fixed fluid
+step of diffusion number -diffusion (nu dt / dx^2, default 4, the detachment
+case's) and 4 PISO correctors.
 """
 
 import argparse
@@ -46,6 +52,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import references  # noqa: E402
+import foamCase  # noqa: E402
 
 RADIUS = 2e-6          # m
 RHO = 1000.0           # kg/m^3
@@ -81,8 +88,16 @@ def fluid_section(s):
 
 
 def collision_label(s):
-    """The collision and, when given, the partial-cell weighting"""
+    """The collision and, when given, the partial-cell weighting;
+    resolvedDemFoam: its fluid step as a diffusion number"""
+    if s.method == "resolvedDemFoam":
+        return f"resolvedDemFoam-D{s.diffusion:g}"
     return s.collision + (f"-{s.solidWeighting}" if s.solidWeighting else "")
+
+
+def tau_label(s):
+    """The lattice's tau in file names (resolvedDemFoam has none)"""
+    return "" if s.method == "resolvedDemFoam" else f"_tau{s.tau:g}"
 
 
 def lubrication_section(s):
@@ -223,16 +238,55 @@ def wall_rotation_scene(s, gap):
 
 
 def sliding_scene(s, gap):
+    """Towed: free spheres sliding at +-F are drawn together across their
+    line of centres (the lattice, 8 cells per diameter: 0.15 of the sliding
+    speed), so the resistance would not be the nominal gap's. Towed, they
+    pass each other's periodic image and are at the nominal gap again at
+    alignment_time; the run ends a tenth later"""
     a = RADIUS
     L = s.lateral * a
     U0 = stokes_speed(s)
-    F = 6 * math.pi * MU * a * U0
     b = box([L, L, L + (2 + gap) * a], ["periodic"] * 3, s)
+    end = 1.1 * alignment_time(s, b)
     cz, off = b["hi"][2] / 2, a * (1 + gap / 2)
     return scene(s, f"nearContact sliding gap {gap} a", b,
-                 [sphere(0, [L / 2, L / 2, cz - off], appliedForce=[F, 0, 0], lockRotation=True),
-                  sphere(1, [L / 2, L / 2, cz + off], appliedForce=[-F, 0, 0], lockRotation=True)],
-                 steady_end(s, L), outputs=100)
+                 [sphere(0, [L / 2, L / 2, cz - off], velocity=[U0, 0, 0], lockTranslation=True,
+                         lockRotation=True),
+                  sphere(1, [L / 2, L / 2, cz + off], velocity=[-U0, 0, 0], lockTranslation=True,
+                         lockRotation=True)],
+                 end, outputs=440)
+
+
+def alignment_time(s, the_box):
+    """When the towed spheres, aligned at the start, are aligned again (each
+    with the other's periodic image): the box length over the relative
+    speed. Both have moved by half the box, a whole number of cells, so the
+    grid sees the start's configuration"""
+    return the_box["hi"][0] / (2 * stokes_speed(s))
+
+
+def aligned_value(rows, time_aligned):
+    """The sliding pair's resistance at the instant it is aligned again
+    (linear in time between the samples around it), and its change over the
+    viscous time a^2 / nu on either side (the quasi-steady check)"""
+    a = RADIUS
+
+    def at(t):
+        for k in range(1, len(rows[0])):
+            t0, t1 = rows[0][k - 1]["time_s"], rows[0][k]["time_s"]
+            if t0 <= t <= t1:
+                w = (t - t0) / (t1 - t0)
+                value = []
+                for j in (k - 1, k):
+                    r0, r1 = rows[0][j], rows[1][j]
+                    U = 0.5 * (r0["vx_m_s"] - r1["vx_m_s"])
+                    F = 0.5 * (drag(r1, "x") - drag(r0, "x"))
+                    value.append(F / (6 * math.pi * MU * a * U))
+                return value[0] + w * (value[1] - value[0])
+        return float("nan")
+    viscous = a * a / NU
+    value = at(time_aligned)
+    return value, abs(at(time_aligned + viscous) / at(time_aligned - viscous) - 1.0)
 
 
 SCENES = {"wallNormal": wall_normal_scene, "twoSpheres": two_spheres_scene,
@@ -257,20 +311,52 @@ def finished_run(doc, folder):
     return float(done.get("wallTime_s", float("nan"))) if done.get("completed") else None
 
 
-def run_lbm(doc, folder):
+def call(command, folder, log_name):
+    with open(os.path.join(folder, log_name), "w") as log:
+        try:
+            return subprocess.call(command, cwd=folder, stdout=log, stderr=subprocess.STDOUT,
+                                   timeout=RUN_TIMEOUT)
+        except subprocess.TimeoutExpired:
+            return 124
+
+
+def run_lbm(doc, folder, s):
     kept = finished_run(doc, folder)
     if kept is not None:
         return 0, kept
     os.makedirs(folder, exist_ok=True)
     json.dump(doc, open(os.path.join(folder, "scene.json"), "w"), indent=1)
     start = time.time()
-    with open(os.path.join(folder, "log.lbmDem"), "w") as log:
-        try:
-            rc = subprocess.call(["lbmDem", "scene.json"], cwd=folder, stdout=log,
-                                 stderr=subprocess.STDOUT, timeout=RUN_TIMEOUT)
-        except subprocess.TimeoutExpired:
-            rc = 124
+    rc = call(["lbmDem", "scene.json"], folder, "log.lbmDem")
     return rc, time.time() - start
+
+
+def run_foam(doc, folder, s):
+    """The scene as a resolvedDemFoam case in folder; scene.json beside it
+    marks what the case holds, summary.json that it finished"""
+    kept = finished_run(doc, folder)
+    if kept is not None:
+        return 0, kept
+    dx, _ = lattice(s)
+    foamCase.write_case(doc, folder, dx, s.diffusion * dx * dx / NU, 4,
+                        round(doc["time"]["end"] / doc["output"]["interval"]))
+    json.dump(doc, open(os.path.join(folder, "scene.json"), "w"), indent=1)
+    start = time.time()
+    rc = call(["blockMesh"], folder, "log.blockMesh") or \
+        call(["resolvedDemFoam"], folder, "log.resolvedDemFoam")
+    wall = time.time() - start
+    if rc == 0:
+        json.dump({"completed": True, "wallTime_s": wall},
+                  open(os.path.join(folder, "summary.json"), "w"))
+    return rc, wall
+
+
+def run_method(doc, folder, s):
+    return (run_foam if s.method == "resolvedDemFoam" else run_lbm)(doc, folder, s)
+
+
+def log_name(s):
+    return "log.resolvedDemFoam" if s.method == "resolvedDemFoam" else "log.lbmDem"
 
 
 def read_rows(folder):
@@ -353,7 +439,8 @@ def run_label(s):
 
 
 def settings_text(s):
-    return {"method": s.method, "cellsPerDiameter": s.cpd, "tau": s.tau,
+    return {"method": s.method, "cellsPerDiameter": s.cpd,
+            "tau": "" if s.method == "resolvedDemFoam" else s.tau,
             "collision": collision_label(s), "lubrication": s.lubrication, "box_a": s.lateral,
             "normalGapOffset": s.normalGapOffset}
 
@@ -361,11 +448,12 @@ def settings_text(s):
 def run_case(case, s, gaps):
     """Rows of the case's CSV."""
     reference = references.CASES[case]
-    base = os.path.join(s.work, f"{case}_cpd{s.cpd}_tau{s.tau}_{collision_label(s)}_{s.lubrication}"
+    tau = "" if s.method == "resolvedDemFoam" else f"_tau{s.tau}"
+    base = os.path.join(s.work, f"{case}_cpd{s.cpd}{tau}_{collision_label(s)}_{s.lubrication}"
                         + run_label(s))
     rows = []
     if case in SWEEPS:
-        rc, wall = run_lbm(SCENES[case](s), base)
+        rc, wall = run_method(SCENES[case](s), base, s)
         data = read_rows(base)
         # A run that wrote nothing (a key this build lacks: its log says
         # which) gives NaN rows, not a crash
@@ -374,41 +462,35 @@ def run_case(case, s, gaps):
         calibration = reference(FAR) / far if far == far and far > 0 else float("nan")
         for g in gaps:
             raw = interpolate(samples, g)
-            note = "" if data else "no output: see " + os.path.join(base, "log.lbmDem")
+            note = "" if data else "no output: see " + os.path.join(base, log_name(s))
             rows.append(result_row(case, s, g, raw, calibration, reference(g), rc, wall, note))
         json.dump(samples, open(os.path.join(base, "samples.json"), "w"))
         return rows, samples
     measured = {}
     for g in sorted(set(gaps) | {FAR}):
         folder = os.path.join(base, f"gap{g}")
-        rc, wall = run_lbm(SCENES[case](s, g), folder)
+        rc, wall = run_method(SCENES[case](s, g), folder, s)
         data = read_rows(folder)
-        value, change = steady_value(case, data) if data else (float("nan"), float("nan"))
+        if not data:
+            value, change = float("nan"), float("nan")
+        elif case == "sliding":
+            value, change = aligned_value(data, alignment_time(s, SCENES[case](s, g)["box"]))
+        else:
+            value, change = steady_value(case, data)
         measured[g] = (value, change, rc, wall)
     far_ref = reference(FAR)
     calibration = far_ref / measured[FAR][0] if far_ref == far_ref else 1.0
     for g in gaps:
         value, change, rc, wall = measured[g]
         note = f"lastChange {change:.2g}" if value == value else \
-            "no output: see " + os.path.join(base, f"gap{g}", "log.lbmDem")
+            "no output: see " + os.path.join(base, f"gap{g}", log_name(s))
         rows.append(result_row(case, s, g, value, calibration, reference(g), rc, wall, note))
     return rows, [(g, measured[g][0]) for g in sorted(measured)]
-
-
-#: Cases whose gap the scene does not hold: plotted, no error claimed. Two
-#: spheres sliding at +-F are free across their line of centres, and the
-#: lattice draws them together (TRT, tau 1, 8 cells per diameter: from 0.05 a
-#: to contact within the run, 0.15 of the sliding speed across), so the
-#: resistance is not that of the nominal gap
-GAP_NOT_HELD = ("sliding",)
 
 
 def result_row(case, s, gap, raw, calibration, ref, rc, wall, note):
     measured = raw * calibration
     err = measured / ref - 1.0 if ref == ref and measured == measured else float("nan")
-    if case in GAP_NOT_HELD:
-        err = float("nan")
-        note = (note + "; " if note else "") + "the gap is not held, no error claimed"
     if s.latticeSpeed != LATTICE_SPEED:
         note = (note + "; " if note else "") + f"latticeSpeed {s.latticeSpeed:g}"
     row = {"case": case, "gap_a": gap, "measured": measured, "reference": ref,
@@ -483,6 +565,9 @@ def parse(argv):
     p.add_argument("-latticeSpeed", type=float, default=LATTICE_SPEED,
                    help="start velocity in cells per step (the particle Reynolds number "
                         "scales with it over tau - 1/2: 0.0004 at tau 0.6 is tau 1's 0.002)")
+    p.add_argument("-diffusion", type=float, default=4.0,
+                   help="resolvedDemFoam: the fluid step as nu dt / dx^2 (at most 16 with its "
+                        "4 PISO correctors)")
     p.add_argument("-work", default=None)
     p.add_argument("-results", default=None)
     s = p.parse_args(argv)
@@ -508,8 +593,11 @@ def parse(argv):
             p.error(f"unknown case '{c}' (expected one of {', '.join(ALL_CASES)})")
     if not 0.0 <= s.phase < 1.0:
         p.error(f"-phase {s.phase}: expected a fraction of a cell in [0, 1)")
-    if s.method != "lbmDem":
-        p.error("-method resolvedDemFoam: not set up in this study yet (lbmDem only)")
+    if s.method == "resolvedDemFoam" and s.tau != 1.0:
+        p.error(f"-tau {s.tau:g}: resolvedDemFoam has no tau (its scenes run at tau 1's speeds)")
+    if not 0 < s.diffusion <= 16:
+        p.error(f"-diffusion {s.diffusion}: expected nu dt / dx^2 in (0, 16], the bound of "
+                "resolvedDemFoam's 4 PISO correctors with particles")
     return s
 
 
@@ -518,7 +606,7 @@ def main(argv):
     gaps = s.gaps or (REDUCED_GAPS if s.reduced else FULL_GAPS)
     os.makedirs(s.work, exist_ok=True)
     os.makedirs(s.results, exist_ok=True)
-    suffix = f"_{collision_label(s)}_tau{s.tau:g}_{s.lubrication}" + run_label(s) + \
+    suffix = f"_{collision_label(s)}{tau_label(s)}_{s.lubrication}" + run_label(s) + \
         ("_reduced" if s.reduced else "")
     for case in s.cases:
         rows, curves = [], []

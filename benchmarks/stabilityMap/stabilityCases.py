@@ -90,10 +90,11 @@ def _vec(v):
 
 def write_foam_case(case, box_hi, cells, boundaries, particles, cloud, body_force=(0, 0, 0),
                     delta_t=1e-7, end_time=1e-5, write_interval=None, adjust=False, max_co=0.5,
-                    max_delta_t=1.0, n_correctors=4, max_diffusion=None):
+                    max_delta_t=1.0, n_correctors=4, max_diffusion=None, write_format="ascii"):
     """A resolvedDemFoam case in CASE: a one-block box 0..box_hi with cells[a] cells per axis,
     boundaries[a] 'periodic' (cyclic pair) or 'wall'; particles as dicts (radius, position, and
-    optional fixed, velocity, density); cloud: the demCloudProperties entries after material
+    optional fixed, velocity, density, and the scene's id, appliedForce, appliedTorque,
+    lockTranslation, lockRotation); cloud: the demCloudProperties entries after material
     (text). Fixed deltaT unless adjust (then maxCo / maxDeltaT)."""
     shutil.rmtree(case, ignore_errors=True)
     lo_names = [("left", "right"), ("bottom", "top"), ("back", "front")]
@@ -140,7 +141,7 @@ maxDeltaT       {max_delta_t:.12g};
 {extra}writeControl    {"adjustableRunTime" if adjust else "runTime"};
 writeInterval   {wi:.12g};
 purgeWrite      2;
-writeFormat     ascii;
+writeFormat     {write_format};
 writePrecision  12;
 writeCompression off;
 timeFormat      general;
@@ -190,6 +191,13 @@ drive
         lists["fixed"].append("1" if p.get("fixed") else "0")
         lists["velocity"].append(_vec(p.get("velocity", (0, 0, 0))))
         lists["density"].append(f"{p.get('density', 2650):.12g}")
+    # The scene's optional keys, listed only when a particle has one
+    for key, text in (("id", str), ("appliedForce", _vec), ("appliedTorque", _vec),
+                      ("lockTranslation", lambda v: "1" if v else "0"),
+                      ("lockRotation", lambda v: "1" if v else "0")):
+        if any(key in p for p in particles):
+            default = (0, 0, 0) if key.startswith("applied") else False
+            lists[key] = [text(p.get(key, default)) for p in particles]
     parts = "\n".join(f"{k} ({' '.join(v)});" for k, v in lists.items())
     _foam_file(case, "constant/demParticles", "dictionary", "\n" + parts + "\n")
     _foam_file(case, "constant/demCloudProperties", "dictionary",

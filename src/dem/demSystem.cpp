@@ -137,7 +137,7 @@ void DemSystem::addParticle(const ParticleSpec& spec)
     particles_.fixed.push_back(spec.fixed ? 1 : 0);
     particles_.position.push_back(spec.position);
     const bool translates = !spec.fixed && !spec.lockTranslation;
-    particles_.velocity.push_back(translates ? spec.velocity : Vector3::Zero());
+    particles_.velocity.push_back(spec.fixed ? Vector3::Zero() : spec.velocity);
     particles_.angularVelocity.push_back(spec.fixed || lockRotation_ ? Vector3::Zero()
                                                                      : spec.angularVelocity);
     particles_.image.push_back(Eigen::Vector3i::Zero());
@@ -153,7 +153,8 @@ void DemSystem::addParticle(const ParticleSpec& spec)
     anyApplied_ = anyApplied_ || !spec.appliedForce.isZero(0.0) || !spec.appliedTorque.isZero(0.0);
     wallHistory_.resize(6 * particles_.size(), Vector3::Zero());
     // A locked motion is integrated as that of a body of infinite mass or
-    // inertia: the kicks skip it, so its velocity stays as it starts
+    // inertia: the kicks skip it, so its velocity stays as it starts (a
+    // locked translation drifts at it: a towed particle)
     inverseMass_.push_back(translates ? 1.0 / mass : 0.0);
     inverseInertia_.push_back(spec.fixed || spec.lockRotation ? 0.0
                                                               : 1.0 / particles_.inertia.back());
@@ -440,7 +441,13 @@ double DemSystem::firstKick(double dt, double drift)
     double moved2 = 0.0, work = 0.0, gross = 0.0;
     for (std::size_t p = 0; p < P.size(); ++p)
     {
-        if (inverseMass_[p] == 0.0) continue; // fixed
+        if (inverseMass_[p] == 0.0)
+        {
+            // fixed (at rest) or towed at its start velocity
+            P.position[p] += drift * P.velocity[p];
+            moved2 = std::max(moved2, (P.position[p] - built[p]).squaredNorm());
+            continue;
+        }
         Vector3& v = P.velocity[p];
         v += dt * inverseMass_[p] * (internalForce_[p] + P.externalForce[p] - ct * v);
         P.position[p] += drift * v;

@@ -50,7 +50,21 @@ RECOMMENDED_TANGENTIAL = {("trt-nobleTorczynski", "corrected"): 0.10,
 # range; the wall 4.3%) with a margin (results/widenedGap)
 WIDENED_COLLISIONS = {"trt-nobleTorczynski", "trt-nobleTorczynskiTau1"}
 WIDENED_HELD = {8: 0.10, 16: 0.07}
+# resolvedDemFoam (collision label resolvedDemFoam-D<nu dt/dx^2>) with its
+# own calibration, the widened-gap form at 0.3 cells within 8 and the
+# tangential cut-off 0.15: held to the goal at 8 cells per diameter (measured
+# worst 4.9% at the wall, 7.7% for two spheres, +2.6% along the wall at
+# 0.01 a; 16 cells per diameter: the wall 4.3%, results/resolvedDemFoam);
+# alone at resolved gaps (>= RESOLVED_GAP)
+# within its measured 6.7% with a margin
+FOAM = "resolvedDemFoam"
+FOAM_HELD = {8: 0.10, 16: 0.05}
+FOAM_RESOLVED_TOLERANCE = 0.10
 TANGENTIAL_CASES = ("wallParallel",)
+# The towed sliding pair, the same 0.15 cells: measured worst 10.7%, at 0.05 a
+# (0.2 cells, above the cut-off: the lattice's own deficit;
+# results/sliding/tangentialCutoff0.15), -4.9% at 0.01 a
+SLIDING_HELD = {("trt-nobleTorczynski", "corrected"): 0.11}
 RESOLVED_GAP = 0.5
 RESOLVED_TOLERANCE = 0.20  # measured worst 19.5%: TRT tau 0.6, two spheres at 0.5 a
 CALIBRATION_RANGE = (0.5, 2.0)
@@ -124,9 +138,20 @@ def check_committed(folder):
                 held = RECOMMENDED.get(key)
             elif cpd == 8 and r.get("case") in TANGENTIAL_CASES:
                 held = RECOMMENDED_TANGENTIAL.get(key)
+            elif cpd == 8 and r.get("case") == "sliding":
+                held = SLIDING_HELD.get(key)
             widened = number(r, "normalGapOffset") > 0
             if widened and r.get("case") in REDUCED_CASES and key[0] in WIDENED_COLLISIONS:
                 held = WIDENED_HELD.get(cpd)
+            foam = (key[0] or "").startswith(FOAM)
+            if foam and key[1] == "corrected" and (
+                    (widened and r.get("case") in REDUCED_CASES)
+                    or r.get("case") in TANGENTIAL_CASES):
+                held = FOAM_HELD.get(cpd)
+            if (foam and key[1] == "none" and number(r, "gap_a") >= RESOLVED_GAP
+                    and abs(err) > FOAM_RESOLVED_TOLERANCE):
+                failures.append(f"{where}: resolvedDemFoam alone at a resolved gap, error "
+                                f"{err:+.3f} above {FOAM_RESOLVED_TOLERANCE}")
             if held is not None and abs(err) > held:
                 failures.append(f"{where}: error {err:+.3f} above the measured {held}")
             if (key[1] == "none" and r.get("collision") in ("bgk", "trt-nobleTorczynski")

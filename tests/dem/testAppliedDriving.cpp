@@ -98,7 +98,6 @@ TEST(AppliedDriving, LockedTranslationStaysPutUnderForce)
     DemSystem system = emptyBox();
     ParticleSpec p = driven(Vector3(1e-3, 2e-3, -1e-3), Vector3(0, 2e-7, 0));
     p.lockTranslation = true;
-    p.velocity = Vector3(1, 1, 1); // ignored: a locked particle does not move
     system.addParticle(p);
     for (int k = 0; k < 100; ++k) system.step(1e-4);
     const Particles& P = system.particles();
@@ -106,6 +105,34 @@ TEST(AppliedDriving, LockedTranslationStaysPutUnderForce)
     EXPECT_EQ(system.unwrappedPosition(0), p.position);
     // Rotation stays free
     EXPECT_NEAR(P.angularVelocity[0].y(), 2e-7 / inertia * 100 * 1e-4, 1e-9);
+    EXPECT_NEAR(ledgerExcess(system), 0.0, 1e-9 * system.kineticEnergy());
+}
+
+TEST(AppliedDriving, LockedTranslationIsTowedAtItsStartVelocity)
+{
+    // A locked translation keeps its start velocity whatever the force, as a
+    // locked rotation keeps its angular velocity: the particle is towed
+    // (the near-contact study's sliding pair holds its gap so), across the
+    // periodic boundary too
+    DemSystem system = emptyBox();
+    ParticleSpec p = driven(Vector3(1e-3, 2e-3, -1e-3), Vector3::Zero());
+    p.lockTranslation = true;
+    p.velocity = Vector3(8.0, -1.0, 0.5); // x crosses the 0.1 m box
+    system.addParticle(p);
+    ParticleSpec fixed = driven(Vector3(1e-3, 0, 0), Vector3::Zero());
+    fixed.id = 2;
+    fixed.fixed = true;
+    fixed.velocity = Vector3(1, 1, 1); // a fixed particle stays put
+    fixed.position = Vector3(0.02, 0.02, 0.02);
+    system.addParticle(fixed);
+    const int steps = 100;
+    const double dt = 1e-4, t = steps * dt;
+    for (int k = 0; k < steps; ++k) system.step(dt);
+    const Particles& P = system.particles();
+    EXPECT_EQ(P.velocity[0], p.velocity);
+    EXPECT_LT((system.unwrappedPosition(0) - (p.position + t * p.velocity)).norm(), 1e-14);
+    EXPECT_EQ(P.velocity[1], Vector3::Zero());
+    EXPECT_EQ(system.unwrappedPosition(1), fixed.position);
     EXPECT_NEAR(ledgerExcess(system), 0.0, 1e-9 * system.kineticEnergy());
 }
 

@@ -105,6 +105,25 @@ for _base in WIDENED_BASES:
         SETS[_base + _suffix] = SETS[_base.replace("-widened0.4", "") + _suffix]
         TANGENTIAL_CUTOFF[_base + _suffix] = 0.15
         WIDENED_GAP[_base + _suffix] = (8.0, 0.4)
+# The tangential cut-off the towed sliding pair wants (benchmarks/nearContact:
+# 0.30 cells against Jeffrey & Onishi, where the wall wants 0.15), with the
+# widened-gap normal form, unshifted: the pair's sliding resistance as the
+# suspect of the 8-cell run's lead over the converged value
+PAIR_TANGENTIAL = ("lbm-trt-corrected-8-widened0.4-tangential0.3",)
+for _name in PAIR_TANGENTIAL:
+    SETS[_name] = SETS["lbm-trt-corrected-8"]
+    TANGENTIAL_CUTOFF[_name] = 0.3
+    WIDENED_GAP[_name] = (8.0, 0.4)
+# resolvedDemFoam with its own calibration of the same law (benchmarks/
+# nearContact/results/resolvedDemFoam: the widened-gap form at 0.3 cells per
+# sphere surface within 8 cells, 4.9% at the wall and 7.7% for two spheres
+# over 0.01-2 a; the tangential cut-off 0.15 cells, predicted 6.7%)
+FOAM_WIDENED = ("foam-corrected-8-widened0.3",)
+for _name in FOAM_WIDENED:
+    SETS[_name] = SETS["foam-corrected-8"]
+    TANGENTIAL_CUTOFF[_name] = 0.15
+    WIDENED_GAP[_name] = (8.0, 0.3)
+FOAM_SETS = FOAM_CALIBRATED + FOAM_WIDENED
 # The tangential cut-off of every other set with the corrected law: the 1/2
 # cell the case had when the family was run (the case now has the
 # calibrated 0.15), passed explicitly so that the sets keep their meaning
@@ -525,7 +544,7 @@ def goals(histories, richardsonRows, detachRows, pairedRows, runs):
     worst("12 vs 16, x at 2 ms", [pair(FAMILY[1], FAMILY[2], r, f) for r, f in combos], xNoise)
     worst("12 vs 16, history L2", [pair(FAMILY[1], FAMILY[2], r, f, True) for r, f in combos],
           xNoise)
-    for finest in (FAMILY[-1],) + FOAM_CALIBRATED:
+    for finest in (FAMILY[-1],) + FOAM_SETS:
         values = []
         for run, fine in combos:
             h, ref = histories.get((finest, run)), extrapolated_at_end(richardsonRows, run, fine)
@@ -551,7 +570,7 @@ def goals(histories, richardsonRows, detachRows, pairedRows, runs):
                if r["set"] == "converged" and r.get("order")]
     worst(f"{FAMILY[-1]} vs extrapolated, detachment time",
           [detach_pair(FAMILY[2], "converged", r, f) for r, f in ordered])
-    for foam in FOAM_CALIBRATED:
+    for foam in FOAM_SETS:
         worst(f"{foam} vs converged, detachment time",
               [detach_pair(foam, "converged", r, f) for r, f in combos], tNoise)
     out.update(tau_goals(pairedRows))
@@ -880,7 +899,9 @@ PAIRS = ([(c, c.replace("-tangential0.15", "")) for c in CALIBRATED_BASES]
             ("lbm-bgk-paper-8", "lbm-trt-corrected-8"),
             ("lbm-trt-corrected-8-widened0.4", "lbm-trt-corrected-8-tangential0.15"),
             ("lbm-trt-corrected-12-widened0.4", "lbm-trt-corrected-12-tangential0.15")]
-         + [(c, c.replace("-tangential0.15", "")) for c in FOAM_CALIBRATED])
+         + [(c, c.replace("-tangential0.15", "")) for c in FOAM_CALIBRATED]
+         + [(c, "foam-corrected-8-tangential0.15") for c in FOAM_WIDENED]
+         + [(c, "lbm-trt-corrected-8-widened0.4") for c in PAIR_TANGENTIAL])
 
 
 def paired_rows(rows, detachRows):
