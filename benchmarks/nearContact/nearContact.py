@@ -269,22 +269,14 @@ def aligned_value(rows, time_aligned):
     """The sliding pair's resistance at the instant it is aligned again
     (linear in time between the samples around it), and its change over the
     viscous time a^2 / nu on either side (the quasi-steady check)"""
-    a = RADIUS
-
     def at(t):
         for k in range(1, len(rows[0])):
             t0, t1 = rows[0][k - 1]["time_s"], rows[0][k]["time_s"]
             if t0 <= t <= t1:
-                w = (t - t0) / (t1 - t0)
-                value = []
-                for j in (k - 1, k):
-                    r0, r1 = rows[0][j], rows[1][j]
-                    U = 0.5 * (r0["vx_m_s"] - r1["vx_m_s"])
-                    F = 0.5 * (drag(r1, "x") - drag(r0, "x"))
-                    value.append(F / (6 * math.pi * MU * a * U))
-                return value[0] + w * (value[1] - value[0])
+                v0, v1 = (pair_resistance(rows[0][j], rows[1][j])[1] for j in (k - 1, k))
+                return v0 + (t - t0) / (t1 - t0) * (v1 - v0)
         return float("nan")
-    viscous = a * a / NU
+    viscous = RADIUS * RADIUS / NU
     value = at(time_aligned)
     return value, abs(at(time_aligned + viscous) / at(time_aligned - viscous) - 1.0)
 
@@ -386,11 +378,19 @@ def sweep_samples(case, rows):
                 out.append((r["z_m"] / a - 1.0, drag(r, "z") / (6 * math.pi * MU * a * U)))
     else:
         for r0, r1 in zip(rows[0], rows[1]):
-            U = 0.5 * (r0["vx_m_s"] - r1["vx_m_s"])
+            U, resistance = pair_resistance(r0, r1)
             if U > 0:
-                F = 0.5 * (drag(r1, "x") - drag(r0, "x"))
-                out.append(((r1["x_m"] - r0["x_m"]) / a - 2.0, F / (6 * math.pi * MU * a * U)))
+                out.append(((r1["x_m"] - r0["x_m"]) / a - 2.0, resistance))
     return out
+
+
+def pair_resistance(r0, r1):
+    """Half the pair's relative speed along x and its resistance at one
+    sample: half the difference of the two forces over the Stokes drag at
+    that speed"""
+    U = 0.5 * (r0["vx_m_s"] - r1["vx_m_s"])
+    F = 0.5 * (drag(r1, "x") - drag(r0, "x"))
+    return U, (F / (6 * math.pi * MU * RADIUS * U) if U else float("nan"))
 
 
 def interpolate(samples, gap):
@@ -469,12 +469,13 @@ def run_case(case, s, gaps):
     measured = {}
     for g in sorted(set(gaps) | {FAR}):
         folder = os.path.join(base, f"gap{g}")
-        rc, wall = run_method(SCENES[case](s, g), folder, s)
+        doc = SCENES[case](s, g)
+        rc, wall = run_method(doc, folder, s)
         data = read_rows(folder)
         if not data:
             value, change = float("nan"), float("nan")
         elif case == "sliding":
-            value, change = aligned_value(data, alignment_time(s, SCENES[case](s, g)["box"]))
+            value, change = aligned_value(data, alignment_time(s, doc["box"]))
         else:
             value, change = steady_value(case, data)
         measured[g] = (value, change, rc, wall)

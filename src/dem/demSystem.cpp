@@ -443,7 +443,8 @@ double DemSystem::firstKick(double dt, double drift)
     {
         if (inverseMass_[p] == 0.0)
         {
-            // fixed (at rest) or towed at its start velocity
+            if (P.fixed[p]) continue;
+            // a locked translation: towed at its start velocity
             P.position[p] += drift * P.velocity[p];
             moved2 = std::max(moved2, (P.position[p] - built[p]).squaredNorm());
             continue;

@@ -7,9 +7,9 @@
 #                    lubrication's widened-gap normal form at its calibrated
 #                    0.4 cells per sphere surface within 8 cells, 12-radius box
 #   resolvedDemFoam  the widened-gap form at its own calibrated 0.3 cells
-#                    within 8 cells, the fluid step nu dt / dx^2 = 4, in the
-#                    reduced 6-radius box (the study's 12-radius box takes ten
-#                    minutes)
+#                    within 8 cells, 12-radius box (a 6-radius box leaves the
+#                    normalisation 22% off), the fluid step nu dt / dx^2 = 16
+#                    (about 7 minutes of one core; 4 takes about 9)
 # Usage: runNearContact.sh SOURCE_DIR OUT [lbmDem|resolvedDemFoam]
 set -eo pipefail
 source_dir="$1" out="$2" method="${3:-lbmDem}"
