@@ -65,7 +65,7 @@ FULL_GAPS = [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0]
 REDUCED_GAPS = [0.05, 0.25, 1.0]
 SWEEPS = ("wallNormal", "twoSpheres")
 ALL_CASES = ("wallNormal", "twoSpheres", "wallParallel", "wallRotation", "sliding")
-RUN_TIMEOUT = 3600
+RUN_TIMEOUT = 3600     # s, one method run's default limit (-runTimeout)
 
 
 def lattice(s):
@@ -114,6 +114,8 @@ def lubrication_section(s):
             l["normalCutoff"] = s.normalCutoff
         if s.tangentialCutoff is not None:
             l["tangentialCutoff"] = s.tangentialCutoff
+        if s.pairTangentialCutoff is not None:
+            l["pairTangentialCutoff"] = s.pairTangentialCutoff
         if s.normalGapOffset:
             l["normalGapOffset"] = s.normalGapOffset
     return l
@@ -303,11 +305,11 @@ def finished_run(doc, folder):
     return float(done.get("wallTime_s", float("nan"))) if done.get("completed") else None
 
 
-def call(command, folder, log_name):
+def call(command, folder, log_name, timeout=RUN_TIMEOUT):
     with open(os.path.join(folder, log_name), "w") as log:
         try:
             return subprocess.call(command, cwd=folder, stdout=log, stderr=subprocess.STDOUT,
-                                   timeout=RUN_TIMEOUT)
+                                   timeout=timeout)
         except subprocess.TimeoutExpired:
             return 124
 
@@ -319,7 +321,7 @@ def run_lbm(doc, folder, s):
     os.makedirs(folder, exist_ok=True)
     json.dump(doc, open(os.path.join(folder, "scene.json"), "w"), indent=1)
     start = time.time()
-    rc = call(["lbmDem", "scene.json"], folder, "log.lbmDem")
+    rc = call(["lbmDem", "scene.json"], folder, "log.lbmDem", s.runTimeout)
     return rc, time.time() - start
 
 
@@ -335,7 +337,7 @@ def run_foam(doc, folder, s):
     json.dump(doc, open(os.path.join(folder, "scene.json"), "w"), indent=1)
     start = time.time()
     rc = call(["blockMesh"], folder, "log.blockMesh") or \
-        call(["resolvedDemFoam"], folder, "log.resolvedDemFoam")
+        call(["resolvedDemFoam"], folder, "log.resolvedDemFoam", s.runTimeout)
     wall = time.time() - start
     if rc == 0:
         json.dump({"completed": True, "wallTime_s": wall},
@@ -551,6 +553,9 @@ def parse(argv):
     p.add_argument("-lubrication", default="paper", choices=["paper", "corrected", "none"])
     p.add_argument("-normalCutoff", type=float, default=None)
     p.add_argument("-tangentialCutoff", type=float, default=None)
+    p.add_argument("-pairTangentialCutoff", type=float, default=None,
+                   help="the corrected law's tangential cut-off between two spheres [cells] "
+                        "(default: -tangentialCutoff's)")
     p.add_argument("-normalGapOffset", type=float, default=0.0,
                    help="the corrected law's widened-gap form: the widening per sphere "
                         "surface [cells] (normalCutoff is then its range)")
@@ -569,6 +574,8 @@ def parse(argv):
     p.add_argument("-diffusion", type=float, default=4.0,
                    help="resolvedDemFoam: the fluid step as nu dt / dx^2 (at most 16 with its "
                         "4 PISO correctors)")
+    p.add_argument("-runTimeout", type=float, default=RUN_TIMEOUT,
+                   help="seconds one method run may take before it is stopped (exit 124)")
     p.add_argument("-work", default=None)
     p.add_argument("-results", default=None)
     s = p.parse_args(argv)
@@ -596,6 +603,8 @@ def parse(argv):
         p.error(f"-phase {s.phase}: expected a fraction of a cell in [0, 1)")
     if s.method == "resolvedDemFoam" and s.tau != 1.0:
         p.error(f"-tau {s.tau:g}: resolvedDemFoam has no tau (its scenes run at tau 1's speeds)")
+    if s.runTimeout <= 0:
+        p.error(f"-runTimeout {s.runTimeout}: expected a positive time in seconds")
     if not 0 < s.diffusion <= 16:
         p.error(f"-diffusion {s.diffusion}: expected nu dt / dx^2 in (0, 16], the bound of "
                 "resolvedDemFoam's 4 PISO correctors with particles")

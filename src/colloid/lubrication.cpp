@@ -92,9 +92,10 @@ ForceTorque corrected(const CorrectedLubricationParameters& p, const CorrectedCo
         out.force = forceScale * c.normal * a1 * normalGapFunction(p, c.leakySurfaces, hEff)
                     * u12.dot(n) * n;
     }
-    if (hEff < p.tangentialCutoff)
+    const double tangentialCutoff = p.tangentialCutoffOf(c.leakySurfaces);
+    if (hEff < tangentialCutoff)
     {
-        const double L = std::log(hEff / p.tangentialCutoff);
+        const double L = std::log(hEff / tangentialCutoff);
         const Eigen::Vector3d sliding = u12 - u12.dot(n) * n;
         const Eigen::Vector3d spin = c.rotationForce1 * omega1 + c.rotationForce2 * omega2;
         out.force += forceScale * L * (c.translationForce * sliding + a1 * spin.cross(n));
@@ -139,9 +140,10 @@ correctedLubricationCoefficients(const CorrectedLubricationParameters& p, double
     {
         out.normal = 6.0 * viscous * c.normal * a1 * normalGapFunction(p, c.leakySurfaces, h);
     }
-    if (h < p.tangentialCutoff)
+    const double tangentialCutoff = p.tangentialCutoffOf(c.leakySurfaces);
+    if (h < tangentialCutoff)
     {
-        const double logRatio = std::log(p.tangentialCutoff / h);
+        const double logRatio = std::log(tangentialCutoff / h);
         out.tangential = -6.0 * viscous * c.translationForce * logRatio;
         out.rotational = 8.0 * viscous * a1 * a1 * c.rotationTorque1 * logRatio;
     }

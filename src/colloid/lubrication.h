@@ -16,6 +16,8 @@
 
 #include <Eigen/Core>
 
+#include <optional>
+
 namespace fines::colloid
 {
 
@@ -101,6 +103,20 @@ struct CorrectedLubricationParameters
     //- Widening g of the gap per sphere surface the resolved flow sees [m]
     //  (the widened-gap form above); 0: the cut-off form
     double normalGapOffset = 0.0;
+    //- Cut-off of the tangential parts between two spheres [m], unset:
+    //  tangentialCutoff. A gap between two leaky sphere surfaces is resolved
+    //  less far than a sphere's gap at a sharp wall, so it may want its own
+    //  (benchmarks/nearContact: 0.30 cells for a towed sliding pair where
+    //  the wall wants 0.15)
+    std::optional<double> pairTangentialCutoff = std::nullopt;
+
+    //- The tangential cut-off of a gap with leakySurfaces sphere surfaces
+    //  (2: two spheres, 1: a sphere at a wall) [m]
+    double tangentialCutoffOf(int leakySurfaces) const
+    {
+        return leakySurfaces == 2 ? pairTangentialCutoff.value_or(tangentialCutoff)
+                                  : tangentialCutoff;
+    }
 };
 
 //- Force [N] and torque [N m] on one sphere

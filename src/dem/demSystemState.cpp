@@ -127,6 +127,8 @@ Configuration configurationOf(const Box& box, const ForceLaws& laws, bool lockRo
             // Only when set: a state of the cut-off form reads as before
             if (q.normalGapOffset > 0.0)
                 c.emplace_back("laws.lubrication.normalGapOffset", q.normalGapOffset);
+            if (q.pairTangentialCutoff)
+                c.emplace_back("laws.lubrication.pairTangentialCutoff", *q.pairTangentialCutoff);
         }
     }
     c.emplace_back("laws.gravity", laws.gravity ? 1.0 : 0.0);

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <optional>
 
 namespace fines::dem
@@ -66,27 +67,36 @@ struct LubricationLaw
     //- The widened-gap form's widening per sphere surface in cells (0: the
     //  cut-off form; src/colloid/lubrication.h)
     double normalGapOffsetCells = 0.0;
+    //- The tangential cut-off between two spheres in cells; unset:
+    //  tangentialCutoffCells
+    std::optional<double> pairTangentialCutoffCells = std::nullopt;
     double cellSize = 0.0;
 
     //- The corrected model's parameters, cut-offs in metres
     colloid::CorrectedLubricationParameters corrected() const
     {
-        return {parameters.viscosity, parameters.innerCutoff, normalCutoffCells * cellSize,
-                tangentialCutoffCells * cellSize, normalGapOffsetCells * cellSize};
+        colloid::CorrectedLubricationParameters c{
+            parameters.viscosity, parameters.innerCutoff, normalCutoffCells * cellSize,
+            tangentialCutoffCells * cellSize, normalGapOffsetCells * cellSize};
+        if (pairTangentialCutoffCells)
+            c.pairTangentialCutoff = *pairTangentialCutoffCells * cellSize;
+        return c;
     }
     //- Makes it the corrected model, cut-offs and gap offset in cells of
     //  cell [m], with outerRange its reach
     void setCorrected(double normalCells, double tangentialCells, double cell,
-                      double gapOffsetCells = 0.0)
+                      double gapOffsetCells = 0.0,
+                      std::optional<double> pairTangentialCells = std::nullopt)
     {
         model = Model::corrected;
         normalCutoffCells = normalCells;
         tangentialCutoffCells = tangentialCells;
         normalGapOffsetCells = gapOffsetCells;
+        pairTangentialCutoffCells = pairTangentialCells;
         cellSize = cell;
         const colloid::CorrectedLubricationParameters c = corrected();
         parameters.outerRange =
-            c.normalCutoff > c.tangentialCutoff ? c.normalCutoff : c.tangentialCutoff;
+            std::max({c.normalCutoff, c.tangentialCutoffOf(1), c.tangentialCutoffOf(2)});
     }
 };
 

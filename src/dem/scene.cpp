@@ -162,7 +162,7 @@ LubricationLaw readLubrication(const SceneSection& s, double smallestRadius,
     if (corrected)
     {
         s.allowOnly({"model", "viscosity", "innerCutoff", "normalCutoff", "tangentialCutoff",
-                     "normalGapOffset", "cellSize"});
+                     "pairTangentialCutoff", "normalGapOffset", "cellSize"});
         readCorrectedLubrication(JsonLookup(s), correctedCell(s, fluid), l);
         return l;
     }
@@ -279,7 +279,13 @@ void readCorrectedLubrication(const SectionLookup& s, double cell, LubricationLa
         s.fail("normalGapOffset", "the widened-gap form acts below normalCutoff, its range; "
                                   "normalCutoff is 0 (the normal part off)");
     }
-    l.setCorrected(normal, tangential, cell, gapOffset);
+    std::optional<double> pairTangential;
+    if (s.has("pairTangentialCutoff"))
+    {
+        pairTangential =
+            s.nonNegative("pairTangentialCutoff", "tangential cut-off between two spheres [cells]");
+    }
+    l.setCorrected(normal, tangential, cell, gapOffset, pairTangential);
 }
 
 DlvoLaw readDlvoLaw(const SectionLookup& s, double smallestRadius)

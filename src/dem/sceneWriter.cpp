@@ -136,6 +136,8 @@ json sceneToJson(const Scene& scene)
                                      {"cellSize", law.cellSize}};
             if (law.normalGapOffsetCells > 0.0)
                 forces["lubrication"]["normalGapOffset"] = law.normalGapOffsetCells;
+            if (law.pairTangentialCutoffCells)
+                forces["lubrication"]["pairTangentialCutoff"] = *law.pairTangentialCutoffCells;
         }
         else
         {

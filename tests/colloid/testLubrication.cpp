@@ -498,3 +498,41 @@ TEST(CorrectedLubrication, WidenedGapIsContinuousAtItsCutoffAndTheCutoffFormAsGG
         correctedLubricationCoefficients(p, a, std::numeric_limits<double>::infinity());
     EXPECT_NEAR(c.normal, normal(p.innerCutoff), 1e-12 * c.normal);
 }
+
+// ---- The pair's own tangential cut-off (pairTangentialCutoff)
+
+TEST(CorrectedLubrication, PairTangentialCutoffActsBetweenSpheresOnly)
+{
+    // Two equal spheres sliding past each other at relative speed U: the
+    // leading term of Jeffrey & Onishi's (1984) Y^A_11 is (1/6) ln(1/xi), so
+    // F1 = 6 pi mu a (1/6) ln(h_c/h) U = pi mu a ln(h_c/h) U along U, with
+    // h_c the pair's cut-off; the wall keeps tangentialCutoff
+    CorrectedLubricationParameters p = correctedLaw();
+    p.pairTangentialCutoff = 2.0 * p.tangentialCutoff;
+    const double U = 1e-4, h = 1e-2 * a;
+    const Vector3d n(1.0, 0.0, 0.0), u(0.0, U, 0.0);
+    const auto sliding = [&](const CorrectedLubricationParameters& q, double gap) {
+        return correctedLubricationSphereSphere(q, a, a, gap, n, {Vector3d::Zero(), Vector3d::Zero()},
+                                                {u, Vector3d::Zero()})
+            .force.y();
+    };
+    const double expected = pi * mu * a * std::log(*p.pairTangentialCutoff / h) * U;
+    EXPECT_NEAR(sliding(p, h), expected, 1e-12 * expected) << "dragged along by sphere 2";
+    const double withWallsCutoff = pi * mu * a * std::log(p.tangentialCutoff / h) * U;
+    EXPECT_GT(sliding(p, h) - withWallsCutoff, 0.2 * withWallsCutoff)
+        << "the pair's cut-off, not the wall's";
+    EXPECT_NEAR(sliding(correctedLaw(), h), withWallsCutoff, 1e-12 * withWallsCutoff)
+        << "unset: tangentialCutoff";
+    EXPECT_GT(sliding(p, 1.5 * p.tangentialCutoff), 0.0) << "acts beyond the wall's cut-off";
+    EXPECT_EQ(sliding(p, *p.pairTangentialCutoff), 0.0) << "zero at its own cut-off";
+    // the wall: Goldman, Cox & Brenner's 8/15 with tangentialCutoff
+    const double wallForce =
+        correctedLubricationSphereWall(p, a, h, down, {u, Vector3d::Zero()}, Vector3d::Zero())
+            .force.y();
+    const double wallExpected = -6.0 * pi * mu * a * (8.0 / 15.0) * std::log(p.tangentialCutoff / h) * U;
+    EXPECT_NEAR(wallForce, wallExpected, 1e-12 * std::abs(wallExpected));
+    // the step bound's tangential coefficient between spheres is the pair's
+    p.innerCutoff = h;
+    const CorrectedLubricationCoefficients c = correctedLubricationCoefficients(p, a, a);
+    EXPECT_NEAR(c.tangential, expected / U, 1e-12 * expected / U);
+}

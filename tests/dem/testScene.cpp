@@ -235,6 +235,13 @@ INSTANTIATE_TEST_SUITE_P(
                                                    {"cellSize", 5e-7}, {"normalGapOffset", -0.4}};
                  },
                  "forces.lubrication.normalGapOffset: expected a number not below zero"},
+        BadScene{"correctedNegativePairTangentialCutoff",
+                 [](json& s) {
+                     s["forces"]["lubrication"] = {{"model", "corrected"}, {"viscosity", 1e-3},
+                                                   {"cellSize", 5e-7},
+                                                   {"pairTangentialCutoff", -0.3}};
+                 },
+                 "forces.lubrication.pairTangentialCutoff: expected a number not below zero"},
         BadScene{"correctedGapOffsetWithoutRange",
                  [](json& s) {
                      s["forces"]["lubrication"] = {{"model", "corrected"}, {"viscosity", 1e-3},
@@ -284,6 +291,19 @@ TEST(Scene, CorrectedLubricationReadsItsCutoffsInCells)
     EXPECT_EQ(w.laws.lubrication->normalGapOffsetCells, 0.4);
     EXPECT_DOUBLE_EQ(w.laws.lubrication->corrected().normalGapOffset, 0.4 * 5e-7);
     EXPECT_DOUBLE_EQ(w.laws.lubrication->parameters.outerRange, 8 * 5e-7) << "its reach";
+    EXPECT_FALSE(w.laws.lubrication->pairTangentialCutoffCells) << "unset: tangentialCutoff";
+    EXPECT_DOUBLE_EQ(w.laws.lubrication->corrected().tangentialCutoffOf(2),
+                     w.laws.lubrication->corrected().tangentialCutoff);
+
+    // the pair's own tangential cut-off, in cells, part of the reach
+    scene["forces"]["lubrication"]["pairTangentialCutoff"] = 12;
+    const Scene t = readScene(writeScene(scene, "correctedPairTangential"));
+    EXPECT_EQ(t.laws.lubrication->pairTangentialCutoffCells, 12.0);
+    EXPECT_DOUBLE_EQ(t.laws.lubrication->corrected().tangentialCutoffOf(2), 12 * 5e-7);
+    EXPECT_DOUBLE_EQ(t.laws.lubrication->corrected().tangentialCutoffOf(1), 0.25 * 5e-7)
+        << "the wall keeps tangentialCutoff";
+    EXPECT_DOUBLE_EQ(t.laws.lubrication->parameters.outerRange, 12 * 5e-7) << "its reach";
+    scene["forces"]["lubrication"].erase("pairTangentialCutoff");
 
     scene["forces"]["lubrication"].erase("cellSize");
     scene["fluid"] = {{"spacing", 2.5e-7}};

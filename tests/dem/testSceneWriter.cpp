@@ -136,6 +136,11 @@ std::string differences(const Scene& a, const Scene& b)
             lb.lubrication->tangentialCutoffCells);
         num("normalGapOffset", la.lubrication->normalGapOffsetCells,
             lb.lubrication->normalGapOffsetCells);
+        flag("pairTangentialCutoff", la.lubrication->pairTangentialCutoffCells.has_value(),
+             lb.lubrication->pairTangentialCutoffCells.has_value());
+        if (la.lubrication->pairTangentialCutoffCells && lb.lubrication->pairTangentialCutoffCells)
+            num("pairTangentialCutoff", *la.lubrication->pairTangentialCutoffCells,
+                *lb.lubrication->pairTangentialCutoffCells);
         num("cellSize", la.lubrication->cellSize, lb.lubrication->cellSize);
     }
     flag("gravity", la.gravity.has_value(), lb.gravity.has_value());
@@ -214,7 +219,8 @@ TEST(SceneWriter, CorrectedLubricationRoundTrips)
     json doc = json::parse(fullScene);
     doc["forces"]["lubrication"] = {{"model", "corrected"}, {"viscosity", 1.002e-3},
                                     {"innerCutoff", 2.1e-8}, {"normalCutoff", 0.6667},
-                                    {"tangentialCutoff", 0.3}, {"normalGapOffset", 0.4}};
+                                    {"tangentialCutoff", 0.3}, {"normalGapOffset", 0.4},
+                                    {"pairTangentialCutoff", 0.6}};
     const Scene original = readScene(writeText(doc.dump(), "corrected.json"));
     const Scene back = roundTrip(original, "correctedBack.json");
     EXPECT_EQ(differences(original, back), "");

@@ -29,6 +29,7 @@ case "$tutorial" in
         refuse "-tangential-cutoff takes a length in cells >= 0, not '-1'" -tangential-cutoff -1
         refuse "-tangential-cutoff takes a length in cells >= 0, not 'x'" -tangential-cutoff x
         refuse "-normal-gap-offset takes a length in cells >= 0, not '-0.4'" -normal-gap-offset -0.4
+        refuse "-pair-tangential-cutoff takes a length in cells >= 0, not '-0.3'" -pair-tangential-cutoff -0.3
         refuse "-cells takes an even number" -cells 7
         refuse "-layout takes pockets or offPeriod" -layout nowhere
         refuse "-solid-weighting takes nobleTorczynski, fixedPermeability or nobleTorczynskiTau1, not 'x'" \

@@ -40,14 +40,15 @@ k="$work/corrected"
 rm -rf "$k"
 cp -r "$c" "$k"
 rm -rf "$k/lbmDem" "$k/scene.json"
-sed -i 's/^lubricationModel .*/lubricationModel corrected; correctedCoeffs { normalCutoff 0.5; innerCutoff 1e-8; }/' "$k/constant/demCloudProperties"
+sed -i 's/^lubricationModel .*/lubricationModel corrected; correctedCoeffs { normalCutoff 0.5; pairTangentialCutoff 0.3; innerCutoff 1e-8; }/' "$k/constant/demCloudProperties"
 caseToScene -case "$k" > "$k/log.caseToScene" 2>&1
 check "caseToScene maps lubricationModel corrected to forces.lubrication" "[ $? -eq 0 ] && python3 -c \"
 import json, sys
 s = json.load(open('$k/scene.json'))
 l = s['forces']['lubrication']
 sys.exit(not (l['model'] == 'corrected' and l['normalCutoff'] == 0.5
-              and l['tangentialCutoff'] == 0.5 and l['innerCutoff'] == 1e-8
+              and l['tangentialCutoff'] == 0.5 and l['pairTangentialCutoff'] == 0.3
+              and l['innerCutoff'] == 1e-8
               and abs(l['cellSize'] - s['fluid']['spacing']) < 1e-9*s['fluid']['spacing']))\""
 (cd "$k" && lbmDem scene.json > log.lbmDem 2>&1)
 check "lbmDem runs the corrected lubrication's scene" "[ $? -eq 0 ]"

@@ -117,13 +117,19 @@ for _name in PAIR_TANGENTIAL:
 # resolvedDemFoam with its own calibration of the same law (benchmarks/
 # nearContact/results/resolvedDemFoam: the widened-gap form at 0.3 cells per
 # sphere surface within 8 cells, 4.9% at the wall and 7.7% for two spheres
-# over 0.01-2 a; the tangential cut-off 0.15 cells, predicted 6.7%)
-FOAM_WIDENED = ("foam-corrected-8-widened0.3",)
+# over 0.01-2 a; the tangential cut-off 0.15 cells, predicted 6.7%), at
+# every grid phase of 8 cells per diameter and unshifted at 12
+FOAM_WIDENED_BASES = ("foam-corrected-8-widened0.3", "foam-corrected-12-widened0.3")
+FOAM_WIDENED = FOAM_WIDENED_BASES + tuple(f"{FOAM_WIDENED_BASES[0]}-{p}" for p in PHASES)
 for _name in FOAM_WIDENED:
-    SETS[_name] = SETS["foam-corrected-8"]
+    _base, _, _phase = _name.partition("-widened0.3")
+    SETS[_name] = SETS[_base] + ((PHASES[_phase[1:]],) if _phase else ())
     TANGENTIAL_CUTOFF[_name] = 0.15
     WIDENED_GAP[_name] = (8.0, 0.3)
-FOAM_SETS = FOAM_CALIBRATED + FOAM_WIDENED
+# resolvedDemFoam's settings the goals compare with the converged value:
+# the case's law, its own calibration's phase mean at 8 cells per diameter
+# and its 12-cell run
+FOAM_SETS = FOAM_CALIBRATED + (FOAM_WIDENED_BASES[0] + "-phaseMean", FOAM_WIDENED_BASES[1])
 # The tangential cut-off of every other set with the corrected law: the 1/2
 # cell the case had when the family was run (the case now has the
 # calibrated 0.15), passed explicitly so that the sets keep their meaning
@@ -142,7 +148,7 @@ HALF_CELL_BASES = ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corre
 BASES = CALIBRATED_BASES
 MEAN = "-phaseMean"
 FAMILY = tuple(base + MEAN for base in BASES)
-FAMILIES = HALF_CELL_BASES + CALIBRATED_BASES + WIDENED_BASES
+FAMILIES = HALF_CELL_BASES + CALIBRATED_BASES + WIDENED_BASES + FOAM_WIDENED_BASES[:1]
 PAPER = "lbm-bgk-paper-8"
 FINES = ("upstream", "downstream")
 CSV_FILE = {"lbm": "displacement_lbm.csv", "foam": "displacement_foam.csv"}
@@ -553,9 +559,15 @@ def goals(histories, richardsonRows, detachRows, pairedRows, runs):
         worst(f"{finest} vs extrapolated, x at 2 ms", values, xNoise)
 
     def detach(name, run, fine):
-        """The set's detachment time (a committed row's too), None if none"""
+        """The set's detachment time (a committed row's too), None if none;
+        a phase mean without its own row: the mean over its phases'"""
         value = next((r["t_detach_ms"] for r in detachRows if r["set"] == name
                       and r["run"] == run and r["fine"] == fine), None)
+        if value is None and name.endswith(MEAN):
+            base = name[:-len(MEAN)]
+            times = [detach(n, run, fine) for n in [base] + [f"{base}-{p}" for p in PHASES]
+                     if (n, run) in histories]
+            return None if not times or None in times else sum(times) / len(times)
         return None if value in (None, "") else float(value)
 
     def detach_pair(a, b, run, fine):
@@ -900,7 +912,7 @@ PAIRS = ([(c, c.replace("-tangential0.15", "")) for c in CALIBRATED_BASES]
             ("lbm-trt-corrected-8-widened0.4", "lbm-trt-corrected-8-tangential0.15"),
             ("lbm-trt-corrected-12-widened0.4", "lbm-trt-corrected-12-tangential0.15")]
          + [(c, c.replace("-tangential0.15", "")) for c in FOAM_CALIBRATED]
-         + [(c, "foam-corrected-8-tangential0.15") for c in FOAM_WIDENED]
+         + [(FOAM_WIDENED[0], "foam-corrected-8-tangential0.15")]
          + [(c, "lbm-trt-corrected-8-widened0.4") for c in PAIR_TANGENTIAL])
 
 

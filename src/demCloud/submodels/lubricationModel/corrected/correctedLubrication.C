@@ -28,7 +28,10 @@ Foam::lubricationModels::corrected::corrected
     allowOnly
     (
         coeffs,
-        {"normalCutoff", "tangentialCutoff", "normalGapOffset", "innerCutoff"}
+        {
+            "normalCutoff", "tangentialCutoff", "pairTangentialCutoff",
+            "normalGapOffset", "innerCutoff"
+        }
     );
 
     fines::colloid::LubricationParameters& p = law_.parameters;

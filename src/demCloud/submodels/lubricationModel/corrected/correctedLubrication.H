@@ -12,6 +12,8 @@ Description
 
         normalCutoff      0.6667; // [cells] >= 0, default 2/3; 0: off
         tangentialCutoff  0.5;    // [cells] >= 0, default 1/2; 0: off
+        pairTangentialCutoff 0.5; // [cells] >= 0, between two spheres;
+                                  // default tangentialCutoff
         normalGapOffset   0;      // [cells] >= 0, default 0: the widened-gap
                                   // form of the normal part, normalCutoff
                                   // its range
