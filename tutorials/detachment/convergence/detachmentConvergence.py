@@ -107,11 +107,18 @@ for _base in WIDENED_BASES:
         WIDENED_GAP[_base + _suffix] = (8.0, 0.4)
 # The tangential cut-off the towed sliding pair wants (benchmarks/nearContact:
 # 0.30 cells against Jeffrey & Onishi, where the wall wants 0.15), with the
-# widened-gap normal form, unshifted: the pair's sliding resistance as the
-# suspect of the 8-cell run's lead over the converged value
-PAIR_TANGENTIAL = ("lbm-trt-corrected-8-widened0.4-tangential0.3",)
+# widened-gap normal form, at every grid phase of 8 cells per diameter and
+# unshifted at 12: the pair's sliding resistance as the suspect of the
+# 8-cell run's lead over the converged value, paired with the widened-gap
+# sets. The fines' only contacts within the cut-off are the bed's spheres,
+# so this is also the law with 0.30 between spheres and 0.15 at the walls
+# (pairTangentialCutoff)
+PAIR_TANGENTIAL_BASES = ("lbm-trt-corrected-8-widened0.4-tangential0.3",
+                         "lbm-trt-corrected-12-widened0.4-tangential0.3")
+PAIR_TANGENTIAL = PAIR_TANGENTIAL_BASES + tuple(
+    f"{PAIR_TANGENTIAL_BASES[0]}-{p}" for p in PHASES)
 for _name in PAIR_TANGENTIAL:
-    SETS[_name] = SETS["lbm-trt-corrected-8"]
+    SETS[_name] = SETS[_name.replace("-widened0.4-tangential0.3", "")]
     TANGENTIAL_CUTOFF[_name] = 0.3
     WIDENED_GAP[_name] = (8.0, 0.4)
 # resolvedDemFoam with its own calibration of the same law (benchmarks/
@@ -623,7 +630,13 @@ def reference_history(histories, richardsonRows, run):
 
 
 def write_csv(path, rows):
+    """rows to path, the columns in the order of the file's header where it
+    exists (new columns after them), so that a regenerated table diffs by row"""
     keys = []
+    if os.path.exists(path):
+        with open(path) as f:
+            keys = next(csv.reader(f), [])
+    keys = [k for k in keys if any(k in r for r in rows)]
     for r in rows:
         keys += [k for k in r if k not in keys]
     with open(path, "w", newline="") as f:
@@ -707,13 +720,16 @@ def speed_accuracy_rows(rows, richardsonRows, run):
         if len(e) == len(FINES):
             base = re.sub(r"-phase[0-9]+$", "", name)
             settings.setdefault(base, []).append((sum(e.values()) / len(e), walls[name]))
-    # A setting run at one phase scatters as the family does at its
-    # resolution (twice the relative standard deviation there)
-    scatter = {}
+    # A setting run at one phase scatters as its method's family does at its
+    # resolution (twice the relative standard deviation there): the
+    # lattice's reference family, resolvedDemFoam's own-calibration phases
+    families = {"lbm": FAMILY, "foam": (FOAM_SETS[1],)}
+    scatter = {method: {} for method in families}
     for r in rows:
-        if (r["run"] == run and r["fine"] == FINES[0] and r["set"] in FAMILY
+        if (r["run"] == run and r["fine"] == FINES[0] and r["set"] in families[r["method"]]
                 and int(r["phases"]) > 1 and r["phaseStd_2ms_um"] not in (None, "")):
-            scatter[int(r["cells"])] = 2.0 * float(r["phaseStd_2ms_um"]) / float(r["dx_2ms_um"])
+            scatter[r["method"]][int(r["cells"])] = \
+                2.0 * float(r["phaseStd_2ms_um"]) / float(r["dx_2ms_um"])
     # The reference's own law (or a model without the cut-off): a setting
     # with another is charted, but sceneCheck does not advise it, since its
     # error may be one bias cancelling another
@@ -726,8 +742,8 @@ def speed_accuracy_rows(rows, richardsonRows, run):
                                    and s["normalGapOffset"] is None),
                     "wall_s": round(sum(w for _, w in runs_) / len(runs_), 1),
                     "error_2ms": round(max(e for e, _ in runs_), 4),
-                    "phaseNoise": round(phase_scatter(scatter, s["cells"]) if len(runs_) == 1
-                                        else 0.0, 4),
+                    "phaseNoise": round(phase_scatter(scatter[s["method"]], s["cells"])
+                                        if len(runs_) == 1 else 0.0, 4),
                     "referenceUncertainty": round(uncertainty, 4)})
     return out
 
@@ -913,7 +929,7 @@ PAIRS = ([(c, c.replace("-tangential0.15", "")) for c in CALIBRATED_BASES]
             ("lbm-trt-corrected-12-widened0.4", "lbm-trt-corrected-12-tangential0.15")]
          + [(c, c.replace("-tangential0.15", "")) for c in FOAM_CALIBRATED]
          + [(FOAM_WIDENED[0], "foam-corrected-8-tangential0.15")]
-         + [(c, "lbm-trt-corrected-8-widened0.4") for c in PAIR_TANGENTIAL])
+         + [(c, c.replace("-tangential0.3", "")) for c in PAIR_TANGENTIAL_BASES])
 
 
 def paired_rows(rows, detachRows):
