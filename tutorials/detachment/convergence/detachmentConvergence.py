@@ -117,10 +117,6 @@ PAIR_TANGENTIAL_BASES = ("lbm-trt-corrected-8-widened0.4-tangential0.3",
                          "lbm-trt-corrected-12-widened0.4-tangential0.3")
 PAIR_TANGENTIAL = PAIR_TANGENTIAL_BASES + tuple(
     f"{PAIR_TANGENTIAL_BASES[0]}-{p}" for p in PHASES)
-for _name in PAIR_TANGENTIAL:
-    SETS[_name] = SETS[_name.replace("-widened0.4-tangential0.3", "")]
-    TANGENTIAL_CUTOFF[_name] = 0.3
-    WIDENED_GAP[_name] = (8.0, 0.4)
 # resolvedDemFoam with its own calibration of the same law (benchmarks/
 # nearContact/results/resolvedDemFoam: the widened-gap form at 0.3 cells per
 # sphere surface within 8 cells, 4.9% at the wall and 7.7% for two spheres
@@ -128,11 +124,16 @@ for _name in PAIR_TANGENTIAL:
 # every grid phase of 8 cells per diameter and unshifted at 12
 FOAM_WIDENED_BASES = ("foam-corrected-8-widened0.3", "foam-corrected-12-widened0.3")
 FOAM_WIDENED = FOAM_WIDENED_BASES + tuple(f"{FOAM_WIDENED_BASES[0]}-{p}" for p in PHASES)
-for _name in FOAM_WIDENED:
-    _base, _, _phase = _name.partition("-widened0.3")
-    SETS[_name] = SETS[_base] + ((PHASES[_phase[1:]],) if _phase else ())
-    TANGENTIAL_CUTOFF[_name] = 0.15
-    WIDENED_GAP[_name] = (8.0, 0.3)
+# Each widened-gap variant: the method and resolution of the set its name
+# starts with, the grid phase its -phaseN suffix names
+for _names, _tangential, _widened in ((PAIR_TANGENTIAL, 0.3, (8.0, 0.4)),
+                                      (FOAM_WIDENED, 0.15, (8.0, 0.3))):
+    for _name in _names:
+        _source, _, _variant = _name.partition("-widened")
+        _phase = re.search(r"-(phase[0-9]+)$", _variant)
+        SETS[_name] = SETS[_source] + ((PHASES[_phase.group(1)],) if _phase else ())
+        TANGENTIAL_CUTOFF[_name] = _tangential
+        WIDENED_GAP[_name] = _widened
 # resolvedDemFoam's settings the goals compare with the converged value:
 # the case's law, its own calibration's phase mean at 8 cells per diameter
 # and its 12-cell run
