@@ -46,3 +46,8 @@ add_test(NAME lbm.lbmDemRestart
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testLbmDemRestart.sh $<TARGET_FILE:lbmDem>
             $<TARGET_FILE:demRun> ${CMAKE_CURRENT_BINARY_DIR}/lbmDemRestart)
 set_tests_properties(lbm.lbmDemRestart PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
+# The collision kernel inlined into every sweep (no out-of-line copy in the
+# library): a structural check of the sweeps' speed, not a timing
+add_test(NAME lbm.kernelInlined
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testKernelInlined.sh $<TARGET_FILE:finesLbm>)

@@ -116,6 +116,53 @@ check(abs(converged["lbm"]["dx_2ms_um"] - 2.0) < 1e-4
       and abs(converged["foam"]["differenceFromLbm_tDetach"]) < 1e-4,
       f"each method's own converged value: {converged}")
 
+# The fourth level: on a series of order 2 (limit 2 um, 2 ms) the 8, 12 and
+# 16-cell values predict the 20-cell one exactly, and 12, 16 and 20 give the
+# same order and limit; a 20-cell value 5% above the series shows as that
+# lead, and moves the 12/16/20 limit (two phases at 20: their noise is twice
+# their standard error)
+fourLevels = dc.CALIBRATED_BASES + (dc.FINER_BASE,)
+
+
+def level_rows(shift20):
+    pts, tms = [], []
+    for n, name in zip((8, 12, 16, 20), fourLevels):
+        x = 2.0 - 7.0 / n ** 2
+        x20 = x * (1.0 + shift20) if n == 20 else x
+        members = [name, name + "-phase1"] if n == 20 else [name]
+        for k, member in enumerate(members):
+            spread = 0.01 * (1 if k else -1) if n == 20 else 0.0
+            pts.append({"set": member, "run": "attractive", "fine": "upstream",
+                        **{f"dx_{t}ms_um": x20 + spread for t in ("0.5", "1", "2")}})
+            tms.append({"set": member, "run": "attractive", "fine": "upstream",
+                        "t_detach_ms": 1.5 + 4.0 / n ** 2})
+    return dc.finer_level_rows(dc.family_stats(pts, tms, fourLevels))
+
+
+exact = {r["quantity"]: r for r in level_rows(0.0)}
+# (family_stats rounds to 1e-5 um)
+check(abs(exact["2ms"]["predicted20"] - (2.0 - 7.0 / 400.0)) < 1e-4
+      and abs(exact["2ms"]["measuredMinusPredicted"]) < 1e-4
+      and abs(exact["2ms"]["order_12_16_20"] - 2.0) < 1e-2
+      and abs(exact["2ms"]["extrapolated_12_16_20"] - 2.0) < 1e-4
+      and exact["2ms"]["phases20"] == 2
+      and abs(exact["2ms"]["phaseNoise20"] - 2.0 * math.sqrt(2e-4) / math.sqrt(2.0)) < 1e-5
+      and abs(exact["tDetach"]["extrapolated_12_16_20"] - 1.5) < 1e-4,
+      f"the fourth level of an order-2 series: {exact}")
+lead = {r["quantity"]: r for r in level_rows(0.05)}["2ms"]
+check(abs(lead["measuredMinusPredicted"] - 0.05 * (2.0 - 7.0 / 400.0)) < 1e-4
+      and abs(lead["relative_16_vs_20"] - (1.0 - (2.0 - 7.0 / 256.0)
+                                            / (1.05 * (2.0 - 7.0 / 400.0)))) < 1e-3
+      and lead["extrapolated_12_16_20"] > 2.05,
+      f"a 20-cell value 5% above the series: {lead}")
+fourGoals = dc.finer_goals([exact["2ms"], exact["tDetach"]])
+check(len(fourGoals) == 4 and fourGoals["16 vs 20, x at 2 ms"]["met"]
+      and abs(fourGoals["20 vs extrapolated (12, 16, 20), x at 2 ms"]["measured"]
+              - 7.0 / 400.0 / 2.0) < 1e-4,
+      f"the fourth level's goals: {fourGoals}")
+check(dc.finer_level_rows(dc.family_stats(series[:3], familyTimes[:3], fourLevels)) == [],
+      "no fourth-level rows without the 20-cell level")
+
 # The paired difference: each calibrated set against the 1/2-cell set of the
 # same grid phase (+10% and +30% at two phases, whatever their own scatter)
 calibrated = base + "-tangential0.15"

@@ -47,11 +47,17 @@
 
 #include <type_traits>
 
+// The per-cell kernel is inlined into every sweep, its vectorised bulk loop
+// included: left to its heuristics, GCC 12 keeps an out-of-line copy of the
+// forced collision, and the bulk loop of every forced or marked-cell sweep
+// then calls it once per cell instead of vectorising it (four times slower)
+#define FINES_LBM_KERNEL inline __attribute__((always_inline))
+
 namespace fines::lbm
 {
 
 //- a*b + c, one rounding where the target has FMA
-inline double fmadd(double a, double b, double c)
+FINES_LBM_KERNEL double fmadd(double a, double b, double c)
 {
 #ifdef __FMA__
     return __builtin_fma(a, b, c);
@@ -85,7 +91,7 @@ inline constexpr bool hasForce = !std::is_same_v<Force, NoForce>;
 
 //- The force density F acting on a cell of density rho
 template<class Force>
-inline void forceDensity(const Force& force, double rho, double (&F)[3])
+FINES_LBM_KERNEL void forceDensity(const Force& force, double rho, double (&F)[3])
 {
     if constexpr (std::is_same_v<Force, UniformForceDensity>)
     {
@@ -150,8 +156,8 @@ inline double trtOmegaMinus(double tauPlus, double magic)
 //  momentum j = rho u = sum_i f_i c_i + F/2 of the populations f, and the force
 //  density F at the cell
 template<class Force>
-inline void moments(const double (&f)[d3q15::q], const Force& force, double& rho, double (&j)[3],
-                    double (&F)[3])
+FINES_LBM_KERNEL void moments(const double (&f)[d3q15::q], const Force& force, double& rho,
+                              double (&j)[3], double (&F)[3])
 {
     // Sums and differences of the opposite pairs
     const double s1 = f[1] + f[2], s3 = f[3] + f[4], s5 = f[5] + f[6];
@@ -177,8 +183,8 @@ inline void moments(const double (&f)[d3q15::q], const Force& force, double& rho
 //- Density rho and velocity u = j/rho (eqs (16), (17) with Guo's shift), and
 //  the force density F at the cell
 template<class Force>
-inline void macroscopic(const double (&f)[d3q15::q], const Force& force, double& rho,
-                        double (&u)[3], double (&F)[3])
+FINES_LBM_KERNEL void macroscopic(const double (&f)[d3q15::q], const Force& force, double& rho,
+                                  double (&u)[3], double (&F)[3])
 {
     double j[3];
     moments(f, force, rho, j, F);
@@ -189,7 +195,7 @@ inline void macroscopic(const double (&f)[d3q15::q], const Force& force, double&
 // ---- Equilibrium and collision ----------------------------------------------
 
 //- The second-order equilibrium f_i^eq(rho, u)
-inline void equilibrium(double rho, const double (&u)[3], double (&feq)[d3q15::q])
+FINES_LBM_KERNEL void equilibrium(double rho, const double (&u)[3], double (&feq)[d3q15::q])
 {
     using namespace d3q15;
     const double usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
@@ -206,8 +212,8 @@ namespace detail
 //- The parts of Guo's term that do not depend on the pair's populations:
 //  cF[i] = c_i.F for the first direction i of each pair (odd i), and the
 //  symmetric part's -3 (tau - 1/2) j.F added to Q (collidePair)
-inline void guoPairTerms(const double (&F)[3], const double (&j)[3], double tauHalf,
-                         double (&cF)[d3q15::q], double& Q)
+FINES_LBM_KERNEL void guoPairTerms(const double (&F)[3], const double (&j)[3], double tauHalf,
+                                   double (&cF)[d3q15::q], double& Q)
 {
     const double Fx = F[0], Fy = F[1], Fz = F[2];
     cF[1] = Fx;
@@ -233,8 +239,9 @@ inline void guoPairTerms(const double (&F)[3], const double (&j)[3], double tauH
 //  a = 9 (tau - 1/2) cF, Q gets -3 (tau - 1/2) j.F, and b = 3 k w cF is added.
 //  a and b do not depend on the cell for a uniform force density.
 template<bool withForce>
-inline void collidePair(double fi, double fj, double cj, double Q, double A, double C, double o3w,
-                        double cm, double a, double b, double& outI, double& outJ)
+FINES_LBM_KERNEL void collidePair(double fi, double fj, double cj, double Q, double A, double C,
+                                  double o3w, double cm, double a, double b, double& outI,
+                                  double& outJ)
 {
     double X = fmadd(4.5 * cj, cj, Q);
     if constexpr (withForce) X = fmadd(a, cj, X);
@@ -260,8 +267,8 @@ inline void collidePair(double fi, double fj, double cj, double Q, double A, dou
 //  pre-collision f, given their density rho, momentum j = rho u (moments())
 //  and the force density F at the cell; omega = 1/tau. out may be f.
 template<bool withForce>
-inline void collideBgk(const double (&f)[d3q15::q], double rho, const double (&j)[3],
-                       const double (&F)[3], double omega, double (&out)[d3q15::q])
+FINES_LBM_KERNEL void collideBgk(const double (&f)[d3q15::q], double rho, const double (&j)[3],
+                                 const double (&F)[3], double omega, double (&out)[d3q15::q])
 {
     using namespace d3q15;
     const double jx = j[0], jy = j[1], jz = j[2];
@@ -309,9 +316,9 @@ namespace detail
 //                                                 b = 3 (1 - omega-/2) w cF)
 //      f_i* = sym + anti,  f_j* = sym - anti
 template<bool withForce>
-inline void collidePairTrt(double fi, double fj, double cj, double Q, double A, double C,
-                           double o3w, double hp, double hm, double a, double b, double& outI,
-                           double& outJ)
+FINES_LBM_KERNEL void collidePairTrt(double fi, double fj, double cj, double Q, double A, double C,
+                                     double o3w, double hp, double hm, double a, double b,
+                                     double& outI, double& outJ)
 {
     double X = fmadd(4.5 * cj, cj, Q);
     if constexpr (withForce) X = fmadd(a, cj, X);
@@ -327,9 +334,9 @@ inline void collidePairTrt(double fi, double fj, double cj, double Q, double A, 
 //- The TRT update with Guo's forcing split by parity (see the top of this
 //  file): omega = omega+ = 1/tau, omegaMinus = omega-. out may be f.
 template<bool withForce>
-inline void collideTrt(const double (&f)[d3q15::q], double rho, const double (&j)[3],
-                       const double (&F)[3], double omega, double omegaMinus,
-                       double (&out)[d3q15::q])
+FINES_LBM_KERNEL void collideTrt(const double (&f)[d3q15::q], double rho, const double (&j)[3],
+                                 const double (&F)[3], double omega, double omegaMinus,
+                                 double (&out)[d3q15::q])
 {
     using namespace d3q15;
     const double jx = j[0], jy = j[1], jz = j[2];
@@ -370,8 +377,9 @@ inline void collideTrt(const double (&f)[d3q15::q], double rho, const double (&j
 
 //- The collision of a cell given its moments: BGK or TRT
 template<class Collision, bool withForce>
-inline void collide(const double (&f)[d3q15::q], double rho, const double (&j)[3],
-                    const double (&F)[3], const RelaxationRates& rates, double (&out)[d3q15::q])
+FINES_LBM_KERNEL void collide(const double (&f)[d3q15::q], double rho, const double (&j)[3],
+                              const double (&F)[3], const RelaxationRates& rates,
+                              double (&out)[d3q15::q])
 {
     if constexpr (std::is_same_v<Collision, Trt>)
         collideTrt<withForce>(f, rho, j, F, rates.omega, rates.omegaMinus, out);
@@ -384,8 +392,8 @@ inline void collide(const double (&f)[d3q15::q], double rho, const double (&j)[3
 
 //- One complete update of a cell: moments() then the collision
 template<class Collision, class Force>
-inline void collideCell(const double (&f)[d3q15::q], const RelaxationRates& rates,
-                        const Force& force, double (&out)[d3q15::q])
+FINES_LBM_KERNEL void collideCell(const double (&f)[d3q15::q], const RelaxationRates& rates,
+                                  const Force& force, double (&out)[d3q15::q])
 {
     double rho, j[3], F[3];
     moments(f, force, rho, j, F);
@@ -394,8 +402,8 @@ inline void collideCell(const double (&f)[d3q15::q], const RelaxationRates& rate
 
 //- One complete BGK update of a cell: moments() then collideBgk()
 template<class Force>
-inline void collideCell(const double (&f)[d3q15::q], double omega, const Force& force,
-                        double (&out)[d3q15::q])
+FINES_LBM_KERNEL void collideCell(const double (&f)[d3q15::q], double omega, const Force& force,
+                                  double (&out)[d3q15::q])
 {
     collideCell<Bgk>(f, RelaxationRates{omega, omega}, force, out);
 }

@@ -21,6 +21,11 @@ those of the near-contact accuracy work: 12 against 16 within 5%, each
 method's finest within 5% of the extrapolated value, and the tau = 0.6 /
 tau = 1 spread of the corrected lattice within 5%; a goal below the finest's
 grid-phase noise is met by chance and marked not demonstrated.
+
+A fourth level, 20 cells per diameter (FINER_BASE, with whatever grid phases
+have run), tests that extrapolation (finer_level_rows): the value 8, 12 and
+16 predict at 20 against the measured one, and the order and Richardson value
+of 12, 16 and 20.
 """
 import argparse
 import csv
@@ -70,6 +75,7 @@ SETS = {
     "lbm-trt-corrected-12-tau0.6": ("lbm", 12, 0.6, "trt", "corrected", 1),
     "foam-corrected-12": ("foam", 12, 1.0, "bgk", "corrected", 1),
     "lbm-trt-corrected-16": ("lbm", 16, 1.0, "trt", "corrected", 1),
+    "lbm-trt-corrected-20": ("lbm", 20, 1.0, "trt", "corrected", 1),
     "foam-corrected-16": ("foam", 16, 1.0, "bgk", "corrected", 1),
 }
 # The grid-phase sets: the family's sets with the lattice moved by a
@@ -79,6 +85,7 @@ SETS = {
 # the tau spread paired phase by phase, free of the grid phase's scatter
 PHASES = {"phase1": (0.5, 0.5), "phase2": (0.25, 0.75), "phase3": (0.75, 0.25)}
 for _base in ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16",
+              "lbm-trt-corrected-20",
               "lbm-trt-corrected-8-tau0.6", "lbm-trt-corrected-8-tau1.5",
               "lbm-trtNT1-corrected-8-tau0.6"):
     for _phase, _shift in PHASES.items():
@@ -90,7 +97,10 @@ for _base in ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-
 TANGENTIAL_CUTOFF = {}
 CALIBRATED_BASES = tuple(f"{base}-tangential0.15" for base in
                          ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16"))
-for _base in CALIBRATED_BASES:
+# A fourth, finer level of the same family: it tests the order and the
+# Richardson value that 8, 12 and 16 give
+FINER_BASE = "lbm-trt-corrected-20-tangential0.15"
+for _base in CALIBRATED_BASES + (FINER_BASE,):
     for _suffix in [""] + [f"-{p}" for p in PHASES]:
         SETS[_base + _suffix] = SETS[_base.replace("-tangential0.15", "") + _suffix]
         TANGENTIAL_CUTOFF[_base + _suffix] = 0.15
@@ -367,16 +377,18 @@ def wall_time(name, run):
     return float("nan")
 
 
-def observed_order(f8, f12, f16):
+def observed_order(f8, f12, f16, cells=(8, 12, 16)):
     """p with (f8 - f12) / (f12 - f16) = (8^-p - 12^-p) / (12^-p - 16^-p), by
     bisection on [0.05, 10]; None when the three do not converge
-    monotonically"""
+    monotonically. The three values may be those of other resolutions
+    (cells, coarse to fine)"""
     if f12 == f16 or (f8 - f12) / (f12 - f16) <= 0:
         return None
     ratio = (f8 - f12) / (f12 - f16)
+    n0, n1, n2 = (float(n) for n in cells)
 
     def g(p):
-        return (8.0 ** -p - 12.0 ** -p) / (12.0 ** -p - 16.0 ** -p) - ratio
+        return (n0 ** -p - n1 ** -p) / (n1 ** -p - n2 ** -p) - ratio
 
     lo, hi = 0.05, 10.0
     if g(lo) * g(hi) > 0:
@@ -390,7 +402,7 @@ def observed_order(f8, f12, f16):
     return 0.5 * (lo + hi)
 
 
-def extrapolate(f8, f12, f16, p):
+def extrapolate(f8, f12, f16, p, cells=(8, 12, 16)):
     """The converged value and its uncertainty at order p: the Richardson
     value and the GCI of the finest; without an order (oscillatory or no
     convergence) the finest value with the range of the three as its
@@ -398,14 +410,14 @@ def extrapolate(f8, f12, f16, p):
     convergence"""
     if p is None:
         return f16, max(f8, f12, f16) - min(f8, f12, f16)
-    factor = (16.0 / 12.0) ** p - 1.0
+    factor = (cells[2] / cells[1]) ** p - 1.0
     return f16 + (f16 - f12) / factor, 1.25 * abs(f16 - f12) / factor
 
 
-def richardson(f8, f12, f16):
+def richardson(f8, f12, f16, cells=(8, 12, 16)):
     """Observed order, converged value and its uncertainty (extrapolate)"""
-    p = observed_order(f8, f12, f16)
-    return (p, *extrapolate(f8, f12, f16, p))
+    p = observed_order(f8, f12, f16, cells)
+    return (p, *extrapolate(f8, f12, f16, p, cells))
 
 
 def crossing_time(history, fine, level=DETACHED):
@@ -914,6 +926,89 @@ def family_converged(stats):
     return [row]
 
 
+def finer_level_rows(stats):
+    """The fourth level's test of the family's extrapolation (family_stats
+    of the family and FINER_BASE: 8, 12, 16 and 20 cells per diameter), per
+    converged quantity: the value 8, 12 and 16 predict at 20 cells (their
+    Richardson value plus the 16-cell error scaled by (16/20)^p), the 20-cell
+    phase mean with its grid-phase noise (finest_noise), the order and
+    Richardson value of 12, 16 and 20 with their uncertainty, and the 16
+    against the 20-cell value; [] without the four levels"""
+    if [r["cells"] for r in stats] != [8, 12, 16, 20]:
+        return []
+    out = []
+    for key, std, _, label in CONVERGED:
+        values = [r.get(key) for r in stats]
+        if None in values:
+            continue
+        p, limit, _ = richardson(*values[:3])
+        q, limit20, gci = richardson(*values[1:], cells=(12, 16, 20))
+        noise = finest_noise([r.get(std) for r in stats], [r["phases"] for r in stats])
+        predicted = None if p is None else limit + (values[2] - limit) * (16.0 / 20.0) ** p
+        out.append({"quantity": label, "value8": values[0], "value12": values[1],
+                    "value16": values[2], "value20": values[3], "phases20": stats[3]["phases"],
+                    "phaseNoise20": round(noise, 5), "order_8_12_16": p and round(p, 3),
+                    "predicted20": predicted and round(predicted, 5),
+                    "measuredMinusPredicted": predicted and round(values[3] - predicted, 5),
+                    "order_12_16_20": q and round(q, 3), "extrapolated_12_16_20": round(limit20, 5),
+                    "uncertainty_12_16_20": round(gci + noise, 5),
+                    "relative_16_vs_20": round(relative(values[2], values[3]), 4),
+                    "relative_20_vs_extrapolated": round(relative(values[3], limit20), 4)})
+    return out
+
+
+def finer_goals(finerRows):
+    """The goals the fourth level measures (finer_level_rows): 16 against 20
+    cells and 20 against the Richardson value of 12, 16 and 20, on x at 2 ms
+    and the detachment time, each with the 20-cell phase mean's relative
+    grid-phase noise"""
+    out = {}
+    for row in finerRows:
+        if row["quantity"] not in ("2ms", "tDetach"):
+            continue
+        name = "x at 2 ms" if row["quantity"] == "2ms" else "detachment time"
+        noise = row["phaseNoise20"] / row["value20"]
+        for key, column in ((f"16 vs 20, {name}", "relative_16_vs_20"),
+                            (f"20 vs extrapolated (12, 16, 20), {name}",
+                             "relative_20_vs_extrapolated")):
+            measured = row[column]
+            out[key] = {"measured": measured, "goal": GOAL, "met": measured <= GOAL,
+                        "phaseNoise": round(noise, 4),
+                        "demonstrated": measured <= GOAL and noise <= GOAL}
+    return out
+
+
+def plot_finer_level(stats, path):
+    """x at 2 ms and the detachment time against 1/N: the four levels'
+    phase means with their phases' scatter, and the Richardson curve of 8,
+    12 and 16 continued to 20 cells and to the limit"""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for ax, (key, std, _, label) in zip(axes, (CONVERGED[2], CONVERGED[3])):
+        cells = [r["cells"] for r in stats]
+        values = [r[key] for r in stats]
+        errors = [r.get(std) or 0.0 for r in stats]
+        ax.errorbar([1.0 / n for n in cells], values, yerr=errors, fmt="o", capsize=3,
+                    label="phase mean, +- one phase's standard deviation")
+        p, limit, _ = richardson(*values[:3])
+        if p is not None:
+            n = [8.0 + 0.25 * k for k in range(4 * 48 + 1)]
+            ax.plot([1.0 / m for m in n] + [0.0],
+                    [limit + (values[2] - limit) * (16.0 / m) ** p for m in n] + [limit],
+                    "-", label=f"8, 12, 16: Richardson, order {p:.2f}")
+        ax.set_xlim(left=0.0)
+        ax.set_xlabel("1 / cells per diameter")
+        ax.set_ylabel("x at 2 ms [um]" if label == "2ms" else "detachment time [ms]")
+        ax.legend(fontsize=8)
+    fig.suptitle("Detachment (attractive, upstream fine), lbmDem TRT, corrected lubrication: "
+                 "the fourth level", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 def paired_difference(rows, changed, base, key="dx_2ms_um", fine="upstream"):
     """The set changed against the set base at the same grid phase (the
     unshifted sets and each -phaseK both have), relative to base: the mean
@@ -1189,11 +1284,16 @@ def analyse(runs):
     families = method_family_rows(rows, detachRows)
     write_csv(os.path.join(RESULTS, "methodConvergence.csv"), families)
     plot_method_families(families, os.path.join(RESULTS, "methodConvergence.png"))
+    finerStats = family_stats(rows, detachRows, CALIBRATED_BASES + (FINER_BASE,))
+    finer = finer_level_rows(finerStats)
+    if finer:
+        write_csv(os.path.join(RESULTS, "finerLevel.csv"), finer)
+        plot_finer_level(finerStats, os.path.join(RESULTS, "finerLevel.png"))
     if not rRows:
         print("detachmentConvergence: the family's histories are not all here; its "
               "converged values (richardson.csv, reference_*.csv, goals.json but its "
               "tau entries, speedAccuracy.*, convergence.png) are kept as committed")
-        write_goals(carried_goals(paired))
+        write_goals({**carried_goals(paired), **finer_goals(finer)})
         print("Results: " + RESULTS)
         return
     write_csv(os.path.join(RESULTS, "richardson.csv"), rRows)
@@ -1205,7 +1305,7 @@ def analyse(runs):
     if speed:
         write_csv(os.path.join(RESULTS, "speedAccuracy.csv"), speed)
         plot_speed_accuracy(speed, os.path.join(RESULTS, "speedAccuracy.png"))
-    write_goals(goals(histories, rRows, detachRows, paired, runs))
+    write_goals({**goals(histories, rRows, detachRows, paired, runs), **finer_goals(finer)})
     plot(histories, rRows, runs, os.path.join(RESULTS, "convergence.png"))
     print("Results: " + RESULTS)
 
