@@ -249,6 +249,12 @@ class ImmersedBoundary::Policy
             for (int i = 0; i < q; ++i) fPost[i] = cell.f[i] + fluid * (fluidPost[i] - cell.f[i]);
             if (cell.forced) addForceTerm(cell, bare, sc.forceShare, fPost);
         }
+        else if (fluid == 0.0)
+        {
+            // A fully covered cell: its fluid part has no weight, and
+            // f + 0 (f* - f) is f, bit for bit, without the collision
+            for (int i = 0; i < q; ++i) fPost[i] = cell.f[i];
+        }
         else
         {
             collideMarked(cell, fluidPost);
