@@ -234,6 +234,9 @@ struct CoupledSceneResult
     //  before it became incremental), timed in the same rounds
     double coupledFullUpdate = 0.0;
     double fluidOnly = 0.0;
+    //- Where the incremental coupled step's time went, over all its steps
+    CouplingCost cost;
+    std::int64_t costSteps = 0;
 };
 
 CoupledSceneResult coupledScene(int cellsPerDiameter, int steps, int rounds)
@@ -306,6 +309,8 @@ CoupledSceneResult coupledScene(int cellsPerDiameter, int steps, int rounds)
             out.coupledFullUpdate =
                 std::max(out.coupledFullUpdate, double(d.cells())*steps/seconds(t0)/1e6);
         }
+        out.cost = coupled.cost();
+        out.costSteps = coupled.stepCount();
     }
     {
         FluidLattice fluid(d, units.tau);
@@ -322,6 +327,21 @@ CoupledSceneResult coupledScene(int cellsPerDiameter, int steps, int rounds)
     return out;
 }
 
+//- One lattice's row of the coupled step's cost: each part's share of it
+void printCostShares(const CoupledSceneResult& c)
+{
+    const CouplingCost& k = c.cost;
+    const double total = k.total();
+    const double bulk =
+        std::min(k.fluidSweep, double(c.domain.cells())*double(c.costSteps)/(c.fluidOnly*1e6));
+    char lattice[40];
+    std::snprintf(lattice, sizeof lattice, "%dx%dx%d", c.domain.nx, c.domain.ny, c.domain.nz);
+    std::printf("  %-22s %11.1f%% %13.1f%% %11.1f%% %11.1f%% %11.1f%%\n", lattice,
+                100.0*bulk/total, 100.0*(k.fluidSweep - bulk)/total,
+                100.0*k.immersedBoundaryUpdate/total, 100.0*k.forceReduction/total,
+                100.0*k.demSubSteps/total);
+}
+
 void coupledSection(bool quick)
 {
     omp_set_num_threads(2);
@@ -329,10 +349,11 @@ void coupledSection(bool quick)
                 "+ 1 free particle, tau = 0.6), 2 threads:\n");
     std::printf("  %-22s %10s %14s %16s %18s %10s\n", "lattice", "cells", "marked cells",
                 "coupled MLUPS", "full IB update", "fluid only");
+    std::vector<CoupledSceneResult> results;
     for (const int cpd : {8, 16})
     {
-        const CoupledSceneResult c =
-            coupledScene(cpd, quick ? 20 : (cpd == 8 ? 600 : 60), quick ? 1 : 9);
+        const CoupledSceneResult& c = results.emplace_back(
+            coupledScene(cpd, quick ? 20 : (cpd == 8 ? 600 : 60), quick ? 1 : 9));
         char lattice[40];
         std::snprintf(lattice, sizeof lattice, "%dx%dx%d (%d/diameter)", c.domain.nx,
                       c.domain.ny, c.domain.nz, cpd);
@@ -345,6 +366,11 @@ void coupledSection(bool quick)
                 "update: every step from scratch, as before it; the two alternate round by "
                 "round, best of 9 short rounds, so that load falls on both)\n");
     std::printf("  (lattices below 32768 cells run on one thread: too small to share)\n");
+    std::printf("  Where the coupled step's time goes (all its steps; the marked cells: the "
+                "sweep's time less the bare sweep's at the fluid-only rate):\n");
+    std::printf("  %-22s %12s %14s %12s %12s %12s\n", "lattice", "bulk sweep", "marked cells",
+                "IB update", "forces", "DEM");
+    for (const CoupledSceneResult& c : results) printCostShares(c);
 }
 
 } // namespace

@@ -23,6 +23,20 @@ check "summary says completed after 300 steps of 4096 cells" \
 check "VTK fields at 0, 150 and 300 steps" \
     "[ -s results/fluid_00000000.vti ] && [ -s results/fluid_00000150.vti ] && [ -s results/fluid_00000300.vti ]"
 check "progress line with percentage and MLUPS" "grep -q '(100.0%).*MLUPS' good.log"
+# Where the time went: the coupled step's parts and the rest of the loop add
+# up to the wall time, the sweep and the immersed boundary's update took some
+costSums() {
+    /usr/bin/python3 - results/summary.json <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))["cost_s"]
+parts = ("fluidSweep", "immersedBoundaryUpdate", "forceReduction", "demSubSteps", "outputAndChecks")
+ok = (all(c[p] >= 0 for p in parts) and c["fluidSweep"] > 0 and c["immersedBoundaryUpdate"] > 0
+      and abs(sum(c[p] for p in parts) - c["total"]) <= 1e-9 * c["total"])
+sys.exit(0 if ok else 1)
+PY
+}
+check "summary's cost_s: the parts add up to the wall time" costSums
+check "the log says where the time went" "grep -q 'where the time went.*fluidSweep.*outputAndChecks' good.log"
 
 sed 's/"tau": 1.0/"tua": 1.0/' good.json > badKey.json
 "$lbmDem" badKey.json > badKey.log 2>&1

@@ -473,6 +473,7 @@ nlohmann::json Run::summary(double wall) const
         // Fastest cell of the last state: the flow's maximum velocity
         s["finalMaxSpeed_m_s"] = settings_->units.velocityToSI(lattice_->maxSpeed());
         s["vtkFiles"] = vtkFiles_;
+        s["cost_s"] = costBreakdown(wall);
     }
     else
     {
@@ -487,6 +488,37 @@ nlohmann::json Run::summary(double wall) const
     s["completed"] = failure_.empty();
     if (!failure_.empty()) s["failure"] = failure_;
     return s;
+}
+
+nlohmann::json Run::costBreakdown(double wall) const
+{
+    const lbm::CouplingCost& c = coupled_->cost();
+    nlohmann::json cost;
+    cost["immersedBoundaryUpdate"] = c.immersedBoundaryUpdate;
+    cost["fluidSweep"] = c.fluidSweep;
+    cost["forceReduction"] = c.forceReduction;
+    cost["demSubSteps"] = c.demSubSteps;
+    // The rest of the loop: the fluid's checks, the particle series, the
+    // last good state kept, checkpoints and VTK files
+    cost["outputAndChecks"] = std::max(0.0, wall - c.total());
+    cost["total"] = wall;
+    return cost;
+}
+
+void Run::printCost(const nlohmann::json& cost) const
+{
+    const double wall = cost["total"].get<double>();
+    if (!(wall > 0.0)) return;
+    std::printf("lbmDem: where the time went (%.1f s)", wall);
+    const char* separator = ": ";
+    for (const char* part : {"fluidSweep", "immersedBoundaryUpdate", "forceReduction",
+                             "demSubSteps", "outputAndChecks"})
+    {
+        const double t = cost[part].get<double>();
+        std::printf("%s%s %.1f s (%.1f%%)", separator, part, t, 100.0 * t / wall);
+        separator = ", ";
+    }
+    std::printf("\n");
 }
 
 int Run::finish(double wall)
@@ -517,6 +549,7 @@ int Run::finish(double wall)
         return 2;
     }
     progress(wall);
+    if (fluid_) printCost(s["cost_s"]);
     std::printf("lbmDem: done; %s, %s\n", seriesPath_.string().c_str(),
                 (output_ / "summary.json").string().c_str());
     return 0;

@@ -78,6 +78,11 @@ class Run
     double rate(double wall) const;
     void progress(double wall) const;
     nlohmann::json summary(double wall) const;
+    //- Seconds of each part of the coupled steps and of the rest of the
+    //  loop, of the wall time wall (summary.json's cost_s)
+    nlohmann::json costBreakdown(double wall) const;
+    //- The breakdown on the terminal, with each part's share
+    void printCost(const nlohmann::json& cost) const;
     //- Writes the summary (and the last good state after a failure); the
     //  exit status
     int finish(double wall);

@@ -57,6 +57,25 @@ struct CouplingOptions
     Eigen::Vector3d drivingForceDensity = Eigen::Vector3d::Zero();
 };
 
+//- Wall-clock seconds spent in each part of the coupled steps taken: where
+//  a run's time goes (lbmDem's summary.json and log)
+struct CouplingCost
+{
+    //- ImmersedBoundary::update: solid fractions, marks, the marked-cell lists
+    double immersedBoundaryUpdate = 0.0;
+    //- The fused stream-collide sweep, the marked cells' solid operator included
+    double fluidSweep = 0.0;
+    //- The per-thread forces summed, and into the particles' external loads
+    double forceReduction = 0.0;
+    //- The DEM sub-steps
+    double demSubSteps = 0.0;
+
+    double total() const
+    {
+        return immersedBoundaryUpdate + fluidSweep + forceReduction + demSubSteps;
+    }
+};
+
 class CoupledSystem
 {
   public:
@@ -71,6 +90,8 @@ class CoupledSystem
 
     //- DEM sub-steps the next step takes (the user's, or eq (14))
     int subStepsFor() const;
+    //- Where the steps' time went (since construction)
+    const CouplingCost& cost() const { return cost_; }
     //- Sub-steps of the last step (0 before the first)
     int lastSubSteps() const { return lastSubSteps_; }
 
@@ -98,6 +119,7 @@ class CoupledSystem
     double time_ = 0.0;
     std::int64_t steps_ = 0;
     int lastSubSteps_ = 0;
+    CouplingCost cost_;
 };
 
 } // namespace fines::lbm

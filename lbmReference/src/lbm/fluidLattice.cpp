@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <istream>
+#include <limits>
 #include <new>
 #include <ostream>
 #include <sstream>
@@ -202,20 +203,26 @@ const detail::SweepTables& FluidLattice::tables(StepKind kind) const
     return pull_;
 }
 
-std::int64_t FluidLattice::storedAt(StepKind kind, std::int64_t n, int i) const
+const detail::CellOffsets& FluidLattice::offsetsOf(StepKind kind, std::int64_t n) const
 {
     const CellCoordinates at = domain_.coordinates(n);
-    const detail::CellOffsets& o = tables(kind)
-                                       .rows[detail::positionClass(at.iz, domain_.nz)]
-                                            [detail::positionClass(at.iy, domain_.ny)]
-                                       .x[detail::positionClass(at.ix, domain_.nx)];
-    return n + o.read[i];
+    return tables(kind)
+        .rows[detail::positionClass(at.iz, domain_.nz)][detail::positionClass(at.iy, domain_.ny)]
+        .x[detail::positionClass(at.ix, domain_.nx)];
+}
+
+std::int64_t FluidLattice::storedAt(StepKind kind, std::int64_t n, int i) const
+{
+    return n + offsetsOf(kind, n).read[i];
 }
 
 void FluidLattice::load(std::int64_t n, double (&f)[q]) const
 {
-    const StepKind kind = nextKind();
-    for (int i = 0; i < q; ++i) f[i] = data_[0][storedAt(kind, n, i)];
+    // One class lookup for the 15 populations: the fluid's checks load
+    // every cell every 100 steps
+    const detail::CellOffsets& o = offsetsOf(nextKind(), n);
+    const double* d = data_[0].get();
+    for (int i = 0; i < q; ++i) f[i] = d[n + o.read[i]];
 }
 
 // ---- Moving walls ----------------------------------------------------------------
@@ -568,16 +575,23 @@ double FluidLattice::totalMass() const
 
 double FluidLattice::maxSpeed() const
 {
-    const MacroscopicFields f = fields();
-    double umax = 0.0;
-    for (const auto& u : f.u)
+    // One pass without the fields' arrays, in parallel: the largest squared
+    // speed (its root is the largest speed, bit for bit), and whether any is
+    // not finite, which is then the answer (a maximum would drop a NaN)
+    const std::int64_t cells = domain_.cells();
+    double fastest2 = 0.0;
+    bool finite = true;
+#pragma omp parallel for schedule(static) reduction(max : fastest2) reduction(&& : finite) \
+    if (cells >= detail::parallelCells)
+    for (std::int64_t n = 0; n < cells; ++n)
     {
-        const double speed = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-        // A non-finite speed is the answer: std::max would drop a NaN
-        if (!std::isfinite(speed)) return speed;
-        umax = std::max(umax, speed);
+        const CellCoordinates at = domain_.coordinates(n);
+        const std::array<double, 3> u = cell(at.ix, at.iy, at.iz).u;
+        const double speed2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+        if (std::isfinite(speed2)) fastest2 = std::max(fastest2, speed2);
+        else finite = false;
     }
-    return umax;
+    return finite ? std::sqrt(fastest2) : std::numeric_limits<double>::quiet_NaN();
 }
 
 double FluidLattice::machNumber() const

@@ -197,6 +197,8 @@ class FluidLattice
     StepKind nextKind() const;
     const detail::SweepTables& tables(StepKind kind) const;
     std::int64_t storedAt(StepKind kind, std::int64_t n, int i) const;
+    //- The read and write offsets of cell n's class in the step kind
+    const detail::CellOffsets& offsetsOf(StepKind kind, std::int64_t n) const;
     void load(std::int64_t n, double (&f)[d3q15::q]) const;
     //- visit(n, at) for every cell n, at[i] = where population i lies now
     template<class Visit>

@@ -84,6 +84,12 @@ void ImmersedBoundary::update(const dem::Particles& particles)
 
 void ImmersedBoundary::step()
 {
+    sweep();
+    reduce();
+}
+
+void ImmersedBoundary::sweep()
+{
     if (collision_ == SolidCollision::bounceBackNonEquilibrium)
     {
         auto p = policy<SolidCollision::bounceBackNonEquilibrium>();
@@ -94,7 +100,6 @@ void ImmersedBoundary::step()
         auto p = policy<SolidCollision::superposition>();
         lattice_.step(p);
     }
-    reduce();
 }
 
 void ImmersedBoundary::reduce()

@@ -162,6 +162,8 @@ class ImmersedBoundary
 
     //- One lattice step with the immersed boundary, then reduce()
     void step();
+    //- The lattice step alone (step() without reduce())
+    void sweep();
 
     //- The policy of the marked cells (markedCells.h) for lattice.step(); call
     //  reduce() after the step
