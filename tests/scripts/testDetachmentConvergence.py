@@ -160,6 +160,13 @@ check(len(fourGoals) == 4 and fourGoals["16 vs 20, x at 2 ms"]["met"]
       and abs(fourGoals["20 vs extrapolated (12, 16, 20), x at 2 ms"]["measured"]
               - 7.0 / 400.0 / 2.0) < 1e-4,
       f"the fourth level's goals: {fourGoals}")
+# 12, 16 and 20 not monotone (the 20-cell value far below): no order, no
+# distance from an extrapolated value, and no goal on it
+below = {r["quantity"]: r for r in level_rows(-0.2)}["2ms"]
+check(below["order_12_16_20"] is None and below["relative_20_vs_extrapolated"] is None
+      and "20 vs extrapolated (12, 16, 20), x at 2 ms" not in dc.finer_goals([below])
+      and "16 vs 20, x at 2 ms" in dc.finer_goals([below]),
+      f"no order from 12, 16 and 20: {below}")
 check(dc.finer_level_rows(dc.family_stats(series[:3], familyTimes[:3], fourLevels)) == [],
       "no fourth-level rows without the 20-cell level")
 

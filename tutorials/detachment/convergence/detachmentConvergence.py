@@ -932,8 +932,9 @@ def finer_level_rows(stats):
     converged quantity: the value 8, 12 and 16 predict at 20 cells (their
     Richardson value plus the 16-cell error scaled by (16/20)^p), the 20-cell
     phase mean with its grid-phase noise (finest_noise), the order and
-    Richardson value of 12, 16 and 20 with their uncertainty, and the 16
-    against the 20-cell value; [] without the four levels"""
+    Richardson value of 12, 16 and 20 with their uncertainty (where the three
+    converge monotonically; otherwise the finest, and no distance from it),
+    and the 16 against the 20-cell value; [] without the four levels"""
     if [r["cells"] for r in stats] != [8, 12, 16, 20]:
         return []
     out = []
@@ -953,7 +954,8 @@ def finer_level_rows(stats):
                     "order_12_16_20": q and round(q, 3), "extrapolated_12_16_20": round(limit20, 5),
                     "uncertainty_12_16_20": round(gci + noise, 5),
                     "relative_16_vs_20": round(relative(values[2], values[3]), 4),
-                    "relative_20_vs_extrapolated": round(relative(values[3], limit20), 4)})
+                    "relative_20_vs_extrapolated":
+                        q and round(relative(values[3], limit20), 4)})
     return out
 
 
@@ -972,6 +974,9 @@ def finer_goals(finerRows):
                             (f"20 vs extrapolated (12, 16, 20), {name}",
                              "relative_20_vs_extrapolated")):
             measured = row[column]
+            if measured is None:
+                # No order from 12, 16 and 20: no extrapolated value to be near
+                continue
             out[key] = {"measured": measured, "goal": GOAL, "met": measured <= GOAL,
                         "phaseNoise": round(noise, 4),
                         "demonstrated": measured <= GOAL and noise <= GOAL}
@@ -986,19 +991,30 @@ def plot_finer_level(stats, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
-    for ax, (key, std, _, label) in zip(axes, (CONVERGED[2], CONVERGED[3])):
+    converged = family_converged(stats[:3])[0]
+    for ax, (key, std, uncertaintyKey, label) in zip(axes, (CONVERGED[2], CONVERGED[3])):
         cells = [r["cells"] for r in stats]
         values = [r[key] for r in stats]
-        errors = [r.get(std) or 0.0 for r in stats]
-        ax.errorbar([1.0 / n for n in cells], values, yerr=errors, fmt="o", capsize=3,
-                    label="phase mean, +- one phase's standard deviation")
+        # One phase: the scatter of the next coarser level's phases
+        errors = [r.get(std) or (stats[k - 1].get(std) or 0.0 if k else 0.0)
+                  for k, r in enumerate(stats)]
+        several = [r["phases"] > 1 for r in stats]
+        for kind, marker, text in ((True, "o", "phase mean, +- one phase's standard deviation"),
+                                   (False, "s", "one phase, +- the coarser level's")):
+            pick = [k for k in range(len(stats)) if several[k] == kind]
+            if pick:
+                ax.errorbar([1.0 / cells[k] for k in pick], [values[k] for k in pick],
+                            yerr=[errors[k] for k in pick], fmt=marker, capsize=3, label=text)
+        if converged.get(key) is not None:
+            ax.errorbar([0.0], [converged[key]], yerr=[converged[uncertaintyKey]], fmt="*",
+                        color="k", capsize=3, label="the reference (8, 12, 16)")
         p, limit, _ = richardson(*values[:3])
         if p is not None:
             n = [8.0 + 0.25 * k for k in range(4 * 48 + 1)]
             ax.plot([1.0 / m for m in n] + [0.0],
                     [limit + (values[2] - limit) * (16.0 / m) ** p for m in n] + [limit],
                     "-", label=f"8, 12, 16: Richardson, order {p:.2f}")
-        ax.set_xlim(left=0.0)
+        ax.set_xlim(left=-0.005)
         ax.set_xlabel("1 / cells per diameter")
         ax.set_ylabel("x at 2 ms [um]" if label == "2ms" else "detachment time [ms]")
         ax.legend(fontsize=8)
