@@ -507,18 +507,11 @@ nlohmann::json Run::costBreakdown(double wall) const
 
 void Run::printCost(const nlohmann::json& cost) const
 {
-    const double wall = cost["total"].get<double>();
-    if (!(wall > 0.0)) return;
-    std::printf("lbmDem: where the time went (%.1f s)", wall);
-    const char* separator = ": ";
+    dem::CostParts parts;
     for (const char* part : {"fluidSweep", "immersedBoundaryUpdate", "forceReduction",
                              "demSubSteps", "outputAndChecks"})
-    {
-        const double t = cost[part].get<double>();
-        std::printf("%s%s %.1f s (%.1f%%)", separator, part, t, 100.0 * t / wall);
-        separator = ", ";
-    }
-    std::printf("\n");
+        parts.emplace_back(part, cost[part].get<double>());
+    dem::printCostBreakdown("lbmDem", cost["total"].get<double>(), parts);
 }
 
 int Run::finish(double wall)

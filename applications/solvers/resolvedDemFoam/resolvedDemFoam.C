@@ -102,6 +102,51 @@ void printRunProgress
     );
 }
 
+//- Wall-clock seconds of each part of the time loop: the log's last line
+//  and summary.json (on the master: its own process's time)
+struct SolverCost
+{
+    double momentum = 0, pressure = 0, particleForces = 0, demSubSteps = 0,
+        coverUpdate = 0, outputAndChecks = 0;
+
+    fines::dem::CostParts parts() const
+    {
+        return
+        {
+            {"momentum", momentum}, {"pressure", pressure},
+            {"particleForces", particleForces}, {"demSubSteps", demSubSteps},
+            {"coverUpdate", coverUpdate}, {"outputAndChecks", outputAndChecks}
+        };
+    }
+};
+
+//- The cost on the terminal, and summary.json in the case folder: the wall
+//  time, steps and cells of this run, with its parts
+void writeCost
+(
+    const Time& runTime,
+    const SolverCost& cost,
+    const scalar wall,
+    const label steps,
+    const scalar nCells
+)
+{
+    if (!Pstream::master()) return;
+    const fines::dem::CostParts parts = cost.parts();
+    fines::dem::printCostBreakdown("resolvedDemFoam", wall, parts);
+    OFstream os(runTime.globalPath()/"summary.json");
+    os  << "{\n  \"steps\": " << steps << ",\n  \"cells\": " << nCells
+        << ",\n  \"simulatedTime_s\": " << runTime.value()
+        << ",\n  \"wallTime_s\": " << wall
+        << ",\n  \"cellStepsPerSecond\": " << (wall > 0 ? nCells*steps/wall : 0)
+        << ",\n  \"cost_s\": {";
+    for (const auto& [name, seconds] : parts)
+    {
+        os  << "\"" << name.c_str() << "\": " << seconds << ", ";
+    }
+    os  << "\"total\": " << wall << "}\n}\n";
+}
+
 } // End anonymous namespace
 
 
@@ -168,6 +213,9 @@ int main(int argc, char *argv[])
 
         Info<< "\nStarting time loop\n" << endl;
 
+        SolverCost cost;
+        auto since = fines::dem::ProgressClock::now();
+
         inputErrors::exitWhileRunning();
         while (runTime.run())
         {
@@ -181,24 +229,32 @@ int main(int argc, char *argv[])
 
             Info<< "Time = " << runTime.timeName() << nl << endl;
 
+            fines::dem::chargeSince(cost.outputAndChecks, since);
+
             // --- Pressure-velocity PIMPLE corrector loop
             while (pimple.loop())
             {
                 #include "UEqn.H"
+                fines::dem::chargeSince(cost.momentum, since);
 
                 // --- Pressure corrector loop
                 while (pimple.correct())
                 {
                     #include "pEqn.H"
                 }
+                fines::dem::chargeSince(cost.pressure, since);
             }
 
             detectors.checkFluidEnergy(fvOptions(U) & U);
+            fines::dem::chargeSince(cost.outputAndChecks, since);
 
             // --- The particles: forces from the flow, DEM sub-steps, new cover
             coupling.setForces(U);
+            fines::dem::chargeSince(cost.particleForces, since);
             detectors.evolveCloud(runTime.deltaTValue());
+            fines::dem::chargeSince(cost.demSubSteps, since);
             coupling.update();
+            fines::dem::chargeSince(cost.coverUpdate, since);
             detectors.keep();
             ++steps;
 
@@ -216,6 +272,8 @@ int main(int argc, char *argv[])
 
             runTime.printExecutionTime(Info);
         }
+        fines::dem::chargeSince(cost.outputAndChecks, since);
+        writeCost(runTime, cost, fines::dem::secondsSince(start), steps, nCells);
 
         Info<< "End\n" << endl;
 

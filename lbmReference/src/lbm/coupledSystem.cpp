@@ -2,9 +2,9 @@
 
 #include "colloid/detachment.h"
 #include "dem/demSystem.h"
+#include "dem/progress.h"
 #include "dem/subSteps.h"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -42,28 +42,14 @@ int CoupledSystem::subStepsFor() const
     return dem::demSubSteps(units_.dt, dem_.timeStepBound(options_.lambda));
 }
 
-namespace
-{
-using Clock = std::chrono::steady_clock;
-
-//- Seconds from since to now, added to part; now becomes the next since
-void charge(double& part, Clock::time_point& since)
-{
-    const Clock::time_point now = Clock::now();
-    part += std::chrono::duration<double>(now - since).count();
-    since = now;
-}
-
-} // namespace
-
 void CoupledSystem::step()
 {
     dem::Particles& p = dem_.particles();
-    Clock::time_point since = Clock::now();
+    dem::ProgressClock::time_point since = dem::ProgressClock::now();
     ib_.update(p);
-    charge(cost_.immersedBoundaryUpdate, since);
+    dem::chargeSince(cost_.immersedBoundaryUpdate, since);
     ib_.sweep();
-    charge(cost_.fluidSweep, since);
+    dem::chargeSince(cost_.fluidSweep, since);
     ib_.reduce();
     const auto& F = ib_.forces();
     const auto& T = ib_.torques();
@@ -73,11 +59,11 @@ void CoupledSystem::step()
             F[i] + colloid::sphereVolume(p.radius[i]) * options_.drivingForceDensity;
         p.externalTorque[i] = T[i];
     }
-    charge(cost_.forceReduction, since);
+    dem::chargeSince(cost_.forceReduction, since);
     const int n = subStepsFor();
     const double h = units_.dt / n;
     for (int k = 0; k < n; ++k) dem_.step(h);
-    charge(cost_.demSubSteps, since);
+    dem::chargeSince(cost_.demSubSteps, since);
     lastSubSteps_ = n;
     ++steps_;
     time_ = steps_ * units_.dt;

@@ -18,7 +18,8 @@
 #   spinningSphere  free sphere spinning in fluid at rest: spin-down rate within
 #                   10% of Kirchhoff's torque -8 pi mu a^3 omega
 #   parallel        serial against decomposePar + mpirun -np 2 + reconstructPar:
-#                   particle displacements within 1e-6 relative
+#                   particle displacements within 1e-6 relative; both runs'
+#                   cost breakdowns add up to their wall time (checkCost.py)
 #   badInput        misspelt entries and unknown submodels: FatalIOError, exit 1
 #   detectors       each run-time failure detector provoked (checkDetectors.sh):
 #                   exit 1, the message, the last good state written
@@ -91,6 +92,8 @@ parallel)
     [ -f "$dir/1e-05/lagrangian/demCloud/positions" ] \
         || { echo "FAILED: no reconstructed lagrangian cloud"; exit 1; }
     "$python" "$here/checkParallel.py" "$work/parallelSerial" "$dir" 4e-6
+    "$python" "$here/checkCost.py" "$work/parallelSerial" 100 768
+    "$python" "$here/checkCost.py" "$dir" 100 768
     ;;
 badInput)
     "$here/checkBadInput.sh" "$work"
