@@ -280,7 +280,7 @@ class ImmersedBoundary::Policy
             const detail::SolidShare& s = solid.share(sc.first + k);
             double feqS[q];
             equilibrium(cell.rho, s.us, feqS);
-            double m[3] = {0.0, 0.0, 0.0};
+            double d[q];
             for (int i = 0; i < q; ++i)
             {
                 double omegaS;
@@ -293,12 +293,10 @@ class ImmersedBoundary::Policy
                 {
                     omegaS = feqS[i] - cell.f[i] + neqPost[i];
                 }
-                const double d = s.weight * omegaS;
-                fPost[i] += d;
-                m[0] += d * c[i][0];
-                m[1] += d * c[i][1];
-                m[2] += d * c[i][2];
+                d[i] = s.weight * omegaS;
+                fPost[i] += d[i];
             }
+            const double m[3] = {momentum<0>(d), momentum<1>(d), momentum<2>(d)};
             // The particle receives the opposite of the fluid's gain
             double* a = acc + 6 * std::size_t(s.particle);
             a[0] -= m[0];
@@ -311,6 +309,23 @@ class ImmersedBoundary::Policy
     }
 
   private:
+    //- sum_i d_i c_ia, added in the order of i as d_i c_ia would be, its
+    //  zero terms left out and its unit ones added or subtracted: the same
+    //  bits (x + 0 is x, m + d (-1) is m - d) without the conversions and
+    //  multiplications, and a shorter chain of dependent additions
+    template<int a>
+    static double momentum(const double (&d)[d3q15::q])
+    {
+        double m = 0.0;
+#pragma GCC unroll 15
+        for (int i = 0; i < d3q15::q; ++i)
+        {
+            if (d3q15::c[i][a] > 0) m += d[i];
+            else if (d3q15::c[i][a] < 0) m -= d[i];
+        }
+        return m;
+    }
+
     //- The cell without the body force: unforced, its momentum without
     //  Guo's half-force shift (a collision of it conserves momentum)
     static MarkedCell unforced(const MarkedCell& cell)
