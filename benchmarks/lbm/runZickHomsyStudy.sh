@@ -4,7 +4,7 @@
 # 0.6, 1, 1.5, for BGK and TRT (Lambda 3/16), both solid operators and both
 # weightings (Noble-Torczynski, fixed permeability), into
 # benchmarks/lbm/zickHomsyStudy.csv, which tests/lbm checks
-# (ImmersedBoundary.ZickHomsyStudyMeetsItsTolerances). About 10 minutes on one
+# (ImmersedBoundary.ZickHomsyStudyMeetsItsTolerances). About a minute on one
 # core.
 # Usage: benchmarks/lbm/runZickHomsyStudy.sh [build folder (default build)]
 set -eu

@@ -221,10 +221,13 @@ def zh_geometry(cpd):
     return h, n, L, a, g, relax
 
 
-def superficial_velocity_vti(path):
-    """Mass-weighted mean x velocity of an lbmDem .vti file (the superficial
-    velocity: every cell, those inside the sphere included, as in
-    tests/lbm/testImmersedBoundary.cpp)."""
+def superficial_velocity_vti(path, g, dt):
+    """The superficial velocity of an lbmDem .vti file: its mass-weighted
+    mean x velocity over every cell, those inside the sphere included, less
+    g dt/2, as in tests/lbm/testImmersedBoundary.cpp. The mass flux through a
+    cross-section is the mean momentum of the populations; the velocity
+    written is Guo's mid-step one, which adds g dt/2 in every cell without
+    taking off the covered cells' half-step of friction."""
     import numpy as np
     data = open(path, "rb").read()
     head = data[:data.index(b"<AppendedData")].decode()
@@ -238,7 +241,7 @@ def superficial_velocity_vti(path):
         arrays[name] = np.frombuffer(data[start + 8:start + 8 + size], dtype="<f8").reshape(
             -1, int(comps))
     rho, u = arrays["density"][:, 0], arrays["velocity"][:, 0]
-    return float((rho * u).sum() / rho.sum())
+    return float((rho * u).sum() / rho.sum()) - 0.5 * g * dt
 
 
 # ----------------------------------------------------------------------------
@@ -268,8 +271,9 @@ def run_lbm_zick_homsy(r, folder, env):
     if out["status"] != "ok":
         return out
     vti = sorted(f for f in os.listdir(folder) if f.endswith(".vti"))
-    U = superficial_velocity_vti(os.path.join(folder, vti[-1]))
-    previous = superficial_velocity_vti(os.path.join(folder, vti[-2]))
+    dt = out["timeStep_s"]
+    U = superficial_velocity_vti(os.path.join(folder, vti[-1]), g, dt)
+    previous = superficial_velocity_vti(os.path.join(folder, vti[-2]), g, dt)
     for f in vti[:-1]:
         os.remove(os.path.join(folder, f))
     out["values"] = {"drag": RHO * g * L**3 / (6 * math.pi * RHO * NU * a * U)}

@@ -200,6 +200,7 @@ struct DragResult
     double a = 0.0;
     long steps = 0;
     double balance = 0.0; // drag / (G sum (1 - B))
+    double flux = 0.0;    // mass flux through the face at the box's edge / (rho U L^2)
     double seconds = 0.0;
 };
 
@@ -215,6 +216,34 @@ constexpr ZickHomsy zickHomsy[] = {
 double hasimoto(double phi)
 {
     return 1.0/(1.0 - 1.7601*std::cbrt(phi) + phi - 1.5593*phi*phi);
+}
+
+// The mass crossing the face between the planes x = L - 1 and x = 0 per
+// step: the populations that have just streamed across it, read before the
+// next collision (those at x = 0 moving +x, those at x = L - 1 moving -x)
+double faceFlux(const FluidLattice& lattice, int L)
+{
+    double flux = 0.0;
+    for (int iy = 0; iy < L; ++iy)
+        for (int iz = 0; iz < L; ++iz)
+        {
+            const auto in = lattice.populations(0, iy, iz);
+            const auto back = lattice.populations(L - 1, iy, iz);
+            for (int i = 0; i < d3q15::q; ++i)
+            {
+                if (d3q15::c[i][0] > 0) flux += in[i];
+                if (d3q15::c[i][0] < 0) flux -= back[i];
+            }
+        }
+    return flux;
+}
+
+double meanDensity(const FluidLattice& lattice)
+{
+    const MacroscopicFields f = lattice.fields();
+    double m = 0.0;
+    for (const double rho : f.rho) m += rho;
+    return m/double(f.rho.size());
 }
 
 DragResult measureK(double phi, double Kref, double cellsPerDiameter, SolidCollision op,
@@ -247,12 +276,18 @@ DragResult measureK(double phi, double Kref, double cellsPerDiameter, SolidColli
     // cell's share (1 - B_n with Noble and Torczynski's weighting)
     const double fluidWeight = L3 - double(ib.cellCount()) + ib.totalForceShare();
 
+    // The superficial velocity is the mass flux through a cross-section: the
+    // mean momentum of the populations (streaming moves them without changing
+    // their c_i). The lattice's velocity is Guo's mid-step one, j + G/2 in
+    // every cell; in a covered cell the friction's half-step is not taken
+    // off, so the mean of rho u overstates the flux by G/2 (3 pi nu a K/L^3
+    // of U: 0.1-2% here, growing with tau)
     auto superficial = [&]() {
         const MacroscopicFields f = lattice.fields();
         double j = 0.0, m = 0.0;
         for (std::size_t n = 0; n < f.rho.size(); ++n)
         {
-            j += f.rho[n]*f.u[n][0];
+            j += f.rho[n]*f.u[n][0] - 0.5*G;
             m += f.rho[n];
         }
         return j/m;
@@ -276,6 +311,7 @@ DragResult measureK(double phi, double Kref, double cellsPerDiameter, SolidColli
     r.steps = steps;
     r.K = G*L3/(6.0*pi*nu*r.a*U);
     r.balance = ib.latticeForces()[0].x()/(G*fluidWeight);
+    r.flux = faceFlux(lattice, L)/(double(L)*L*U*meanDensity(lattice));
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // Drag along the flow, in SI through the units
     EXPECT_GT(ib.forces()[0].x(), 0.0);
@@ -315,8 +351,11 @@ void zickHomsyTable(SolidCollision op, double tau, bool assertReference, bool di
         std::snprintf(key, sizeof key, "K_%s_tau%g_phi%.3f_d%.0f", name(op), tau, ref.phi,
                       c.cpd);
         ::testing::Test::RecordProperty(key, std::to_string(r.K));
-        // Steady state: the drag balances the body force on the fluid
+        // Steady state: the drag balances the body force on the fluid, and
+        // the superficial velocity is the mass flux through a face (to 1e-6
+        // measured; the mean of Guo's velocity is 1e-4 to 7e-2 above it)
         EXPECT_NEAR(r.balance, 1.0, 1e-3) << key;
+        EXPECT_NEAR(r.flux, 1.0, 2e-5) << key;
         if (assertReference && c.tolerance > 0.0)
         {
             EXPECT_LT(std::abs(err), c.tolerance) << key << ": K = " << r.K;
@@ -344,7 +383,7 @@ TEST(ImmersedBoundary, ZickHomsyDefinitionMatchesHasimoto)
 
 // tau = 0.55: the acceptance (5% at 8 cells per diameter, 3% at 16, phi up
 // to 0.216) holds for the bounce-back of the non-equilibrium part. At the
-// paper's tau = 1 the drag is low by 11-29% at 8 cells per diameter and 4-10%
+// paper's tau = 1 the drag is low by 11-27% at 8 cells per diameter and 4-9%
 // at 16 (the partially saturated cells' effective radius shrinks as tau
 // grows: about 0.3 cells at tau = 1, 8 cells per diameter); measured and
 // reported by ZickHomsyDragPaperTau. tau = 0.55 is the lower end of what
@@ -355,7 +394,7 @@ TEST(ImmersedBoundary, ZickHomsyDragBounceBackNonEquilibrium)
 }
 
 // The superposition operator misses the acceptance at every tau tried (0.55:
-// -6 to -16% at 8 cells per diameter, -3 to -7% at 16): reported, and checked
+// -6 to -16% at 8 cells per diameter, -3 to -10% at 16): reported, and checked
 // for the force balance and for an error that falls with resolution (16 cells
 // per diameter at phi = 0.216 and 0.343 only, to keep the run short)
 TEST(ImmersedBoundary, ZickHomsyDragSuperposition)
@@ -404,9 +443,10 @@ struct StudyRow
 } // namespace
 
 // tau 0.6, 1, 1.5 at phi 0.064 and 0.216 (8 cells per diameter), TRT with the
-// fixed-permeability weighting and the bounce-back operator: within 6% (the
-// study measured +0.8 to +5.4% and -4.5%; the goal of 3% holds at tau 0.6
-// only), against -8.5 to -37% with Noble and Torczynski's weighting
+// fixed-permeability weighting and the bounce-back operator: within 5%
+// (measured -2.2 to +4.5%; the goal of 3% holds at tau 0.6, at 1 and 1.5
+// but for phi 0.064 at tau 1), against -8.4 to -34% with Noble and
+// Torczynski's weighting
 TEST(ImmersedBoundary, ZickHomsyDragTrtFixedPermeability)
 {
     std::printf("Zick & Homsy drag, TRT (Lambda 3/16), bounce-back, fixed-permeability "
@@ -422,7 +462,8 @@ TEST(ImmersedBoundary, ZickHomsyDragTrtFixedPermeability)
             std::printf("  %.1f  %.3f  %6.3f  %6.3f  %+7.4f  %6ld\n", tau, ref.phi, ref.K, r.K, err,
                         r.steps);
             EXPECT_NEAR(r.balance, 1.0, 1e-3);
-            EXPECT_LT(std::abs(err), 0.06) << "tau " << tau << ", phi " << ref.phi;
+            EXPECT_NEAR(r.flux, 1.0, 2e-5);
+            EXPECT_LT(std::abs(err), 0.05) << "tau " << tau << ", phi " << ref.phi;
         }
 }
 
@@ -474,10 +515,10 @@ TEST(ImmersedBoundary, NobleTorczynskiTau1Cell)
 }
 
 // With Noble and Torczynski's tau-1 cell at every tau, the TRT array drag
-// moves by 0.6 and 3.4 points from tau 1 to 0.6 (measured: -12.8, -13.3%
-// at phi 0.064; -24.2, -27.6% at phi 0.216) and by 1.3 and 4.6 points to tau
-// 1.5 (-14.6, -32.2%; the cap at B = 1 ends the invariance there), against
-// 4.8, 10.5 and 5.4, 9.8 points with Noble and Torczynski's weighting. tau 1
+// moves by 0.3 and 2.0 points from tau 1 to 0.6 (measured: -12.7, -13.0%
+// at phi 0.064; -23.7, -25.7% at phi 0.216) and by 1.0 and 3.1 points to tau
+// 1.5 (-14.0, -28.7%; the cap at B = 1 ends the invariance there), against
+// 4.6, 9.1 and 5.1, 8.7 points with Noble and Torczynski's weighting. tau 1
 // is theirs exactly. 8 cells per diameter, bounce-back operator
 TEST(ImmersedBoundary, ZickHomsyDragTrtNobleTorczynskiTau1IsTauInvariant)
 {
@@ -497,6 +538,7 @@ TEST(ImmersedBoundary, ZickHomsyDragTrtNobleTorczynskiTau1IsTauInvariant)
             std::printf("  %.1f  %.3f  %6.3f  %6.3f  %+7.4f  %6ld\n", tau, ref.phi, ref.K, r.K,
                         error[k - 1], r.steps);
             EXPECT_NEAR(r.balance, 1.0, 1e-3);
+            EXPECT_NEAR(r.flux, 1.0, 2e-5);
         }
         const DragResult nt = measureK(ref.phi, ref.K, 8, SolidCollision::bounceBackNonEquilibrium,
                                        1.0, CollisionKind::trt, PartialWeighting::nobleTorczynski);
@@ -549,7 +591,7 @@ TEST(ImmersedBoundary, DISABLED_ZickHomsyStudy)
 }
 
 // The committed study: TRT with the fixed-permeability weighting and the
-// bounce-back operator over tau 0.6-1.5 at phi 0.027-0.216 within 6%, and
+// bounce-back operator over tau 0.6-1.5 at phi 0.027-0.216 within 5%, and
 // within the goal of 3% at tau 0.6; Noble and Torczynski's weighting low by
 // more than 5% there; every row present
 TEST(ImmersedBoundary, ZickHomsyStudyMeetsItsTolerances)
@@ -577,7 +619,7 @@ TEST(ImmersedBoundary, ZickHomsyStudyMeetsItsTolerances)
         if (r.collision != "trt" || r.op != "bounceBackNonEquilibrium" || r.phi > 0.3) continue;
         if (r.weighting == "fixedPermeability")
         {
-            EXPECT_LT(std::abs(r.error), r.tau < 0.7 ? 0.03 : 0.06)
+            EXPECT_LT(std::abs(r.error), r.tau < 0.7 ? 0.03 : 0.05)
                 << "tau " << r.tau << ", phi " << r.phi;
             ++checked;
         }

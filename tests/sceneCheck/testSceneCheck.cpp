@@ -313,24 +313,24 @@ TEST(SceneCheck, StepAboveTheBoundIsWarned)
 TEST(SceneCheck, ResolutionFromTheBuiltInTable)
 {
     const sceneCheck::AccuracyTable table = sceneCheck::builtInAccuracyTable();
-    // Bounce-back, tau 0.55, phi 0.216: -3.83% at 8, +1.42% at 16 cells per
-    // diameter, so |e| ~ cpd^-p with p = log2(3.83/1.42) = 1.43; 2% needs
-    // 8 (3.83/2)^(1/p) = 12.6, i.e. 13
-    const double p = std::log2(3.83/1.42);
+    // Bounce-back, tau 0.55, phi 0.216: -3.50% at 8, +1.52% at 16 cells per
+    // diameter, so |e| ~ cpd^-p with p = log2(3.50/1.52) = 1.20; 2% needs
+    // 8 (3.50/2)^(1/p) = 12.7, i.e. 13
+    const double p = std::log2(3.50/1.52);
     sceneCheck::Resolution r =
         sceneCheck::resolutionFor(table, "bounceBackNonEquilibrium", 0.55, 0.2, 8.0, 0.02);
-    EXPECT_NEAR(r.errorNow, 0.0383, 1e-12);
-    EXPECT_DOUBLE_EQ(r.cellsPerDiameterNeeded, std::ceil(8.0*std::pow(3.83/2.0, 1.0/p)));
+    EXPECT_NEAR(r.errorNow, 0.0350, 1e-12);
+    EXPECT_DOUBLE_EQ(r.cellsPerDiameterNeeded, std::ceil(8.0*std::pow(3.50/2.0, 1.0/p)));
     EXPECT_DOUBLE_EQ(r.cellsPerDiameterNeeded, 13.0);
-    // tau 1: -29.2% at 8, -9.9% at 16: 5% is beyond the table, extrapolated
-    // 16 (9.9/5)^(1/p'), p' = log2(29.2/9.9): 25
+    // tau 1: -27.4% at 8, -9.1% at 16: 5% is beyond the table, extrapolated
+    // 16 (9.1/5)^(1/p'), p' = log2(27.4/9.1): 24
     r = sceneCheck::resolutionFor(table, "bounceBackNonEquilibrium", 1.0, 0.2, 8.0, 0.05);
-    const double q = std::log2(29.2/9.9);
-    EXPECT_DOUBLE_EQ(r.cellsPerDiameterNeeded, std::ceil(16.0*std::pow(9.9/5.0, 1.0/q)));
+    const double q = std::log2(27.4/9.1);
+    EXPECT_DOUBLE_EQ(r.cellsPerDiameterNeeded, std::ceil(16.0*std::pow(9.1/5.0, 1.0/q)));
     EXPECT_NE(r.note.find("extrapolated"), std::string::npos);
-    // Halfway in tau (0.775): the errors halfway, -16.5% at 8
+    // Halfway in tau (0.775): the errors halfway, -15.5% at 8
     r = sceneCheck::resolutionFor(table, "bounceBackNonEquilibrium", 0.775, 0.2, 8.0, 0.05);
-    EXPECT_NEAR(r.errorNow, 0.5*(0.0383 + 0.292), 1e-12);
+    EXPECT_NEAR(r.errorNow, 0.5*(0.0350 + 0.274), 1e-12);
     // The OpenFOAM solver: 2.6% at 8
     r = sceneCheck::resolutionFor(table, "resolvedDemFoam", 0.0, 0.1, 8.0, 0.05);
     EXPECT_NEAR(r.errorNow, 0.026, 1e-12);

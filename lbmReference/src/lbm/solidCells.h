@@ -73,9 +73,11 @@ enum class PartialWeighting
 };
 
 //- The scale s of fixedPermeabilityWeight, measured: with TRT (Lambda 3/16)
-//  the Zick & Homsy drag at 8 cells per diameter is closest to the reference
-//  over tau 0.6-1.5 with s = 2 (s = 1.7 and 3 tried; tests/lbm, README)
-inline constexpr double fixedPermeabilityScale = 2.0;
+//  the Zick & Homsy drag at 8 cells per diameter, phi 0.027-0.216, tau
+//  0.6-1.5, is within 2% at tau 0.6 and 4.6% at 1 and 1.5 with s = 1.6; its
+//  largest error is 4.8, 4.2, 4.6, 5.9 and 7.4% with s = 1.4, 1.5, 1.6, 1.8
+//  and 2 (lbmReference/README.md)
+inline constexpr double fixedPermeabilityScale = 1.6;
 
 //- A weighting that holds the partial cell's permeability fixed in cells^2
 //  as tau changes. The solid term of eq (20) takes the momentum B rho (u - u_s)
