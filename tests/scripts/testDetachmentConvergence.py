@@ -120,18 +120,18 @@ check(abs(converged["lbm"]["dx_2ms_um"] - 2.0) < 1e-4
 # 16-cell values predict the 20-cell one exactly, and 12, 16 and 20 give the
 # same order and limit; a 20-cell value 5% above the series shows as that
 # lead, and moves the 12/16/20 limit (two phases at 20: their noise is twice
-# their standard error)
+# their standard error); a 16-to-20 step inside that noise sets no order
 fourLevels = dc.CALIBRATED_BASES + (dc.FINER_BASE,)
 
 
-def level_rows(shift20):
+def level_rows(shift20, spread20=0.001):
     pts, tms = [], []
     for n, name in zip((8, 12, 16, 20), fourLevels):
         x = 2.0 - 7.0 / n ** 2
         x20 = x * (1.0 + shift20) if n == 20 else x
         members = [name, name + "-phase1"] if n == 20 else [name]
         for k, member in enumerate(members):
-            spread = 0.01 * (1 if k else -1) if n == 20 else 0.0
+            spread = spread20 * (1 if k else -1) if n == 20 else 0.0
             pts.append({"set": member, "run": "attractive", "fine": "upstream",
                         **{f"dx_{t}ms_um": x20 + spread for t in ("0.5", "1", "2")}})
             tms.append({"set": member, "run": "attractive", "fine": "upstream",
@@ -146,7 +146,7 @@ check(abs(exact["2ms"]["predicted20"] - (2.0 - 7.0 / 400.0)) < 1e-4
       and abs(exact["2ms"]["order_12_16_20"] - 2.0) < 1e-2
       and abs(exact["2ms"]["extrapolated_12_16_20"] - 2.0) < 1e-4
       and exact["2ms"]["phases20"] == 2
-      and abs(exact["2ms"]["phaseNoise20"] - 2.0 * math.sqrt(2e-4) / math.sqrt(2.0)) < 1e-5
+      and abs(exact["2ms"]["phaseNoise20"] - 2.0 * math.sqrt(2e-6) / math.sqrt(2.0)) < 3e-5
       and abs(exact["tDetach"]["extrapolated_12_16_20"] - 1.5) < 1e-4,
       f"the fourth level of an order-2 series: {exact}")
 lead = {r["quantity"]: r for r in level_rows(0.05)}["2ms"]
@@ -167,6 +167,13 @@ check(below["order_12_16_20"] is None and below["relative_20_vs_extrapolated"] i
       and "20 vs extrapolated (12, 16, 20), x at 2 ms" not in dc.finer_goals([below])
       and "16 vs 20, x at 2 ms" in dc.finer_goals([below]),
       f"no order from 12, 16 and 20: {below}")
+# The same series with the 20-cell phases 0.04 apart: the 16-to-20 step
+# (0.0098 um) is inside their noise (0.04), so no order and no goal on it
+noisy = {r["quantity"]: r for r in level_rows(0.0, 0.02)}["2ms"]
+check(noisy["order_12_16_20"] is None and noisy["relative_20_vs_extrapolated"] is None
+      and abs(noisy["phaseNoise20"] - 0.04) < 1e-4
+      and "20 vs extrapolated (12, 16, 20), x at 2 ms" not in dc.finer_goals([noisy]),
+      f"a 16-to-20 step inside the phase noise: {noisy}")
 check(dc.finer_level_rows(dc.family_stats(series[:3], familyTimes[:3], fourLevels)) == [],
       "no fourth-level rows without the 20-cell level")
 

@@ -926,14 +926,24 @@ def family_converged(stats):
     return [row]
 
 
+def resolved_order(f12, f16, f20, noise, cells=(12, 16, 20)):
+    """observed_order of the three where they converge monotonically and the
+    finest step is larger than the finest level's grid-phase noise; None
+    otherwise (a step inside the noise sets no order: its ratio to the step
+    before can be anything the noise allows)"""
+    if abs(f20 - f16) <= noise:
+        return None
+    return observed_order(f12, f16, f20, cells)
+
+
 def finer_level_rows(stats):
     """The fourth level's test of the family's extrapolation (family_stats
     of the family and FINER_BASE: 8, 12, 16 and 20 cells per diameter), per
     converged quantity: the value 8, 12 and 16 predict at 20 cells (their
     Richardson value plus the 16-cell error scaled by (16/20)^p), the 20-cell
     phase mean with its grid-phase noise (finest_noise), the order and
-    Richardson value of 12, 16 and 20 with their uncertainty (where the three
-    converge monotonically; otherwise the finest, and no distance from it),
+    Richardson value of 12, 16 and 20 with their uncertainty (resolved_order;
+    otherwise the finest, and no distance from it),
     and the 16 against the 20-cell value; [] without the four levels"""
     if [r["cells"] for r in stats] != [8, 12, 16, 20]:
         return []
@@ -943,8 +953,9 @@ def finer_level_rows(stats):
         if None in values:
             continue
         p, limit, _ = richardson(*values[:3])
-        q, limit20, gci = richardson(*values[1:], cells=(12, 16, 20))
         noise = finest_noise([r.get(std) for r in stats], [r["phases"] for r in stats])
+        q = resolved_order(*values[1:], noise, cells=(12, 16, 20))
+        limit20, gci = extrapolate(*values[1:], q, cells=(12, 16, 20))
         predicted = None if p is None else limit + (values[2] - limit) * (16.0 / 20.0) ** p
         out.append({"quantity": label, "value8": values[0], "value12": values[1],
                     "value16": values[2], "value20": values[3], "phases20": stats[3]["phases"],
