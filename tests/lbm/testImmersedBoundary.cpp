@@ -238,14 +238,6 @@ double faceFlux(const FluidLattice& lattice, int L)
     return flux;
 }
 
-double meanDensity(const FluidLattice& lattice)
-{
-    const MacroscopicFields f = lattice.fields();
-    double m = 0.0;
-    for (const double rho : f.rho) m += rho;
-    return m/double(f.rho.size());
-}
-
 DragResult measureK(double phi, double Kref, double cellsPerDiameter, SolidCollision op,
                     double tau, CollisionKind collision = CollisionKind::bgk,
                     PartialWeighting weighting = PartialWeighting::nobleTorczynski)
@@ -281,16 +273,21 @@ DragResult measureK(double phi, double Kref, double cellsPerDiameter, SolidColli
     // their c_i). The lattice's velocity is Guo's mid-step one, j + G/2 in
     // every cell; in a covered cell the friction's half-step is not taken
     // off, so the mean of rho u overstates the flux by G/2 (3 pi nu a K/L^3
-    // of U: 0.1-2% here, growing with tau)
-    auto superficial = [&]() {
+    // of U: 1e-4 to 7e-2 here, growing with tau). momentum: the populations'
+    // total x momentum, mass: their total mass; U = momentum/mass
+    struct Totals
+    {
+        double momentum = 0.0, mass = 0.0;
+    };
+    auto totals = [&]() {
         const MacroscopicFields f = lattice.fields();
-        double j = 0.0, m = 0.0;
+        Totals t;
         for (std::size_t n = 0; n < f.rho.size(); ++n)
         {
-            j += f.rho[n]*f.u[n][0] - 0.5*G;
-            m += f.rho[n];
+            t.momentum += f.rho[n]*f.u[n][0] - 0.5*G;
+            t.mass += f.rho[n];
         }
-        return j/m;
+        return t;
     };
     // Steady state: the superficial velocity changes by less than 1e-6 of
     // itself per 100 steps (a remaining error of about 1e-5 times the
@@ -298,20 +295,23 @@ DragResult measureK(double phi, double Kref, double cellsPerDiameter, SolidColli
     // at an extremum of the sound waves the start sets off)
     const int chunk = 100;
     double U = 0.0, previous = 0.0;
+    Totals last;
     long steps = 0;
     int quiet = 0;
     while (steps < 100000 && quiet < 3)
     {
         for (int k = 0; k < chunk; ++k) ib.step();
         steps += chunk;
-        U = superficial();
+        last = totals();
+        U = last.momentum/last.mass;
         quiet = std::abs(U - previous) < 1e-5*std::abs(U) ? quiet + 1 : 0;
         previous = U;
     }
     r.steps = steps;
     r.K = G*L3/(6.0*pi*nu*r.a*U);
     r.balance = ib.latticeForces()[0].x()/(G*fluidWeight);
-    r.flux = faceFlux(lattice, L)/(double(L)*L*U*meanDensity(lattice));
+    // The flux through one face against the mean over the L faces, momentum/L
+    r.flux = faceFlux(lattice, L)*L/last.momentum;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // Drag along the flow, in SI through the units
     EXPECT_GT(ib.forces()[0].x(), 0.0);

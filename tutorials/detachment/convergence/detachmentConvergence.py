@@ -926,6 +926,12 @@ def family_converged(stats):
     return [row]
 
 
+def richardson_curve(limit, f16, p, cells):
+    """The value the Richardson fit of order p through the 16-cell value f16
+    gives at cells per diameter: limit + (f16 - limit) (16/cells)^p"""
+    return limit + (f16 - limit) * (16.0 / cells) ** p
+
+
 def resolved_order(f12, f16, f20, noise, cells=(12, 16, 20)):
     """observed_order of the three where they converge monotonically and the
     finest step is larger than the finest level's grid-phase noise; None
@@ -956,7 +962,7 @@ def finer_level_rows(stats):
         noise = finest_noise([r.get(std) for r in stats], [r["phases"] for r in stats])
         q = resolved_order(*values[1:], noise, cells=(12, 16, 20))
         limit20, gci = extrapolate(*values[1:], q, cells=(12, 16, 20))
-        predicted = None if p is None else limit + (values[2] - limit) * (16.0 / 20.0) ** p
+        predicted = None if p is None else richardson_curve(limit, values[2], p, 20.0)
         out.append({"quantity": label, "value8": values[0], "value12": values[1],
                     "value16": values[2], "value20": values[3], "phases20": stats[3]["phases"],
                     "phaseNoise20": round(noise, 5), "order_8_12_16": p and round(p, 3),
@@ -1023,7 +1029,7 @@ def plot_finer_level(stats, path):
         if p is not None:
             n = [8.0 + 0.25 * k for k in range(4 * 48 + 1)]
             ax.plot([1.0 / m for m in n] + [0.0],
-                    [limit + (values[2] - limit) * (16.0 / m) ** p for m in n] + [limit],
+                    [richardson_curve(limit, values[2], p, m) for m in n] + [limit],
                     "-", label=f"8, 12, 16: Richardson, order {p:.2f}")
         ax.set_xlim(left=-0.005)
         ax.set_xlabel("1 / cells per diameter")
