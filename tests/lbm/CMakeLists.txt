@@ -16,7 +16,8 @@ add_executable(lbmTests
 target_link_libraries(lbmTests PRIVATE finesLbm GTest::gtest_main)
 target_compile_definitions(lbmTests PRIVATE
     FINES_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
-    FINES_ZICK_HOMSY_STUDY_CSV="${PROJECT_SOURCE_DIR}/benchmarks/lbm/zickHomsyStudy.csv")
+    FINES_ZICK_HOMSY_STUDY_CSV="${PROJECT_SOURCE_DIR}/benchmarks/lbm/zickHomsyStudy.csv"
+    FINES_ZICK_HOMSY_PLACEMENT_CSV="${PROJECT_SOURCE_DIR}/benchmarks/lbm/zickHomsyPlacement.csv")
 # Threads sleep rather than spin at the end of a step: ctest runs tests side
 # by side, and spinning threads on a full machine wait a scheduler slice per step
 gtest_discover_tests(lbmTests TEST_PREFIX "lbm." DISCOVERY_TIMEOUT 60

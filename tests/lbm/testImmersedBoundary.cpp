@@ -15,8 +15,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 using namespace fines::lbm;
@@ -201,6 +204,8 @@ struct DragResult
     long steps = 0;
     double balance = 0.0; // drag / (G sum (1 - B))
     double flux = 0.0;    // mass flux through the face at the box's edge / (rho U L^2)
+    double lateral = 0.0; // |F_y| / F_x
+    double torque = 0.0;  // |T| / (F_x a)
     double seconds = 0.0;
 };
 
@@ -240,8 +245,13 @@ double faceFlux(const FluidLattice& lattice, int L)
 
 DragResult measureK(double phi, double Kref, double cellsPerDiameter, SolidCollision op,
                     double tau, CollisionKind collision = CollisionKind::bgk,
-                    PartialWeighting weighting = PartialWeighting::nobleTorczynski)
+                    PartialWeighting weighting = PartialWeighting::nobleTorczynski,
+                    double shift = 0.0, double radiusOffset = 0.0)
 {
+    // shift: the sphere's centre moved by this many cells along each axis;
+    // radiusOffset: the radius the cells' coverage sees, less the sphere's
+    // (a hydrodynamic radius calibration), in cells; K is taken with the
+    // sphere's radius
     const auto start = std::chrono::steady_clock::now();
     const LatticeUnits units = testUnits(tau);
     DragResult r;
@@ -261,8 +271,8 @@ DragResult measureK(double phi, double Kref, double cellsPerDiameter, SolidColli
     ImmersedBoundary ib(lattice, units, op);
     ib.setWeighting(weighting);
     ImmersedSphere s;
-    s.centre = Eigen::Vector3d::Constant(0.5*L*units.dx);
-    s.radius = r.a*units.dx;
+    s.centre = Eigen::Vector3d::Constant((0.5*L + shift)*units.dx);
+    s.radius = (r.a + radiusOffset)*units.dx;
     ib.update({s});
     // The cells the body force acts on: the uncovered ones and each covered
     // cell's share (1 - B_n with Noble and Torczynski's weighting)
@@ -317,8 +327,15 @@ DragResult measureK(double phi, double Kref, double cellsPerDiameter, SolidColli
     EXPECT_GT(ib.forces()[0].x(), 0.0);
     EXPECT_NEAR(ib.forces()[0].x(), units.forceToSI(ib.latticeForces()[0].x()),
                 1e-12*std::abs(ib.forces()[0].x()));
-    EXPECT_LT(std::abs(ib.latticeForces()[0].y()), 1e-6*ib.latticeForces()[0].x());
-    EXPECT_LT(ib.latticeTorques()[0].norm(), 1e-6*ib.latticeForces()[0].x()*r.a);
+    // Across the flow nothing by symmetry where the centre sits on a node or
+    // a cell centre; a quarter-cell shift breaks the lattice's mirror
+    // symmetry about the sphere, which leaves a small lateral force (below
+    // 1e-6 of the drag, measured)
+    const bool mirrored = std::abs(shift - std::round(2.0*shift)/2.0) < 1e-12;
+    r.lateral = std::abs(ib.latticeForces()[0].y())/ib.latticeForces()[0].x();
+    r.torque = ib.latticeTorques()[0].norm()/(ib.latticeForces()[0].x()*r.a);
+    EXPECT_LT(r.lateral, mirrored ? 1e-6 : 1e-5);
+    EXPECT_LT(r.torque, mirrored ? 1e-6 : 1e-5);
     return r;
 }
 
@@ -626,4 +643,118 @@ TEST(ImmersedBoundary, ZickHomsyStudyMeetsItsTolerances)
         else EXPECT_LT(r.error, -0.05) << "tau " << r.tau << ", phi " << r.phi;
     }
     EXPECT_EQ(checked, 12);
+}
+
+namespace
+{
+
+//- The placements and solid radii of the placement study
+constexpr double placementShifts[] = {0.0, 0.25, 0.5};
+struct PlacementSetting
+{
+    PartialWeighting weighting;
+    double radiusOffset;
+};
+constexpr PlacementSetting placementSettings[] = {
+    {PartialWeighting::fixedPermeability, 0.0},
+    {PartialWeighting::nobleTorczynskiTau1, 0.0},
+    {PartialWeighting::nobleTorczynskiTau1, 0.25}};
+
+} // namespace
+
+// The array's sphere moved against the lattice: the centre on a node, a
+// quarter cell and half a cell along the diagonal, for TRT with the
+// bounce-back operator, the fixed-permeability weighting and Noble and
+// Torczynski's tau-1 cells (also with the cells' coverage a quarter cell
+// wider than the sphere), tau 0.6-1.5, phi 0.027-0.216, into the CSV named
+// by FINES_ZICK_HOMSY_PLACEMENT_CSV (benchmarks/lbm/runZickHomsyStudy.sh;
+// two minutes on one core)
+TEST(ImmersedBoundary, DISABLED_ZickHomsyPlacementStudy)
+{
+    const char* path = std::getenv("FINES_ZICK_HOMSY_PLACEMENT_CSV");
+    ASSERT_NE(path, nullptr) << "set FINES_ZICK_HOMSY_PLACEMENT_CSV to the CSV to write";
+    std::FILE* out = std::fopen(path, "w");
+    ASSERT_NE(out, nullptr) << path;
+    std::fprintf(out, "weighting,radiusOffset,tau,phi,shift,L,K_ZickHomsy,K,error,lateral,steps\n");
+    for (const PlacementSetting& setting : placementSettings)
+        for (const double tau : {0.6, 1.0, 1.5})
+            for (const ZickHomsy& ref : zickHomsy)
+            {
+                if (ref.phi > 0.3) continue;
+                for (const double shift : placementShifts)
+                {
+                    const DragResult r = measureK(
+                        ref.phi, ref.K, 8, SolidCollision::bounceBackNonEquilibrium, tau,
+                        CollisionKind::trt, setting.weighting, shift, setting.radiusOffset);
+                    std::fprintf(out, "%s,%g,%g,%.3f,%g,%d,%g,%.6f,%.6f,%.2e,%ld\n",
+                                 name(setting.weighting), setting.radiusOffset, tau, ref.phi,
+                                 shift, r.L, ref.K, r.K, r.K/ref.K - 1.0, r.lateral, r.steps);
+                    std::fflush(out);
+                }
+            }
+    std::fclose(out);
+}
+
+// The committed placement study (benchmarks/lbm/zickHomsyPlacement.csv):
+// - fixed permeability: within the goal of 3% at tau 0.6 wherever the
+//   sphere sits (its cells' coverage moves by less than a point), but up to
+//   5.2% off at tau 1 and 9.3% at 1.5: B = 1 from eps = 1/(1 + s(tau - 1/2))
+//   (0.56 at tau 1, 0.38 at 1.5) turns the cells past that coverage solid, a
+//   staircase that moves with the placement;
+// - Noble and Torczynski's tau-1 cells: within 0.4 points over the
+//   placements at tau 0.6 and 1 (2.3 at 1.5), low by 10-31% (a small sphere);
+//   their coverage a quarter cell wider than the sphere: within 3.7% at tau
+//   0.6 and 1 (not at 1.5, where B is capped: -12% at phi 0.216)
+TEST(ImmersedBoundary, ZickHomsyPlacementStudyMeetsItsTolerances)
+{
+    std::ifstream in(FINES_ZICK_HOMSY_PLACEMENT_CSV);
+    ASSERT_TRUE(in) << FINES_ZICK_HOMSY_PLACEMENT_CSV;
+    struct Row
+    {
+        std::string weighting;
+        double offset = 0.0, tau = 0.0, phi = 0.0, shift = 0.0, error = 0.0;
+    };
+    std::string line;
+    std::getline(in, line);
+    std::vector<Row> rows;
+    while (std::getline(in, line))
+    {
+        std::replace(line.begin(), line.end(), ',', ' ');
+        std::istringstream f(line);
+        Row r;
+        int L = 0;
+        double Kref = 0.0, K = 0.0;
+        f >> r.weighting >> r.offset >> r.tau >> r.phi >> r.shift >> L >> Kref >> K >> r.error;
+        ASSERT_TRUE(f) << line;
+        rows.push_back(r);
+    }
+    ASSERT_EQ(rows.size(), std::size(placementSettings)*3u*4u*std::size(placementShifts));
+    // The largest and smallest error over the placements of each setting, tau and phi
+    std::map<std::tuple<std::string, double, double, double>, std::pair<double, double>> range;
+    for (const Row& r : rows)
+    {
+        auto [it, fresh] = range.try_emplace({r.weighting, r.offset, r.tau, r.phi}, r.error, r.error);
+        it->second = {std::min(it->second.first, r.error), std::max(it->second.second, r.error)};
+    }
+    for (const auto& [key, minMax] : range)
+    {
+        const auto& [weighting, offset, tau, phi] = key;
+        const auto [low, high] = minMax;
+        const std::string where = weighting + " +" + std::to_string(offset) + " tau " +
+                                  std::to_string(tau) + " phi " + std::to_string(phi);
+        if (weighting == "fixedPermeability")
+        {
+            const double bound = tau < 0.7 ? 0.03 : (tau < 1.2 ? 0.06 : 0.10);
+            EXPECT_LT(std::max(-low, high), bound) << where;
+            if (tau < 0.7) EXPECT_LT(high - low, 0.01) << where;
+        }
+        else if (offset == 0.0)
+        {
+            EXPECT_LT(high, -0.05) << where;
+            EXPECT_LT(high - low, tau < 1.2 ? 0.01 : 0.03) << where;
+        }
+        else if (tau < 1.2)
+            EXPECT_LT(std::max(-low, high), 0.04) << where;
+    }
+    EXPECT_EQ(range.size(), std::size(placementSettings)*3u*4u);
 }
