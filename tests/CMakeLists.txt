@@ -124,6 +124,9 @@ add_test(NAME scripts.loggedRun
 # The detachment convergence study's Richardson analysis and committed goals
 add_test(NAME scripts.detachmentConvergence
     COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testDetachmentConvergence.py)
+# The detachment tutorial's committed full-length runs (fullLength/)
+add_test(NAME scripts.detachmentFullLength
+    COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testDetachmentFullLength.py)
 
 # The mutation fuzzer: its short pass and regression cases (tests/fuzz)
 add_subdirectory(fuzz)
