@@ -55,6 +55,53 @@ check(mean["count"] == 2 and mean["upstream"] == [0.0, 2.0, 4.0],
 check(abs(mean["std_upstream"][2] - math.sqrt(8.0)) < 1e-12 and mean["std_downstream"][2] == 0,
       f"phase standard deviation of 2 and 6 is sqrt(8): {mean['std_upstream']}")
 check(dc.phase_mean({}, base, "r") is None, "no phase mean without the unshifted set")
+# The reference family's phases a member of the more phases counts in the
+# mean too
+mean = dc.phase_mean({("lbm-trt-corrected-16-tangential0.15", "r"): history,
+                      ("lbm-trt-corrected-16-tangential0.15-phase7", "r"): shifted},
+                     "lbm-trt-corrected-16-tangential0.15", "r")
+check(mean["count"] == 2, f"a phase of MORE_PHASES counts in the mean: {mean['count']}")
+
+# The eight phases of the reference family: the unshifted lattice, PHASES
+# and MORE_PHASES, distinct quarter-cell shifts, each x and each z shift of
+# the 4 x 4 sub-cell grid twice, so that the mean weighs every offset alike
+shifts = [(0.0, 0.0)] + list(dc.ALL_PHASES.values())
+check(len(set(shifts)) == 8, f"eight distinct grid phases: {shifts}")
+for axis in (0, 1):
+    counts = {q: sum(1 for s in shifts if s[axis] == q) for q in (0.0, 0.25, 0.5, 0.75)}
+    check(set(counts.values()) == {2}, f"each shift twice along axis {axis}: {counts}")
+for phase in dc.MORE_PHASES:
+    for base in dc.CALIBRATED_BASES:
+        name = f"{base}-{phase}"
+        check(name in dc.SETS and dc.SETS[name][6] == dc.MORE_PHASES[phase]
+              and dc.TANGENTIAL_CUTOFF[name] == 0.15, f"{name}: the family's law at its shift")
+    check(f"{dc.FINER_BASE}-{phase}" not in dc.SETS and f"lbm-trt-corrected-8-{phase}" not in dc.SETS,
+          f"{phase}: only the reference family at 8, 12 and 16 cells")
+
+# The z mirror: (1/4, 1/4) is (1/4, 3/4) mirrored about the fines' plane,
+# (3/4, 3/4) is (3/4, 1/4); the phases with z shift 0 or 1/2 are their own
+# images. Where both of a pair ran (8 and 12 cells per diameter) their
+# histories agree to round-off, which is what lets one stand for the other
+ref8 = "lbm-trt-corrected-8-tangential0.15"
+check(dc.mirror_image(ref8 + "-phase4") == ref8 + "-phase2"
+      and dc.mirror_image(ref8 + "-phase3") == ref8 + "-phase5",
+      "phase4 mirrors phase2, phase3 mirrors phase5")
+check(all(dc.mirror_image(f"{ref8}-{p}") is None for p in ("phase1", "phase6", "phase7"))
+      and dc.mirror_image(ref8) is None, "z shifts 0 and 1/2 are their own images")
+check(dc.mirror_image("lbm-trt-corrected-8-phase2") is None,
+      "no image among a family's sets that lacks the mirrored phase")
+for cells in (8, 12):
+    for a, b in (("phase4", "phase2"), ("phase5", "phase3")):
+        names = [f"lbm-trt-corrected-{cells}-tangential0.15-{p}" for p in (a, b)]
+        paths = [dc.set_file(n, "attractive", "displacement_lbm.csv") for n in names]
+        if None in paths:
+            continue
+        ha, hb = (dc.read_history(n, "attractive") for n in names)
+        check(ha["mirrorOf"] is None and hb["mirrorOf"] is None, f"{names}: their own runs")
+        scale = max(abs(v) for v in hb["upstream"])
+        worst = max(abs(x - y) for f in dc.FINES for x, y in zip(ha[f], hb[f])) / scale
+        check(len(ha["time"]) == len(hb["time"]) and worst < 1e-6,
+              f"{names[0]} is not {names[1]} mirrored: {worst:.2e}")
 
 # The detachment time: the first crossing of the level, linear between samples
 check(abs(dc.crossing_time(history, "upstream", 1.5) - 1.5) < 1e-12, "crossing at 1.5")

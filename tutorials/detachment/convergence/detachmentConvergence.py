@@ -84,6 +84,35 @@ SETS = {
 # With them, tau 0.6 and 1.5 at every grid phase of 8 cells per diameter:
 # the tau spread paired phase by phase, free of the grid phase's scatter
 PHASES = {"phase1": (0.5, 0.5), "phase2": (0.25, 0.75), "phase3": (0.75, 0.25)}
+# Four more for the reference family at 8, 12 and 16 cells per diameter: the
+# complementary Latin square (the eight phases cover half of the 4 x 4
+# sub-cell grid, each x and each z shift twice), halving the variance of the
+# phase means that the goals and the Richardson value are built on
+MORE_PHASES = {"phase4": (0.25, 0.25), "phase5": (0.75, 0.75), "phase6": (0.5, 0.0),
+               "phase7": (0.0, 0.5)}
+ALL_PHASES = {**PHASES, **MORE_PHASES}
+# The scene is its own mirror image in z about the fines' plane, z = 5 um,
+# half the periodic 10 um at every resolution: the lattice moved by s along z
+# is the one moved by -s mirrored, so a phase's run gives its mirror image's
+# (phase4 (1/4, 1/4) is phase2 (1/4, 3/4) mirrored, phase5 phase3; measured
+# equal to 3e-8 at 8 and 12 cells per diameter). mirror_image names it
+
+
+def mirror_image(name):
+    """The set whose lattice is name's mirrored in z (the same x shift, the z
+    shift 1 - s): its run stands for name's where name has not run; None
+    where name is its own image or is not a grid-phase set"""
+    match = re.search(r"-(phase[0-9]+)$", name)
+    if match is None or match.group(1) not in ALL_PHASES:
+        return None
+    base, (sx, sz) = name[:match.start()], ALL_PHASES[match.group(1)]
+    image = (sx, (1.0 - sz) % 1.0)
+    if image == (sx, sz):
+        return None
+    if image == (0.0, 0.0):
+        return base
+    return next((f"{base}-{p}" for p, shift in ALL_PHASES.items()
+                 if shift == image and f"{base}-{p}" in SETS), None)
 for _base in ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16",
               "lbm-trt-corrected-20",
               "lbm-trt-corrected-8-tau0.6", "lbm-trt-corrected-8-tau1.5",
@@ -104,6 +133,10 @@ for _base in CALIBRATED_BASES + (FINER_BASE,):
     for _suffix in [""] + [f"-{p}" for p in PHASES]:
         SETS[_base + _suffix] = SETS[_base.replace("-tangential0.15", "") + _suffix]
         TANGENTIAL_CUTOFF[_base + _suffix] = 0.15
+for _base in CALIBRATED_BASES:
+    for _phase, _shift in MORE_PHASES.items():
+        SETS[f"{_base}-{_phase}"] = SETS[_base] + (_shift,)
+        TANGENTIAL_CUTOFF[f"{_base}-{_phase}"] = 0.15
 # resolvedDemFoam with the case's law, compared with the reference
 FOAM_CALIBRATED = ("foam-corrected-8-tangential0.15",)
 for _name in FOAM_CALIBRATED:
@@ -282,14 +315,24 @@ def set_file(name, run, filename):
     return None
 
 
+def own_or_mirrored(name, run, filename):
+    """set_file of name, else of its mirror image (mirror_image), with the
+    set whose file it is"""
+    path = set_file(name, run, filename)
+    image = mirror_image(name)
+    if path is None and image is not None:
+        return set_file(image, run, filename), image
+    return path, name
+
+
 def read_history(name, run):
-    path = set_file(name, run, CSV_FILE[set_settings(name)["method"]])
+    path, source = own_or_mirrored(name, run, CSV_FILE[set_settings(name)["method"]])
     if path is None:
         return None
     with open(path) as f:
         rows = list(csv.DictReader(f))
     t = [float(r["time_s"]) for r in rows]
-    return {"time": t,
+    return {"time": t, "mirrorOf": source if source != name else None,
             **{fine: [float(r[f"{fine}_dx_m"]) for r in rows] for fine in FINES}}
 
 
@@ -308,7 +351,7 @@ def phase_mean(histories, base, run):
     first = histories.get((base, run))
     if first is None:
         return None
-    members = [first] + [histories[(f"{base}-{p}", run)] for p in PHASES
+    members = [first] + [histories[(f"{base}-{p}", run)] for p in ALL_PHASES
                          if (f"{base}-{p}", run) in histories]
     mean = {"time": [], "count": len(members), **{f: [] for f in FINES},
             **{"std_" + f: [] for f in FINES}}
@@ -354,6 +397,9 @@ def wall_time(name, run):
     if name.endswith(MEAN):
         return float("nan")
     case = os.path.join(RESULTS, name, run, "case")
+    _, source = own_or_mirrored(name, run, CSV_FILE[set_settings(name)["method"]])
+    if source != name:
+        return wall_time(source, run)
     if not os.path.isdir(case):
         archived = set_file(name, run, "summary.json")
         if archived is None:
@@ -445,7 +491,7 @@ def detachment_time_rows(histories, runs):
         for fine in FINES:
             means, stds, counts = [], [], []
             for base in BASES:
-                members = [n for n in [base] + [f"{base}-{p}" for p in PHASES]
+                members = [n for n in [base] + [f"{base}-{p}" for p in ALL_PHASES]
                            if (n, run) in histories]
                 times = [crossing_time(histories[(n, run)], fine) for n in members]
                 if not members or any(t is None for t in times):
@@ -480,7 +526,7 @@ def displacement_rows(histories, runs):
         finest = histories.get((FAMILY[-1], run))
         for fine in FINES:
             row = {"set": name, "run": run, **s, "fine": fine,
-                   "wall_s": round(wall_time(name, run), 1)}
+                   "wall_s": round(wall_time(name, run), 1), "mirrorOf": h.get("mirrorOf")}
             for time in TIMES:
                 value = at(h, fine, time)
                 row[f"dx_{time * 1e3:g}ms_um"] = None if value is None else round(value * 1e6, 5)
@@ -603,7 +649,7 @@ def goals(histories, richardsonRows, detachRows, pairedRows, runs):
                       and r["run"] == run and r["fine"] == fine), None)
         if value is None and name.endswith(MEAN):
             base = name[:-len(MEAN)]
-            times = [detach(n, run, fine) for n in [base] + [f"{base}-{p}" for p in PHASES]
+            times = [detach(n, run, fine) for n in [base] + [f"{base}-{p}" for p in ALL_PHASES]
                      if (n, run) in histories]
             return None if not times or None in times else sum(times) / len(times)
         return None if value in (None, "") else float(value)
@@ -874,18 +920,19 @@ def complete_phases(histories, committed, base, run):
     the unshifted set) has its history here: a phase mean of fewer members
     would replace the committed one with a different mean"""
     names = {r["set"] for r in committed if r["run"] == run}
-    members = [base] + [f"{base}-{p}" for p in PHASES if f"{base}-{p}" in names]
+    members = [base] + [f"{base}-{p}" for p in ALL_PHASES if f"{base}-{p}" in names]
     return all((n, run) in histories for n in members)
 
 
-def family_stats(rows, detachRows, bases, fine="upstream"):
+def family_stats(rows, detachRows, bases, fine="upstream", phases=None):
     """Per resolution of a family (bases, coarse to fine): the grid phases
-    run, the mean and sample standard deviation of the fine's x at 0.5, 1
-    and 2 ms and of its detachment time, from each set's own row (committed
-    or fresh)"""
+    run (those named in phases only, "" the unshifted one, where given), the
+    mean and sample standard deviation of the fine's x at 0.5, 1 and 2 ms and
+    of its detachment time, from each set's own row (committed or fresh)"""
     out = []
     for base in bases:
-        members = [base] + [f"{base}-{p}" for p in PHASES]
+        members = [base + suffix for suffix in [""] + [f"-{p}" for p in ALL_PHASES]
+                   if phases is None or suffix.lstrip("-") in phases]
         points = [r for r in rows if r["set"] in members and r["run"] == "attractive"
                   and r["fine"] == fine]
         times = [float(r["t_detach_ms"]) for r in detachRows if r["set"] in members
@@ -1052,7 +1099,7 @@ def paired_difference(rows, changed, base, key="dx_2ms_um", fine="upstream"):
         return next((float(r[key]) for r in rows if r["set"] == name and r["run"] == "attractive"
                      and r["fine"] == fine and r.get(key) not in (None, "")), None)
     diffs = []
-    for suffix in [""] + [f"-{p}" for p in PHASES]:
+    for suffix in [""] + [f"-{p}" for p in ALL_PHASES]:
         a, b = value(changed + suffix), value(base + suffix)
         if a is not None and b is not None:
             diffs.append((a - b) / b)
@@ -1317,7 +1364,11 @@ def analyse(runs):
     families = method_family_rows(rows, detachRows)
     write_csv(os.path.join(RESULTS, "methodConvergence.csv"), families)
     plot_method_families(families, os.path.join(RESULTS, "methodConvergence.png"))
-    finerStats = family_stats(rows, detachRows, CALIBRATED_BASES + (FINER_BASE,))
+    # Every level at the grid phases the fourth has (a phase mean over other
+    # phases would differ by the phases' scatter, not by the resolution)
+    finest = {r["set"][len(FINER_BASE):].lstrip("-") for r in rows
+              if r["set"] == FINER_BASE or r["set"].startswith(FINER_BASE + "-phase")}
+    finerStats = family_stats(rows, detachRows, CALIBRATED_BASES + (FINER_BASE,), phases=finest)
     finer = finer_level_rows(finerStats)
     if finer:
         write_csv(os.path.join(RESULTS, "finerLevel.csv"), finer)
