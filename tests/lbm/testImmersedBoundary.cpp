@@ -457,6 +457,22 @@ struct StudyRow
     double tau = 0.0, phi = 0.0, error = 0.0;
 };
 
+//- The data lines of a committed study CSV, its commas turned to spaces for
+//  reading with >>; none where the file cannot be read
+std::vector<std::string> csvRecords(const char* path)
+{
+    std::ifstream in(path);
+    std::vector<std::string> records;
+    std::string line;
+    std::getline(in, line); // the header
+    while (std::getline(in, line))
+    {
+        std::replace(line.begin(), line.end(), ',', ' ');
+        records.push_back(line);
+    }
+    return records;
+}
+
 } // namespace
 
 // tau 0.6, 1, 1.5 at phi 0.064 and 0.216 (8 cells per diameter), TRT with the
@@ -613,14 +629,11 @@ TEST(ImmersedBoundary, DISABLED_ZickHomsyStudy)
 // more than 5% there; every row present
 TEST(ImmersedBoundary, ZickHomsyStudyMeetsItsTolerances)
 {
-    std::ifstream in(FINES_ZICK_HOMSY_STUDY_CSV);
-    ASSERT_TRUE(in) << FINES_ZICK_HOMSY_STUDY_CSV;
-    std::string line;
-    std::getline(in, line);
+    const std::vector<std::string> records = csvRecords(FINES_ZICK_HOMSY_STUDY_CSV);
+    ASSERT_FALSE(records.empty()) << FINES_ZICK_HOMSY_STUDY_CSV;
     std::vector<StudyRow> rows;
-    while (std::getline(in, line))
+    for (const std::string& line : records)
     {
-        std::replace(line.begin(), line.end(), ',', ' ');
         std::istringstream f(line);
         StudyRow r;
         int cpd = 0, L = 0;
@@ -707,19 +720,16 @@ TEST(ImmersedBoundary, DISABLED_ZickHomsyPlacementStudy)
 //   0.6 and 1 (not at 1.5, where B is capped: -12% at phi 0.216)
 TEST(ImmersedBoundary, ZickHomsyPlacementStudyMeetsItsTolerances)
 {
-    std::ifstream in(FINES_ZICK_HOMSY_PLACEMENT_CSV);
-    ASSERT_TRUE(in) << FINES_ZICK_HOMSY_PLACEMENT_CSV;
+    const std::vector<std::string> records = csvRecords(FINES_ZICK_HOMSY_PLACEMENT_CSV);
+    ASSERT_FALSE(records.empty()) << FINES_ZICK_HOMSY_PLACEMENT_CSV;
     struct Row
     {
         std::string weighting;
         double offset = 0.0, tau = 0.0, phi = 0.0, shift = 0.0, error = 0.0;
     };
-    std::string line;
-    std::getline(in, line);
     std::vector<Row> rows;
-    while (std::getline(in, line))
+    for (const std::string& line : records)
     {
-        std::replace(line.begin(), line.end(), ',', ' ');
         std::istringstream f(line);
         Row r;
         int L = 0;
@@ -733,7 +743,8 @@ TEST(ImmersedBoundary, ZickHomsyPlacementStudyMeetsItsTolerances)
     std::map<std::tuple<std::string, double, double, double>, std::pair<double, double>> range;
     for (const Row& r : rows)
     {
-        auto [it, fresh] = range.try_emplace({r.weighting, r.offset, r.tau, r.phi}, r.error, r.error);
+        const auto it =
+            range.try_emplace({r.weighting, r.offset, r.tau, r.phi}, r.error, r.error).first;
         it->second = {std::min(it->second.first, r.error), std::max(it->second.second, r.error)};
     }
     for (const auto& [key, minMax] : range)
@@ -746,7 +757,10 @@ TEST(ImmersedBoundary, ZickHomsyPlacementStudyMeetsItsTolerances)
         {
             const double bound = tau < 0.7 ? 0.03 : (tau < 1.2 ? 0.06 : 0.10);
             EXPECT_LT(std::max(-low, high), bound) << where;
-            if (tau < 0.7) EXPECT_LT(high - low, 0.01) << where;
+            if (tau < 0.7)
+            {
+                EXPECT_LT(high - low, 0.01) << where;
+            }
         }
         else if (offset == 0.0)
         {
@@ -754,7 +768,9 @@ TEST(ImmersedBoundary, ZickHomsyPlacementStudyMeetsItsTolerances)
             EXPECT_LT(high - low, tau < 1.2 ? 0.01 : 0.03) << where;
         }
         else if (tau < 1.2)
+        {
             EXPECT_LT(std::max(-low, high), 0.04) << where;
+        }
     }
     EXPECT_EQ(range.size(), std::size(placementSettings)*3u*4u);
 }

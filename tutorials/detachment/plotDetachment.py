@@ -62,7 +62,10 @@ def main():
     figure(results, ["attractive", "repulsive"], ["attractive (3000 mg/L)", "repulsive (110 mg/L)"],
            "fig15_dlvo.png", "Detachment test: attractive and repulsive brine (paper Fig 15)")
     summary = os.path.join(results, "summary.json")
-    runs = json.load(open(summary))["runs"] if os.path.exists(summary) else {}
+    runs = {}
+    if os.path.exists(summary):
+        with open(summary) as f:
+            runs = json.load(f)["runs"]
     for run, methods in runs.items():
         times = [r["tumbling"]["time_s"] for r in methods.values() if r.get("tumbling")]
         if times:

@@ -109,8 +109,6 @@ def mirror_image(name):
     image = (sx, (1.0 - sz) % 1.0)
     if image == (sx, sz):
         return None
-    if image == (0.0, 0.0):
-        return base
     return next((f"{base}-{p}" for p, shift in ALL_PHASES.items()
                  if shift == image and f"{base}-{p}" in SETS), None)
 for _base in ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16",
