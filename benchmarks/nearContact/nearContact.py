@@ -405,9 +405,18 @@ def interpolate(samples, gap):
     return float("nan")
 
 
-def steady_value(case, rows):
+def lubrication_torque_balance(doc, s):
+    """The applied torque about y, where a lubrication law adds a torque the
+    time series does not record; None otherwise"""
+    applied = doc["particles"][0].get("appliedTorque")
+    return applied[1] if applied and s.lubrication != "none" else None
+
+
+def steady_value(case, rows, applied_torque=None):
     """Mean resistance over the last fifth of the run, and its relative change
-    from the fifth before."""
+    from the fifth before. The turning sphere's torque is the hydrodynamic
+    one, or applied_torque where given: the time series has no lubrication
+    torque, and in the steady state the applied torque balances both"""
     a = RADIUS
     def value(rs0, rs1):
         if case == "wallParallel":
@@ -416,7 +425,8 @@ def steady_value(case, rows):
             return F / (6 * math.pi * MU * a * U)
         if case == "wallRotation":
             W = sum(r["wy_rad_s"] for r in rs0) / len(rs0)
-            T = -sum(r["thy_N_m"] for r in rs0) / len(rs0)
+            T = (applied_torque if applied_torque is not None
+                 else -sum(r["thy_N_m"] for r in rs0) / len(rs0))
             return T / (8 * math.pi * MU * a ** 3 * W)
         U = 0.5 * sum(r0["vx_m_s"] - r1["vx_m_s"] for r0, r1 in zip(rs0, rs1)) / len(rs0)
         F = 0.5 * sum(drag(r1, "x") - drag(r0, "x") for r0, r1 in zip(rs0, rs1)) / len(rs0)
@@ -479,7 +489,7 @@ def run_case(case, s, gaps):
         elif case == "sliding":
             value, change = aligned_value(data, alignment_time(s, doc["box"]))
         else:
-            value, change = steady_value(case, data)
+            value, change = steady_value(case, data, lubrication_torque_balance(doc, s))
         measured[g] = (value, change, rc, wall)
     far_ref = reference(FAR)
     calibration = far_ref / measured[FAR][0] if far_ref == far_ref else 1.0

@@ -330,12 +330,16 @@ DragResult measureK(double phi, double Kref, double cellsPerDiameter, SolidColli
     // Across the flow nothing by symmetry where the centre sits on a node or
     // a cell centre; a quarter-cell shift breaks the lattice's mirror
     // symmetry about the sphere, which leaves a small lateral force (below
-    // 1e-6 of the drag, measured)
+    // 1e-6 of the drag, measured) and a torque about the axes across the
+    // flow (1e-5 to 0.9% of F_x a, measured: the drag's line of action
+    // passes up to 0.04 cells from the centre)
     const bool mirrored = std::abs(shift - std::round(2.0*shift)/2.0) < 1e-12;
     r.lateral = std::abs(ib.latticeForces()[0].y())/ib.latticeForces()[0].x();
     r.torque = ib.latticeTorques()[0].norm()/(ib.latticeForces()[0].x()*r.a);
-    EXPECT_LT(r.lateral, mirrored ? 1e-6 : 1e-5);
-    EXPECT_LT(r.torque, mirrored ? 1e-6 : 1e-5);
+    EXPECT_LT(r.lateral, mirrored ? 1e-6 : 1e-5) << "phi " << phi << ", tau " << tau;
+    EXPECT_LT(r.torque, mirrored ? 1e-6 : 2e-2)
+        << "phi " << phi << ", tau " << tau << ", shift " << shift << ", radius offset "
+        << radiusOffset;
     return r;
 }
 
@@ -503,8 +507,10 @@ TEST(ImmersedBoundary, ZickHomsyDragTrtFixedPermeability)
 // Noble and Torczynski's tau-1 cell at every tau: at tau 1 their B and the
 // bulk's rates; elsewhere the Darcy friction D = B/(1 - B/2) and the
 // effective tau+ - 1/2 scale as t = tau - 1/2, the effective tau- - 1/2 as
-// 1/t, so the cell's Lambda is the one it has at tau 1; a fully covered cell
-// is solid only from tau 1 on
+// 1/t, so the cell's Lambda is the one it has at tau 1. Above tau 1 the
+// weight exceeds 1 near eps = 1 (the solid term overshoots u_s, then the
+// fluid part's rates are negative) and stays below 2, where the cell's
+// momentum relaxes by the factor 1 - B, inside (-1, 1)
 TEST(ImmersedBoundary, NobleTorczynskiTau1Cell)
 {
     const double magic = trtMagicDefault;
@@ -525,7 +531,7 @@ TEST(ImmersedBoundary, NobleTorczynskiTau1Cell)
         EXPECT_NEAR(one.omega, 1.0, 1e-12) << "eps " << eps;
         EXPECT_NEAR(one.omegaMinus, trtOmegaMinus(1.0, magic), 1e-12) << "eps " << eps;
         const Effective e1 = effective(eps, 1.0);
-        for (const double tau : {0.51, 0.6, 0.8})
+        for (const double tau : {0.51, 0.6, 0.8, 1.5, 3.0})
         {
             const double t = tau - 0.5;
             EXPECT_NEAR(friction(nobleTorczynskiTau1Weight(eps, tau))/t,
@@ -537,22 +543,25 @@ TEST(ImmersedBoundary, NobleTorczynskiTau1Cell)
                         (e1.tauPlus - 0.5)*(e1.tauMinus - 0.5), 1e-9)
                 << "eps " << eps << ", tau " << tau << ": the cell's Lambda";
         }
-        EXPECT_LE(nobleTorczynskiTau1Weight(eps, 3.0), 1.0);
+        EXPECT_LT(nobleTorczynskiTau1Weight(eps, 100.0), 2.0);
     }
-    // Fully covered: D = 4 t, B = 4 t/(1 + 2 t): 1/3 at tau 0.6, 1 at tau 1
+    // Fully covered: D = 4 t, B = 4 t/(1 + 2 t): 1/3 at tau 0.6, 1 at tau 1,
+    // 4/3 at tau 1.5; eps 0.9 at tau 1.5: B1 = 3/4, D = 12/5, B = 12/11
     EXPECT_NEAR(nobleTorczynskiTau1Weight(1.0, 0.6), 1.0/3.0, 1e-15);
     EXPECT_NEAR(nobleTorczynskiTau1Weight(1.0, 1.0), 1.0, 1e-15);
-    EXPECT_DOUBLE_EQ(nobleTorczynskiTau1Weight(0.9, 1.5), 1.0);
+    EXPECT_NEAR(nobleTorczynskiTau1Weight(1.0, 1.5), 4.0/3.0, 1e-15);
+    EXPECT_NEAR(nobleTorczynskiTau1Weight(0.9, 1.5), 12.0/11.0, 1e-15);
     EXPECT_DOUBLE_EQ(partialWeight(PartialWeighting::nobleTorczynskiTau1, 0.3, 0.7),
                      nobleTorczynskiTau1Weight(0.3, 0.7));
 }
 
 // With Noble and Torczynski's tau-1 cell at every tau, the TRT array drag
 // moves by 0.3 and 2.0 points from tau 1 to 0.6 (measured: -12.7, -13.0%
-// at phi 0.064; -23.7, -25.7% at phi 0.216) and by 1.0 and 3.1 points to tau
-// 1.5 (-14.0, -28.7%; the cap at B = 1 ends the invariance there), against
-// 4.6, 9.1 and 5.1, 8.7 points with Noble and Torczynski's weighting. tau 1
-// is theirs exactly. 8 cells per diameter, bounce-back operator
+// at phi 0.064; -23.7, -25.7% at phi 0.216) and by 0.4 and 2.3 points to tau
+// 1.5 (-13.4, -27.9%; with the weight capped at 1 it was 1.0 and 3.1),
+// against 4.6, 9.1 and 5.1, 8.7 points with Noble and Torczynski's
+// weighting. tau 1 is theirs exactly. 8 cells per diameter, bounce-back
+// operator
 TEST(ImmersedBoundary, ZickHomsyDragTrtNobleTorczynskiTau1IsTauInvariant)
 {
     std::printf("Zick & Homsy drag, TRT, bounce-back, Noble-Torczynski tau-1 cells, 8 cells per "
@@ -576,8 +585,8 @@ TEST(ImmersedBoundary, ZickHomsyDragTrtNobleTorczynskiTau1IsTauInvariant)
         const DragResult nt = measureK(ref.phi, ref.K, 8, SolidCollision::bounceBackNonEquilibrium,
                                        1.0, CollisionKind::trt, PartialWeighting::nobleTorczynski);
         EXPECT_NEAR(error[1], nt.K/ref.K - 1.0, 1e-9) << "tau 1 is Noble and Torczynski's";
-        EXPECT_NEAR(error[0], error[1], 0.04) << "phi " << ref.phi;
-        EXPECT_NEAR(error[2], error[1], 0.06) << "phi " << ref.phi;
+        EXPECT_NEAR(error[0], error[1], 0.03) << "phi " << ref.phi;
+        EXPECT_NEAR(error[2], error[1], 0.03) << "phi " << ref.phi;
     }
 }
 
@@ -715,9 +724,9 @@ TEST(ImmersedBoundary, DISABLED_ZickHomsyPlacementStudy)
 //   (0.56 at tau 1, 0.38 at 1.5) turns the cells past that coverage solid, a
 //   staircase that moves with the placement;
 // - Noble and Torczynski's tau-1 cells: within 0.4 points over the
-//   placements at tau 0.6 and 1 (2.3 at 1.5), low by 10-31% (a small sphere);
-//   their coverage a quarter cell wider than the sphere: within 3.7% at tau
-//   0.6 and 1 (not at 1.5, where B is capped: -12% at phi 0.216)
+//   placements at every tau, low by 10-28% (a small sphere); their coverage
+//   a quarter cell wider than the sphere: within 3.7% at tau 0.6 and 1 and
+//   2.4% at 1.5 up to phi 0.125 (phi 0.216 at tau 1.5: -6.3%)
 TEST(ImmersedBoundary, ZickHomsyPlacementStudyMeetsItsTolerances)
 {
     const std::vector<std::string> records = csvRecords(FINES_ZICK_HOMSY_PLACEMENT_CSV);
@@ -765,11 +774,11 @@ TEST(ImmersedBoundary, ZickHomsyPlacementStudyMeetsItsTolerances)
         else if (offset == 0.0)
         {
             EXPECT_LT(high, -0.05) << where;
-            EXPECT_LT(high - low, tau < 1.2 ? 0.01 : 0.03) << where;
+            EXPECT_LT(high - low, 0.01) << where;
         }
-        else if (tau < 1.2)
+        else
         {
-            EXPECT_LT(std::max(-low, high), 0.04) << where;
+            EXPECT_LT(std::max(-low, high), tau < 1.2 || phi < 0.2 ? 0.04 : 0.07) << where;
         }
     }
     EXPECT_EQ(range.size(), std::size(placementSettings)*3u*4u);

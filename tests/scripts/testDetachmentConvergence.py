@@ -235,15 +235,19 @@ check(paired["pairs"] == 2 and abs(paired["pairedDifference"] - 0.2) < 1e-9
       and abs(paired["std_pairedDifference"] - math.sqrt(0.02)) < 1e-4,
       f"paired difference of +10% and +30%: {paired}")
 check(paired["worstPairedDifference"] == 0.3, f"the worst pair of +10% and +30%: {paired}")
-# The tau spread's goal is the worst pair's, per weighting
+# The tau spread's goal is the worst pair's, per weighting and tau
 tauGoals = dc.tau_goals([{"set": "lbm-trtNT1-corrected-8-tau0.6", "pairs": 3,
                           "worst_difference_2ms": -0.06, "worst_difference_tDetach": 0.01},
+                         {"set": "lbm-trtNT1-corrected-8-tau1.5", "pairs": 4,
+                          "worst_difference_2ms": 0.04, "worst_difference_tDetach": -0.02},
                          {"set": "lbm-bgk-corrected-8", "pairs": 1,
                           "worst_difference_2ms": 0.5, "worst_difference_tDetach": 0.1}])
-check(sorted(v["met"] for v in tauGoals.values()) == [False, True] and len(tauGoals) == 2
-      and all(v["pairs"] == 3 for v in tauGoals.values())
+check(sorted(v["met"] for v in tauGoals.values()) == [False, True, True, True]
+      and len(tauGoals) == 4
       and abs(tauGoals["tau 0.6 vs 1 at 8 cells, Noble and Torczynski's tau-1 cells, "
-                       "x at 2 ms"]["measured"] - 0.06) < 1e-12,
+                       "x at 2 ms"]["measured"] - 0.06) < 1e-12
+      and tauGoals["tau 1.5 vs 1 at 8 cells, Noble and Torczynski's tau-1 cells, "
+                   "detachment time"]["pairs"] == 4,
       f"tau goals from the paired table: {tauGoals}")
 
 # A finished set's history and summary are archived, and read from the

@@ -106,15 +106,6 @@ void readCollision(const SceneSection& f, FluidSettings& s)
                                      "rates and needs fluid.collision \"trt\"; the collision "
                                      "is \"bgk\"");
         }
-        // Above tau 1 the weight is capped at 1 from eps = 6/7 at tau 1.5: the
-        // cells of a sub-cell gap turn solid and glue the surfaces (the
-        // detachment's fines stop)
-        if (s.solidWeighting == PartialWeighting::nobleTorczynskiTau1 && s.units.tau > 1.0)
-        {
-            f.fail("solidWeighting", "\"nobleTorczynskiTau1\" holds Noble and Torczynski's "
-                                     "tau-1 cells for tau <= 1 only; fluid.tau is "
-                                         + format(s.units.tau));
-        }
         if (s.solidWeighting == PartialWeighting::nobleTorczynskiTau1
             && s.collision != SolidCollision::bounceBackNonEquilibrium)
         {

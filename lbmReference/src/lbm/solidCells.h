@@ -113,15 +113,19 @@ inline double fixedPermeabilityWeight(double eps, double tau)
 //  reversed, B = 4 t/(1 + 2 t)). At tau 1 this is Noble and Torczynski's cell
 //  exactly, so everything calibrated there (the near-contact cut-offs)
 //  holds, and a sub-cell gap stays as open as it is there (the
-//  fixed-permeability weighting closes it). Above tau 1, B is capped at 1
-//  near eps = 1, where the invariance ends. Each part is needed: the weight
-//  alone moves the drag the other way (lbmReference/README.md).
+//  fixed-permeability weighting closes it). Above tau 1, B exceeds 1 near
+//  eps = 1 (4/3 fully covered at tau 1.5): the cell's momentum relative to
+//  the sphere then relaxes by the factor 1 - B, inside (-1, 1) for every
+//  B = D/(1 + D/2) < 2, and the fluid part's rates come out negative; capped
+//  at 1, those cells would turn solid and close a sub-cell gap. Each part is
+//  needed: the weight alone moves the drag the other way
+//  (lbmReference/README.md).
 inline double nobleTorczynskiTau1Weight(double eps, double tau)
 {
     const double B1 = noblePartialWeight(std::min(eps, 1.0), 1.0);
     if (tau == 1.0) return B1;
     const double D = 2.0 * (tau - 0.5) * B1 / (1.0 - 0.5 * B1);
-    return std::min(1.0, D / (1.0 + 0.5 * D));
+    return D / (1.0 + 0.5 * D);
 }
 
 //- The rates the fluid part (1 - B) of a nobleTorczynskiTau1 cell collides
@@ -130,7 +134,7 @@ inline double nobleTorczynskiTau1Weight(double eps, double tau)
 inline RelaxationRates nobleTorczynskiTau1Rates(double eps, double tau, double magic)
 {
     const double B = nobleTorczynskiTau1Weight(eps, tau);
-    if (!(B < 1.0)) return {1.0 / tau, trtOmegaMinus(tau, magic)};
+    if (B == 1.0) return {1.0 / tau, trtOmegaMinus(tau, magic)};
     const double t = tau - 0.5;
     const double B1 = noblePartialWeight(std::min(eps, 1.0), 1.0);
     const double tauPlus1 = 1.0 / (1.0 - B1);

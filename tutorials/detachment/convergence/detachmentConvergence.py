@@ -57,8 +57,8 @@ GOAL = 0.05
 
 # name: (method, cells per diameter, tau, collision (bgk, trt with Noble &
 # Torczynski's weighting, trtFP with the fixed-permeability weighting, trtNT1
-# with Noble and Torczynski's tau-1 cells at every tau (tau <= 1; at tau 1
-# it is trt)),
+# with Noble and Torczynski's tau-1 cells at every tau (at tau 1 it is
+# trt)),
 # lubrication, DEM step factor)
 SETS = {
     "lbm-trt-corrected-8": ("lbm", 8, 1.0, "trt", "corrected", 1),
@@ -67,6 +67,7 @@ SETS = {
     "lbm-trt-corrected-8-halfDemStep": ("lbm", 8, 1.0, "trt", "corrected", 2),
     "lbm-trtFP-corrected-8": ("lbm", 8, 1.0, "trtFP", "corrected", 1),
     "lbm-trtNT1-corrected-8-tau0.6": ("lbm", 8, 0.6, "trtNT1", "corrected", 1),
+    "lbm-trtNT1-corrected-8-tau1.5": ("lbm", 8, 1.5, "trtNT1", "corrected", 1),
     "lbm-bgk-paper-8": ("lbm", 8, 1.0, "bgk", "paper", 1),
     "lbm-bgk-paper-8-tau0.6": ("lbm", 8, 0.6, "bgk", "paper", 1),
     "lbm-bgk-corrected-8": ("lbm", 8, 1.0, "bgk", "corrected", 1),
@@ -114,7 +115,7 @@ def mirror_image(name):
 for _base in ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16",
               "lbm-trt-corrected-20",
               "lbm-trt-corrected-8-tau0.6", "lbm-trt-corrected-8-tau1.5",
-              "lbm-trtNT1-corrected-8-tau0.6"):
+              "lbm-trtNT1-corrected-8-tau0.6", "lbm-trtNT1-corrected-8-tau1.5"):
     for _phase, _shift in PHASES.items():
         SETS[f"{_base}-{_phase}"] = SETS[_base] + (_shift,)
 # The corrected law's tangential cut-off calibrated against Chaoui &
@@ -1115,6 +1116,7 @@ PAIRS = ([(c, c.replace("-tangential0.15", "")) for c in CALIBRATED_BASES]
          + [("lbm-trt-corrected-8-tau0.6", "lbm-trt-corrected-8"),
             ("lbm-trt-corrected-8-tau1.5", "lbm-trt-corrected-8"),
             ("lbm-trtNT1-corrected-8-tau0.6", "lbm-trt-corrected-8"),
+            ("lbm-trtNT1-corrected-8-tau1.5", "lbm-trt-corrected-8"),
             ("lbm-bgk-corrected-8", "lbm-trt-corrected-8"),
             ("lbm-bgk-paper-8", "lbm-trt-corrected-8"),
             ("lbm-trt-corrected-8-widened0.4", "lbm-trt-corrected-8-tangential0.15"),
@@ -1142,11 +1144,12 @@ def paired_rows(rows, detachRows):
     return out
 
 
-#: The tau spread's goal, per partial-cell weighting: tau 0.6 against tau 1
-#: at 8 cells per diameter, pair by pair (the grid phase's scatter, 12% of a
-#: single run, would otherwise hide a 5% goal)
-TAU_PAIRS = {"lbm-trt-corrected-8-tau0.6": "Noble and Torczynski's weighting",
-             "lbm-trtNT1-corrected-8-tau0.6": "Noble and Torczynski's tau-1 cells"}
+#: The tau spread's goal, per partial-cell weighting: tau 0.6 (and 1.5)
+#: against tau 1 at 8 cells per diameter, pair by pair (the grid phase's
+#: scatter, 12% of a single run, would otherwise hide a 5% goal)
+TAU_PAIRS = {"lbm-trt-corrected-8-tau0.6": ("0.6", "Noble and Torczynski's weighting"),
+             "lbm-trtNT1-corrected-8-tau0.6": ("0.6", "Noble and Torczynski's tau-1 cells"),
+             "lbm-trtNT1-corrected-8-tau1.5": ("1.5", "Noble and Torczynski's tau-1 cells")}
 
 
 def tau_goals(pairedRows):
@@ -1154,13 +1157,13 @@ def tau_goals(pairedRows):
     pair's difference on x at 2 ms and on the detachment time"""
     out = {}
     for row in pairedRows:
-        label = TAU_PAIRS.get(row["set"])
+        tau, label = TAU_PAIRS.get(row["set"], (None, None))
         for key, column in (("x at 2 ms", "worst_difference_2ms"),
                             ("detachment time", "worst_difference_tDetach")):
             if label is None or row.get(column) in (None, ""):
                 continue
             worst = abs(float(row[column]))
-            out[f"tau 0.6 vs 1 at 8 cells, {label}, {key}"] = {
+            out[f"tau {tau} vs 1 at 8 cells, {label}, {key}"] = {
                 "measured": worst, "goal": GOAL, "met": worst <= GOAL,
                 "pairs": int(row["pairs"])}
     return out
