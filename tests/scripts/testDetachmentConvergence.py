@@ -71,12 +71,12 @@ for axis in (0, 1):
     counts = {q: sum(1 for s in shifts if s[axis] == q) for q in (0.0, 0.25, 0.5, 0.75)}
     check(set(counts.values()) == {2}, f"each shift twice along axis {axis}: {counts}")
 for phase in dc.MORE_PHASES:
-    for base in dc.CALIBRATED_BASES:
+    for base in dc.CALIBRATED_BASES + (dc.FINER_BASE,):
         name = f"{base}-{phase}"
         check(name in dc.SETS and dc.SETS[name][6] == dc.MORE_PHASES[phase]
               and dc.TANGENTIAL_CUTOFF[name] == 0.15, f"{name}: the family's law at its shift")
-    check(f"{dc.FINER_BASE}-{phase}" not in dc.SETS and f"lbm-trt-corrected-8-{phase}" not in dc.SETS,
-          f"{phase}: only the reference family at 8, 12 and 16 cells")
+    check(f"lbm-trt-corrected-8-{phase}" not in dc.SETS,
+          f"{phase}: only the reference family at 8, 12, 16 and 20 cells")
 
 # The z mirror: (1/4, 1/4) is (1/4, 3/4) mirrored about the fines' plane,
 # (3/4, 3/4) is (3/4, 1/4); the phases with z shift 0 or 1/2 are their own
@@ -221,6 +221,12 @@ check(noisy["order_12_16_20"] is None and noisy["relative_20_vs_extrapolated"] i
       and abs(noisy["phaseNoise20"] - 0.04) < 1e-4
       and "20 vs extrapolated (12, 16, 20), x at 2 ms" not in dc.finer_goals([noisy]),
       f"a 16-to-20 step inside the phase noise: {noisy}")
+# The step's noise is the difference's: the lattice's 8-phase means at 12,
+# 16 and 20 cells (0.704, 0.640, 0.595 um; noise 0.045 at 16, 0.030 at 20)
+# step by 0.044, above the 20-cell noise but inside the two together
+check(dc.resolved_order(0.704, 0.640, 0.595, (0.045, 0.030)) is None
+      and dc.resolved_order(0.704, 0.640, 0.595, (0.0, 0.030)) is not None,
+      "a 16-to-20 step inside the noise of the difference of the two means")
 check(dc.finer_level_rows(dc.family_stats(series[:3], familyTimes[:3], fourLevels)) == [],
       "no fourth-level rows without the 20-cell level")
 

@@ -85,7 +85,7 @@ SETS = {
 # With them, tau 0.6 and 1.5 at every grid phase of 8 cells per diameter:
 # the tau spread paired phase by phase, free of the grid phase's scatter
 PHASES = {"phase1": (0.5, 0.5), "phase2": (0.25, 0.75), "phase3": (0.75, 0.25)}
-# Four more for the reference family at 8, 12 and 16 cells per diameter: the
+# Four more for the reference family at 8, 12, 16 and 20 cells per diameter: the
 # complementary Latin square (the eight phases cover half of the 4 x 4
 # sub-cell grid, each x and each z shift twice), halving the variance of the
 # phase means that the goals and the Richardson value are built on
@@ -132,7 +132,7 @@ for _base in CALIBRATED_BASES + (FINER_BASE,):
     for _suffix in [""] + [f"-{p}" for p in PHASES]:
         SETS[_base + _suffix] = SETS[_base.replace("-tangential0.15", "") + _suffix]
         TANGENTIAL_CUTOFF[_base + _suffix] = 0.15
-for _base in CALIBRATED_BASES:
+for _base in CALIBRATED_BASES + (FINER_BASE,):
     for _phase, _shift in MORE_PHASES.items():
         SETS[f"{_base}-{_phase}"] = SETS[_base] + (_shift,)
         TANGENTIAL_CUTOFF[f"{_base}-{_phase}"] = 0.15
@@ -980,10 +980,13 @@ def richardson_curve(limit, f16, p, cells):
 
 def resolved_order(f12, f16, f20, noise, cells=(12, 16, 20)):
     """observed_order of the three where they converge monotonically and the
-    finest step is larger than the finest level's grid-phase noise; None
-    otherwise (a step inside the noise sets no order: its ratio to the step
-    before can be anything the noise allows)"""
-    if abs(f20 - f16) <= noise:
+    finest step is larger than its noise, that of the difference of the two
+    finest phase means (noise: twice the standard error of each, coarse to
+    fine; one number for both); None otherwise (a step inside the noise
+    sets no order: its ratio to the step before can be anything the noise
+    allows)"""
+    n16, n20 = noise if isinstance(noise, (tuple, list)) else (noise, noise)
+    if abs(f20 - f16) <= math.hypot(n16, n20):
         return None
     return observed_order(f12, f16, f20, cells)
 
@@ -1005,8 +1008,10 @@ def finer_level_rows(stats):
         if None in values:
             continue
         p, limit, _ = richardson(*values[:3])
-        noise = finest_noise([r.get(std) for r in stats], [r["phases"] for r in stats])
-        q = resolved_order(*values[1:], noise, cells=(12, 16, 20))
+        stds, counts = [r.get(std) for r in stats], [r["phases"] for r in stats]
+        noise = finest_noise(stds, counts)
+        q = resolved_order(*values[1:], (finest_noise(stds[:3], counts[:3]), noise),
+                           cells=(12, 16, 20))
         limit20, gci = extrapolate(*values[1:], q, cells=(12, 16, 20))
         predicted = None if p is None else richardson_curve(limit, values[2], p, 20.0)
         out.append({"quantity": label, "value8": values[0], "value12": values[1],
