@@ -205,7 +205,6 @@ struct DragResult
     double balance = 0.0; // drag / (G sum (1 - B))
     double flux = 0.0;    // mass flux through the face at the box's edge / (rho U L^2)
     double lateral = 0.0; // |F_y| / F_x
-    double torque = 0.0;  // |T| / (F_x a)
     double seconds = 0.0;
 };
 
@@ -335,9 +334,9 @@ DragResult measureK(double phi, double Kref, double cellsPerDiameter, SolidColli
     // passes up to 0.04 cells from the centre)
     const bool mirrored = std::abs(shift - std::round(2.0*shift)/2.0) < 1e-12;
     r.lateral = std::abs(ib.latticeForces()[0].y())/ib.latticeForces()[0].x();
-    r.torque = ib.latticeTorques()[0].norm()/(ib.latticeForces()[0].x()*r.a);
+    const double torque = ib.latticeTorques()[0].norm()/(ib.latticeForces()[0].x()*r.a);
     EXPECT_LT(r.lateral, mirrored ? 1e-6 : 1e-5) << "phi " << phi << ", tau " << tau;
-    EXPECT_LT(r.torque, mirrored ? 1e-6 : 2e-2)
+    EXPECT_LT(torque, mirrored ? 1e-6 : 2e-2)
         << "phi " << phi << ", tau " << tau << ", shift " << shift << ", radius offset "
         << radiusOffset;
     return r;

@@ -224,8 +224,8 @@ check(noisy["order_12_16_20"] is None and noisy["relative_20_vs_extrapolated"] i
 # The step's noise is the difference's: the lattice's 8-phase means at 12,
 # 16 and 20 cells (0.704, 0.640, 0.595 um; noise 0.045 at 16, 0.030 at 20)
 # step by 0.044, above the 20-cell noise but inside the two together
-check(dc.resolved_order(0.704, 0.640, 0.595, (0.045, 0.030)) is None
-      and dc.resolved_order(0.704, 0.640, 0.595, (0.0, 0.030)) is not None,
+check(dc.resolved_order(0.704, 0.640, 0.595, 0.045, 0.030) is None
+      and dc.resolved_order(0.704, 0.640, 0.595, 0.0, 0.030) is not None,
       "a 16-to-20 step inside the noise of the difference of the two means")
 check(dc.finer_level_rows(dc.family_stats(series[:3], familyTimes[:3], fourLevels)) == [],
       "no fourth-level rows without the 20-cell level")

@@ -234,8 +234,7 @@ void SolidCells::computeSlot(std::size_t k, const std::vector<ImmersedSphere>& s
     // At tau 1 the tau-1 cell is Noble and Torczynski's: the bulk's rates and
     // force, the same bits as their weighting
     sc.ownRates = weighting_ == PartialWeighting::nobleTorczynskiTau1
-                  && lattice_.collision() == CollisionKind::trt && sc.B != 1.0
-                  && lattice_.tau() != 1.0;
+                  && lattice_.collision() == CollisionKind::trt && lattice_.tau() != 1.0;
     if (sc.ownRates)
     {
         sc.rates = nobleTorczynskiTau1Rates(eps, lattice_.tau(), lattice_.magic());

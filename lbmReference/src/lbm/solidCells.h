@@ -130,7 +130,8 @@ inline double nobleTorczynskiTau1Weight(double eps, double tau)
 
 //- The rates the fluid part (1 - B) of a nobleTorczynskiTau1 cell collides
 //  with under TRT, so that its effective rates are those above (magic: the
-//  bulk's Lambda); the bulk's rates where the cell is solid (B = 1)
+//  bulk's Lambda); the bulk's rates where B = 1 and the fluid part has no
+//  weight
 inline RelaxationRates nobleTorczynskiTau1Rates(double eps, double tau, double magic)
 {
     const double B = nobleTorczynskiTau1Weight(eps, tau);

@@ -129,11 +129,9 @@ CALIBRATED_BASES = tuple(f"{base}-tangential0.15" for base in
 # Richardson value that 8, 12 and 16 give
 FINER_BASE = "lbm-trt-corrected-20-tangential0.15"
 for _base in CALIBRATED_BASES + (FINER_BASE,):
-    for _suffix in [""] + [f"-{p}" for p in PHASES]:
-        SETS[_base + _suffix] = SETS[_base.replace("-tangential0.15", "") + _suffix]
-        TANGENTIAL_CUTOFF[_base + _suffix] = 0.15
-for _base in CALIBRATED_BASES + (FINER_BASE,):
-    for _phase, _shift in MORE_PHASES.items():
+    SETS[_base] = SETS[_base.replace("-tangential0.15", "")]
+    TANGENTIAL_CUTOFF[_base] = 0.15
+    for _phase, _shift in ALL_PHASES.items():
         SETS[f"{_base}-{_phase}"] = SETS[_base] + (_shift,)
         TANGENTIAL_CUTOFF[f"{_base}-{_phase}"] = 0.15
 # resolvedDemFoam with the case's law, compared with the reference
@@ -978,15 +976,13 @@ def richardson_curve(limit, f16, p, cells):
     return limit + (f16 - limit) * (16.0 / cells) ** p
 
 
-def resolved_order(f12, f16, f20, noise, cells=(12, 16, 20)):
+def resolved_order(f12, f16, f20, noise16, noise20, cells=(12, 16, 20)):
     """observed_order of the three where they converge monotonically and the
     finest step is larger than its noise, that of the difference of the two
-    finest phase means (noise: twice the standard error of each, coarse to
-    fine; one number for both); None otherwise (a step inside the noise
-    sets no order: its ratio to the step before can be anything the noise
-    allows)"""
-    n16, n20 = noise if isinstance(noise, (tuple, list)) else (noise, noise)
-    if abs(f20 - f16) <= math.hypot(n16, n20):
+    finest phase means (noise16, noise20: twice the standard error of each);
+    None otherwise (a step inside the noise sets no order: its ratio to the
+    step before can be anything the noise allows)"""
+    if abs(f20 - f16) <= math.hypot(noise16, noise20):
         return None
     return observed_order(f12, f16, f20, cells)
 
@@ -1010,8 +1006,7 @@ def finer_level_rows(stats):
         p, limit, _ = richardson(*values[:3])
         stds, counts = [r.get(std) for r in stats], [r["phases"] for r in stats]
         noise = finest_noise(stds, counts)
-        q = resolved_order(*values[1:], (finest_noise(stds[:3], counts[:3]), noise),
-                           cells=(12, 16, 20))
+        q = resolved_order(*values[1:], finest_noise(stds[:3], counts[:3]), noise)
         limit20, gci = extrapolate(*values[1:], q, cells=(12, 16, 20))
         predicted = None if p is None else richardson_curve(limit, values[2], p, 20.0)
         out.append({"quantity": label, "value8": values[0], "value12": values[1],
