@@ -326,11 +326,28 @@ check(taus[("trt", 0.6, "fhx_N")]["phases"] == 2
       and abs(taus[("trtNT1", 0.6, "fhx_N")]["difference"] - 0.5) < 1e-12
       and taus[("trt", 0.6, "fhy_N")]["difference"] == 0.0,
       f"pocket-force tau table: {taus}")
+# A bed sphere touches a fine within 5% of its radius, across the periodic x
+# and not across the wall's y
+box = {"lo": [0.0, 0.0, 0.0], "hi": [10.0, 10.0, 10.0],
+       "boundaries": ["periodic", "wall", "periodic"]}
+pocket = {"box": box, "particles": [
+    {"id": 21, "position": [0.5, 5.0, 5.0], "radius": 1.0},
+    {"id": 1, "fixed": True, "position": [2.52, 5.0, 5.0], "radius": 1.0},
+    {"id": 2, "fixed": True, "position": [8.5, 5.0, 5.0], "radius": 1.0},
+    {"id": 3, "fixed": True, "position": [0.5, 7.2, 5.0], "radius": 1.0},
+    {"id": 4, "fixed": True, "position": [0.5, 5.0, 7.04], "radius": 1.0},
+    {"id": 5, "fixed": True, "position": [0.5, 8.99, 5.0], "radius": 1.0}]}
+check(pf.touching(pocket, 21) == [1, 2, 4], f"pocket-force touching: {pf.touching(pocket, 21)}")
+check(pf.study_set(12, "phase6") == "lbm-trt-corrected-12-tangential0.15-phase6"
+      and pf.study_set(12, "phase3") == "lbm-trt-corrected-12-phase3"
+      and all(pf.study_set(n, ph) in dc.SETS for n in (8, 12, 16) for ph in pf.PHASES),
+      "pocket-force sets of the eight phases")
 check(pf.run_folder(8, "phase2", 0.6, "trtNT1").endswith("8-tau0.6-trtNT1-phase2")
       and pf.run_folder(12, "phase0").endswith("12-phase0")
       and pf.study_set(8, "phase0", 0.6, "trtNT1") in dc.SETS,
       "pocket-force run folders and sets")
 table = os.path.join(STUDY, "results", "pocketForce.csv")
+mirrors = {}
 if os.path.exists(table):
     with open(table) as f:
         for r in csv.DictReader(f):
@@ -338,6 +355,30 @@ if os.path.exists(table):
             # 1.8e-3 at most; tau 0.6 and 1 below 3.4e-4)
             check(float(r["lastChange"]) < 2e-3 and float(r["fhx_N"]) > 0,
                   f"pocketForce.csv: a run not steady or a fine pushed upstream: {r}")
+            # Each fine sits on four bed spheres
+            check(r.get("touching") in (None, "", "4"), f"pocketForce.csv: touching: {r}")
+            mirrors.setdefault((r["collision"], r["tau"], r["cells"], r["fine"]), {})[
+                r["phase"]] = float(r["fhx_N"])
+    # Phases 4 and 5 are the mirror images of 2 and 3 (z about the fines'
+    # plane): the same drag
+    for key, by_phase in mirrors.items():
+        for phase, image in (("phase4", "phase2"), ("phase5", "phase3")):
+            if phase in by_phase and image in by_phase:
+                check(abs(by_phase[phase] / by_phase[image] - 1.0) < 1e-6,
+                      f"pocketForce.csv: {key} {phase} is not {image} mirrored")
+summary_table = os.path.join(STUDY, "results", "pocketForceSummary.csv")
+if os.path.exists(summary_table):
+    with open(summary_table) as f:
+        by = {(r["fine"], r["component"], r["cells"]): r for r in csv.DictReader(f)}
+    # The grid phase moves the fine's drag; the pocket's (the fine and the bed
+    # spheres it touches) hardly: the phase redistributes the pocket's drag
+    for cells in ("8", "12", "16"):
+        fine = by.get(("upstream", "fhx_N", cells))
+        pocket = by.get(("upstream", "fhx_pocket_N", cells))
+        if fine and pocket:
+            spread, fine_spread = float(pocket["relStd"]), float(fine["relStd"])
+            check(int(pocket["phases"]) == 8 and spread < fine_spread / 3,
+                  f"pocketForceSummary.csv at {cells} cells: {fine} {pocket}")
 
 # The committed tangential cut-off table: each resolution's mean is that of
 # its sets' rows in convergence.csv

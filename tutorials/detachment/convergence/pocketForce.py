@@ -3,26 +3,27 @@
 resolution and sub-cell grid phase: is the detachment's grid-phase scatter
 already in the force that starts it?
 
-Usage: convergence/pocketForce [-cells "8 12 16"] [-phases "phase0 phase1 ..."]
+Usage: convergence/pocketForce [-cells "8 12 16"] [-phases "phase0 ... phase7"]
                                [-tau "1 0.6 ..."] [-collision trt|trtNT1] [-end T]
                                [-analyse-only]
 
 Each (resolution, phase) builds the attractive case with ../Allrun and the
 settings of the convergence study's set lbm-trt-corrected-N[-phaseK] (TRT,
 Noble & Torczynski's weighting, the corrected lubrication, the grid shift of
-the phase; phase0 the unshifted set), holds both fines in place
-(lockTranslation; rotation is locked in the case) and runs lbmDem until the
-channel flow is steady (default 3e-4 s: 7 times the slowest viscous mode's
-H^2 / (pi^2 nu) = 4e-5 s). -tau runs the study's tau sets
+the phase; phase0 the unshifted set; phases 4-7 the reference family's
+lbm-trt-corrected-N-tangential0.15-phaseK, the same held state), holds both
+fines in place (lockTranslation; rotation is locked in the case) and runs
+lbmDem until the channel flow is steady (default 3e-4 s: 7 times the slowest
+viscous mode's H^2 / (pi^2 nu) = 4e-5 s). -tau runs the study's tau sets
 (lbm-trt-corrected-8-tau0.6[-phaseK], ...) instead, -collision trtNT1 its sets
 with Noble and Torczynski's tau-1 permeability held
-(lbm-trtNT1-corrected-8-tau0.6, ...). The fines' hydrodynamic
-force at the end, and its change over the last tenth of the run (how steady
-it is), go to
+(lbm-trtNT1-corrected-8-tau0.6, ...). The fines' hydrodynamic force at the
+end, its change over the last tenth of the run (how steady it is), and the
+force along the flow on the bed spheres each fine touches and on its pocket
+(the fine with them) go to
     results/pocketForce.csv          per collision, tau, resolution, phase and
-                                     fine (the
-                                     committed rows of runs not made this
-                                     time are kept)
+                                     fine (the committed rows of runs not
+                                     made this time are kept)
     results/pocketForceSummary.csv   per fine, component and resolution at
                                      tau 1 (trt): the phase mean, standard deviation
                                      and count; the Richardson value of the
@@ -50,15 +51,26 @@ import detachmentConvergence as study
 HERE = study.HERE
 RESULTS = study.RESULTS
 RUNS = os.path.join(RESULTS, "pocketForce")
-PHASES = ("phase0",) + tuple(study.PHASES)
+PHASES = ("phase0",) + tuple(study.ALL_PHASES)
 FINE_IDS = {21: "upstream", 22: "downstream"}
 COMPONENTS = ("fhx_N", "fhy_N")
+# The force along the flow on the bed spheres a fine touches, and on the
+# pocket (the fine with them): where the fine's drag goes as the grid phase
+# changes
+POCKET_COMPONENTS = ("fhx_touching_N", "fhx_pocket_N")
+# A bed sphere touches a fine when their surfaces are this close (relative to
+# the fine's radius; the case's gap is 20 nm, 1e-2 of it)
+TOUCHING_GAP = 0.05
 
 
 def study_set(cells, phase, tau=1.0, collision="trt"):
     """The convergence study's set of this resolution, grid phase (phase0 its
-    unshifted set), tau and collision"""
+    unshifted set), tau and collision: phases 4-7 from the reference family
+    (the tangential cut-off, all the two families differ in, acts on a moving
+    fine only)"""
     base = f"lbm-{collision}-corrected-{cells}" + ("" if tau == 1.0 else f"-tau{tau:g}")
+    if phase in study.MORE_PHASES:
+        base += "-tangential0.15"
     return base if phase == "phase0" else f"{base}-{phase}"
 
 
@@ -107,20 +119,50 @@ def run_held(cells, phase, tau, collision, end):
     return folder
 
 
+def touching(scene, fine_id):
+    """The ids of the fixed spheres within TOUCHING_GAP of the fine (nearest
+    periodic image along the periodic axes)"""
+    box = scene["box"]
+    length = [h - lo for h, lo in zip(box["hi"], box["lo"])]
+    by_id = {p["id"]: p for p in scene["particles"]}
+    fine = by_id[fine_id]
+    out = []
+    for p in scene["particles"]:
+        if not p.get("fixed"):
+            continue
+        d = [a - b for a, b in zip(p["position"], fine["position"])]
+        for k, kind in enumerate(box["boundaries"]):
+            if kind == "periodic":
+                d[k] -= length[k] * round(d[k] / length[k])
+        gap = math.sqrt(sum(c * c for c in d)) - p["radius"] - fine["radius"]
+        if gap < TOUCHING_GAP * fine["radius"]:
+            out.append(p["id"])
+    return out
+
+
 def forces(folder):
     """Per fine: the force components at the last output and their largest
-    relative change over the last tenth of the run"""
+    relative change over the last tenth of the run; the force along the flow
+    on the bed spheres it touches, and on the pocket (the fine and those)"""
+    with open(os.path.join(folder, "scene.json")) as f:
+        scene = json.load(f)
+    touches = {pid: touching(scene, pid) for pid in FINE_IDS}
+    wanted = set(FINE_IDS).union(*touches.values())
     with open(os.path.join(folder, "held", "particles.csv")) as f:
-        rows = [r for r in csv.DictReader(f) if int(r["id"]) in FINE_IDS]
+        rows = [r for r in csv.DictReader(f) if int(r["id"]) in wanted]
     times = sorted({float(r["time_s"]) for r in rows})
     last, before = times[-1], [t for t in times if t <= 0.9 * times[-1]][-1]
+    final = {int(r["id"]): r for r in rows if float(r["time_s"]) == last}
     out = {}
     for pid, fine in FINE_IDS.items():
         at = {float(r["time_s"]): r for r in rows if int(r["id"]) == pid}
         end, earlier = at[last], at[before]
         change = max(abs(float(end[c]) - float(earlier[c])) for c in COMPONENTS) / \
             math.hypot(*(float(end[c]) for c in COMPONENTS))
-        out[fine] = {**{c: float(end[c]) for c in COMPONENTS}, "lastChange": change}
+        bed = sum(float(final[b]["fhx_N"]) for b in touches[pid])
+        out[fine] = {**{c: float(end[c]) for c in COMPONENTS}, "lastChange": change,
+                     "touching": len(touches[pid]), "fhx_touching_N": bed,
+                     "fhx_pocket_N": float(end["fhx_N"]) + bed}
     return out
 
 
@@ -131,10 +173,13 @@ def summary_rows(rows, cells_list):
     extrapolated row's std_N)"""
     out = []
     for fine in FINE_IDS.values():
-        for comp in COMPONENTS:
+        for comp in COMPONENTS + POCKET_COMPONENTS:
+            if not any(r.get(comp) is not None for r in rows):
+                continue
             means, stds, counts = [], [], []
             for cells in cells_list:
-                values = [r[comp] for r in rows if r["cells"] == cells and r["fine"] == fine]
+                values = [r[comp] for r in rows if r["cells"] == cells and r["fine"] == fine
+                          and r.get(comp) is not None]
                 m, std = study.mean_std(values) if values else (float("nan"), None)
                 means.append(m)
                 stds.append(std)
@@ -153,22 +198,40 @@ def summary_rows(rows, cells_list):
 
 
 def plot(rows, path):
+    """The upstream fine's drag and lift by resolution and phase, and its drag
+    and its pocket's against their phase means"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
+    upstream = [r for r in rows if r["fine"] == "upstream"]
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
     for ax, comp in zip(axes, COMPONENTS):
-        for phase, marker in zip(PHASES, "osd^"):
-            pts = [(r["cells"], r[comp]) for r in rows
-                   if r["phase"] == phase and r["fine"] == "upstream"]
+        for phase, marker in zip(PHASES, "osd^v<>p"):
+            pts = [(r["cells"], r[comp]) for r in upstream if r["phase"] == phase]
             ax.plot([p[0] for p in pts], [p[1] * 1e12 for p in pts], marker, ls="none",
                     label=phase, alpha=0.8)
         ax.set_xlabel("cells per diameter")
-        ax.set_ylabel(comp.replace("_N", "") + " on the upstream fine at rest [pN]")
+        ax.set_ylabel(f"{comp[:3].replace('fh', 'F_')} on the upstream fine at rest [pN]",
+                      fontsize=8)
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7)
+    ax = axes[2]
+    for comp, shift, fill, label in (("fhx_N", -0.3, "full", "the fine"),
+                                     ("fhx_pocket_N", 0.3, "none",
+                                      "the fine and the bed spheres it touches")):
+        for cells in sorted({r["cells"] for r in upstream if r.get(comp) is not None}):
+            values = [r[comp] for r in upstream if r["cells"] == cells and r.get(comp) is not None]
+            mean = sum(values) / len(values)
+            ax.plot([cells + shift] * len(values), [100 * (v / mean - 1) for v in values], "o",
+                    fillstyle=fill, color="C0" if fill == "full" else "C3", alpha=0.7,
+                    label=label if cells == 8 else None)
+    ax.set_xlabel("cells per diameter")
+    ax.set_ylabel("F_x against its phase mean [%]", fontsize=8)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
     fig.suptitle("The fines held in their pockets: hydrodynamic force by resolution and grid "
-                 "phase (TRT, tau 1)", fontsize=9)
+                 "phase (TRT, tau 1); the phase moves drag between the fine and the bed",
+                 fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
 
@@ -193,7 +256,9 @@ def committed_rows(path):
         rows = list(csv.DictReader(f))
     return [{"collision": r.get("collision") or "trt", "tau": float(r.get("tau") or 1.0),
              "cells": int(r["cells"]), "phase": r["phase"],
-             "fine": r["fine"], **{c: float(r[c]) for c in COMPONENTS + ("lastChange",)}}
+             "fine": r["fine"], **{c: float(r[c]) for c in COMPONENTS + ("lastChange",)},
+             **({"touching": int(r["touching"]),
+                 **{c: float(r[c]) for c in POCKET_COMPONENTS}} if r.get("touching") else {})}
             for r in rows]
 
 
@@ -229,7 +294,8 @@ def arguments():
     parser = argparse.ArgumentParser(prog="convergence/pocketForce",
                                      description=__doc__.split("\n")[0])
     parser.add_argument("-cells", default="8 12 16")
-    parser.add_argument("-phases", default=" ".join(PHASES))
+    parser.add_argument("-phases", default="",
+                        help="default: every phase the study has a set for")
     parser.add_argument("-tau", default="1")
     parser.add_argument("-collision", default="trt", choices=["trt", "trtNT1"])
     parser.add_argument("-end", type=float, default=3e-4)
@@ -246,12 +312,25 @@ def arguments():
                 sys.exit(f"convergence/pocketForce: -cells, -tau, -collision: no study set at "
                          f"{cells} cells per diameter, tau {tau:g}, {args.collision} (expected "
                          "trt at 8, 12 or 16 at tau 1, 8 at tau 0.6 or 1.5; trtNT1 at 8, tau 0.6)")
-    args.phases = args.phases.split()
-    for phase in args.phases:
+    for phase in args.phases.split():
         if phase not in PHASES:
             sys.exit(f"convergence/pocketForce: -phases: unknown phase '{phase}' "
                      f"(expected {', '.join(PHASES)})")
+        for tau in args.tau:
+            for cells in args.cells:
+                if study_set(cells, phase, tau, args.collision) not in study.SETS:
+                    sys.exit(f"convergence/pocketForce: -phases: no study set for {phase} at "
+                             f"{cells} cells per diameter, tau {tau:g}, {args.collision} "
+                             "(phases 4-7 exist for trt at tau 1 only)")
     return args
+
+
+def phases_of(args, cells, tau):
+    """The phases to run at this resolution and tau: -phases, or every phase
+    the study has a set for"""
+    if args.phases:
+        return args.phases.split()
+    return [ph for ph in PHASES if study_set(cells, ph, tau, args.collision) in study.SETS]
 
 
 def main():
@@ -260,7 +339,7 @@ def main():
     rows = []
     for tau in args.tau:
         for cells in args.cells:
-            for phase in args.phases:
+            for phase in phases_of(args, cells, tau):
                 folder = run_folder(cells, phase, tau, args.collision)
                 if not args.analyse_only:
                     run_held(cells, phase, tau, args.collision, args.end)
