@@ -338,6 +338,24 @@ pocket = {"box": box, "particles": [
     {"id": 4, "fixed": True, "position": [0.5, 5.0, 7.04], "radius": 1.0},
     {"id": 5, "fixed": True, "position": [0.5, 8.99, 5.0], "radius": 1.0}]}
 check(pf.touching(pocket, 21) == [1, 2, 4], f"pocket-force touching: {pf.touching(pocket, 21)}")
+# A resolution run at eight phases without phase 4 takes phase 2's rows
+# mirrored; one with it keeps its own, one at four phases gets none
+rows = [{"collision": "trt", "tau": 1.0, "cells": n, "phase": ph, "fine": "upstream",
+         "fhx_N": v, "fhy_N": 1.0}
+        for n, ph, v in ((20, "phase2", 5.0), (20, "phase6", 6.0), (16, "phase2", 4.0),
+                         (16, "phase4", 4.5), (16, "phase6", 5.0), (12, "phase2", 3.0))]
+mirrored = pf.with_mirror_images(rows)
+check(len(mirrored) == 7 and mirrored[-1]["phase"] == "phase4" and mirrored[-1]["cells"] == 20
+      and mirrored[-1]["mirrorOf"] == "phase2" and mirrored[-1]["fhx_N"] == 5.0,
+      f"pocket-force mirror images: {mirrored}")
+# A level finer than 16 is set against the value 8, 12 and 16 predict there
+rows = [{"cells": n, "phase": "phase0", "fine": "upstream", "fhx_N": v, "fhy_N": 1.0}
+        for n, v in ((8, 1.0 - 1.0 / 64), (12, 1.0 - 1.0 / 144), (16, 1.0 - 1.0 / 256),
+                     (20, 0.9))]
+finer = [r for r in pf.summary_rows(rows, [8, 12, 16, 20])
+         if r["component"] == "fhx_N" and r["cells"] == 20][0]
+check(abs(finer["predicted_N"] - (1.0 - 1.0 / 400)) < 1e-9,
+      f"pocket-force predicted finer level: {finer}")
 check(pf.study_set(12, "phase6") == "lbm-trt-corrected-12-tangential0.15-phase6"
       and pf.study_set(12, "phase3") == "lbm-trt-corrected-12-phase3"
       and all(pf.study_set(n, ph) in dc.SETS for n in (8, 12, 16) for ph in pf.PHASES),
@@ -357,11 +375,12 @@ if os.path.exists(table):
                   f"pocketForce.csv: a run not steady or a fine pushed upstream: {r}")
             # Each fine sits on four bed spheres
             check(r.get("touching") in (None, "", "4"), f"pocketForce.csv: touching: {r}")
-            mirrors.setdefault((r["collision"], r["tau"], r["cells"], r["fine"]), {})[
-                r["phase"]] = float(r["fhx_N"])
+            if not r.get("mirrorOf"):
+                mirrors.setdefault((r["collision"], r["tau"], r["cells"], r["fine"]), {})[
+                    r["phase"]] = float(r["fhx_N"])
     # Phases 4 and 5 are the mirror images of 2 and 3 (z about the fines'
     # plane): the same drag
-    for key, by_phase in mirrors.items():
+    for key, by_phase in mirrors.items():  # (the rows run, not those copied: mirrorOf)
         for phase, image in (("phase4", "phase2"), ("phase5", "phase3")):
             if phase in by_phase and image in by_phase:
                 check(abs(by_phase[phase] / by_phase[image] - 1.0) < 1e-6,
@@ -372,7 +391,7 @@ if os.path.exists(summary_table):
         by = {(r["fine"], r["component"], r["cells"]): r for r in csv.DictReader(f)}
     # The grid phase moves the fine's drag; the pocket's (the fine and the bed
     # spheres it touches) hardly: the phase redistributes the pocket's drag
-    for cells in ("8", "12", "16"):
+    for cells in ("8", "12", "16", "20"):
         fine = by.get(("upstream", "fhx_N", cells))
         pocket = by.get(("upstream", "fhx_pocket_N", cells))
         if fine and pocket:

@@ -27,8 +27,10 @@ force along the flow on the bed spheres each fine touches and on its pocket
     results/pocketForceSummary.csv   per fine, component and resolution at
                                      tau 1 (trt): the phase mean, standard deviation
                                      and count; the Richardson value of the
-                                     phase means with its uncertainty (the GCI
-                                     plus the 16-cell phase noise)
+                                     phase means at 8, 12 and 16 cells with its
+                                     uncertainty (the GCI plus the 16-cell phase
+                                     noise), and what it predicts at a finer
+                                     level (-cells 20)
     results/pocketForceTau.csv       per collision and tau other than 1,
                                      resolution and component: the held force
                                      against trt's at tau 1 at the same grid
@@ -58,6 +60,10 @@ COMPONENTS = ("fhx_N", "fhy_N")
 # pocket (the fine with them): where the fine's drag goes as the grid phase
 # changes
 POCKET_COMPONENTS = ("fhx_touching_N", "fhx_pocket_N")
+# Phases 4 and 5 are 2 and 3 mirrored in z (detachmentConvergence.mirror_image)
+MIRROR_OF = {"phase4": "phase2", "phase5": "phase3"}
+# The resolutions of the Richardson value; a finer one is compared with it
+RICHARDSON_CELLS = (8, 12, 16)
 # A bed sphere touches a fine when their surfaces are this close (relative to
 # the fine's radius; the case's gap is 20 nm, 1e-2 of it)
 TOUCHING_GAP = 0.05
@@ -168,32 +174,55 @@ def forces(folder):
 
 def summary_rows(rows, cells_list):
     """Per fine, component and resolution: the phase mean, standard deviation
-    and count; and the Richardson value of the means (study.richardson) with
-    its uncertainty, the GCI plus the finest's grid-phase noise (in the
-    extrapolated row's std_N)"""
+    and count; the Richardson value of the means at 8, 12 and 16 cells per
+    diameter (study.richardson) with its uncertainty, the GCI plus the 16-cell
+    grid-phase noise (in the extrapolated row's std_N); at a finer level, the
+    value that fit predicts there (predicted_N)"""
     out = []
     for fine in FINE_IDS.values():
         for comp in COMPONENTS + POCKET_COMPONENTS:
             if not any(r.get(comp) is not None for r in rows):
                 continue
-            means, stds, counts = [], [], []
+            level = {}
             for cells in cells_list:
                 values = [r[comp] for r in rows if r["cells"] == cells and r["fine"] == fine
                           and r.get(comp) is not None]
                 m, std = study.mean_std(values) if values else (float("nan"), None)
-                means.append(m)
-                stds.append(std)
-                counts.append(len(values))
+                level[cells] = (m, std, len(values))
                 std = float("nan") if std is None else std
                 out.append({"fine": fine, "component": comp, "cells": cells,
                             "phases": len(values), "mean_N": m, "std_N": std,
                             "relStd": abs(std / m) if m else float("nan")})
-            if len(means) == 3 and all(m == m for m in means):
-                p, value, gci = study.richardson(*means)
-                uncertainty = gci + study.finest_noise(stds, counts)
-                out.append({"fine": fine, "component": comp, "cells": "extrapolated",
-                            "phases": None, "mean_N": value, "std_N": uncertainty,
-                            "relStd": abs(uncertainty / value), "order": p})
+            family = [level.get(c) for c in RICHARDSON_CELLS]
+            if any(f is None or f[0] != f[0] for f in family):
+                continue
+            p, value, gci = study.richardson(*(f[0] for f in family))
+            uncertainty = gci + study.finest_noise([f[1] for f in family],
+                                                   [f[2] for f in family])
+            for r in out:
+                if (r["fine"], r["component"]) == (fine, comp) and r["cells"] not in \
+                        RICHARDSON_CELLS and r["phases"] and p is not None:
+                    r["predicted_N"] = study.richardson_curve(value, family[-1][0], p, r["cells"])
+            out.append({"fine": fine, "component": comp, "cells": "extrapolated",
+                        "phases": None, "mean_N": value, "std_N": uncertainty,
+                        "relStd": abs(uncertainty / value), "order": p})
+    return out
+
+
+def with_mirror_images(rows):
+    """rows and, for a (collision, tau, resolution) run at the eight phases
+    (phase 6 or 7 among them) without phase 4 or 5, the rows of its mirror
+    image (phase 2, 3: the scene mirrored in z about the fines' plane, the
+    same force on each fine), marked mirrorOf"""
+    have = {(r["collision"], r["tau"], r["cells"], r["phase"]) for r in rows}
+    eight = {key[:3] for key in have if key[3] in ("phase6", "phase7")}
+    out = list(rows)
+    for r in rows:
+        for phase, image in MIRROR_OF.items():
+            key = (r["collision"], r["tau"], r["cells"])
+            if r["phase"] == image and not r.get("mirrorOf") and key in eight \
+                    and key + (phase,) not in have:
+                out.append({**r, "phase": phase, "mirrorOf": image})
     return out
 
 
@@ -258,7 +287,8 @@ def committed_rows(path):
              "cells": int(r["cells"]), "phase": r["phase"],
              "fine": r["fine"], **{c: float(r[c]) for c in COMPONENTS + ("lastChange",)},
              **({"touching": int(r["touching"]),
-                 **{c: float(r[c]) for c in POCKET_COMPONENTS}} if r.get("touching") else {})}
+                 **{c: float(r[c]) for c in POCKET_COMPONENTS}} if r.get("touching") else {}),
+             **({"mirrorOf": r["mirrorOf"]} if r.get("mirrorOf") else {})}
             for r in rows]
 
 
@@ -311,7 +341,8 @@ def arguments():
             if study_set(cells, "phase0", tau, args.collision) not in study.SETS:
                 sys.exit(f"convergence/pocketForce: -cells, -tau, -collision: no study set at "
                          f"{cells} cells per diameter, tau {tau:g}, {args.collision} (expected "
-                         "trt at 8, 12 or 16 at tau 1, 8 at tau 0.6 or 1.5; trtNT1 at 8, tau 0.6)")
+                         "trt at 8, 12, 16 or 20 at tau 1, 8 at tau 0.6 or 1.5; trtNT1 at 8, tau 0.6 "
+                         "or 1.5)")
     for phase in args.phases.split():
         if phase not in PHASES:
             sys.exit(f"convergence/pocketForce: -phases: unknown phase '{phase}' "
@@ -352,7 +383,8 @@ def main():
     def run_key(r):
         return r["collision"], r["tau"], r["cells"], r["phase"]
     made = {run_key(r) for r in rows}
-    rows += [r for r in committed_rows(table) if run_key(r) not in made]
+    rows += [r for r in committed_rows(table) if run_key(r) not in made and not r.get("mirrorOf")]
+    rows = with_mirror_images(rows)
     if not rows:
         sys.exit(f"convergence/pocketForce: no results under {RUNS} and no {table}")
     rows.sort(key=lambda r: (r["collision"] != "trt", r["collision"], r["tau"] != 1.0, r["tau"],
