@@ -295,6 +295,27 @@ if os.path.exists(goals):
             check(v["demonstrated"] == (v["met"] and v["phaseNoise"] <= v["goal"]),
                   f"goals.json: {key}: a goal is shown only above the grid-phase noise: {v}")
 
+# A resolution step phase by phase: the mean over the phases both levels
+# have, its noise over the distinct ones (a mirror image's row is no sample)
+def step_row(name, x, mirror=""):
+    return {"set": name, "run": "attractive", "fine": "upstream", "dx_2ms_um": x,
+            "mirrorOf": mirror}
+
+
+coarse, finer = "lbm-trt-corrected-12-tangential0.15", "lbm-trt-corrected-16-tangential0.15"
+rows = [step_row(coarse, 1.1), step_row(finer, 1.0),
+        step_row(coarse + "-phase2", 1.5), step_row(finer + "-phase2", 1.2),
+        step_row(coarse + "-phase4", 1.5, "x"), step_row(finer + "-phase4", 1.2, "x"),
+        step_row(coarse + "-phase6", 2.0)]
+mean, noise = dc.paired_step(rows, coarse, finer)
+check(abs(mean - (0.1 + 0.25 + 0.25) / 3) < 1e-12
+      and abs(noise - 2.0 * (0.15 / math.sqrt(2.0)) / math.sqrt(2.0)) < 1e-12,
+      f"paired resolution step: {mean} {noise}")
+check(dc.paired_step(rows[:2], coarse, finer) is None, "paired step of one phase")
+fields = dc.with_paired_steps({"12 vs 16, x at 2 ms": {"measured": 0.2}}, rows)
+check(fields["12 vs 16, x at 2 ms"]["pairedResolved"] is True
+      and fields["12 vs 16, x at 2 ms"]["measured"] == 0.2, f"paired goal fields: {fields}")
+
 # The pocket-force study: the held scene locks the free fines only, the
 # summary's phase statistics, and the committed table's runs are steady
 import csv  # noqa: E402

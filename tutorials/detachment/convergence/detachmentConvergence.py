@@ -1022,6 +1022,55 @@ def finer_level_rows(stats):
     return out
 
 
+def paired_step(rows, coarse, fine_base, run="attractive", fine="upstream"):
+    """x at 2 ms of the base coarse against fine_base phase by phase
+    (convergence.csv's rows): the mean relative difference over the phases
+    both have (as the phase means weight them) and its noise, twice the
+    standard error over the distinct phases (a mirror image's run is not a
+    second sample); None without two distinct phases"""
+    def x(name):
+        return next((float(r["dx_2ms_um"]) for r in rows if r["set"] == name
+                     and r["run"] == run and r["fine"] == fine
+                     and r["dx_2ms_um"] not in ("", None)), None)
+    diffs, distinct = [], []
+    for phase in ("",) + tuple(ALL_PHASES):
+        a, b = (x(base + (f"-{phase}" if phase else "")) for base in (coarse, fine_base))
+        if a is None or b is None:
+            continue
+        diffs.append((a - b) / b)
+        name = f"{fine_base}-{phase}" if phase else fine_base
+        if not next((r["mirrorOf"] for r in rows if r["set"] == name and r.get("mirrorOf")),
+                    None):
+            distinct.append((a - b) / b)
+    if len(distinct) < 2:
+        return None
+    _, std = mean_std(distinct)
+    return sum(diffs) / len(diffs), 2.0 * std / math.sqrt(len(distinct))
+
+
+def paired_goal_fields(rows):
+    """The resolution steps of the goals on x at 2 ms, phase by phase
+    (paired_step): the grid phase's scatter cancels where the phases'
+    pattern repeats from level to level, so the step's noise is that of the
+    differences, not of the two means"""
+    out = {}
+    for key, coarse, fine_base in (("12 vs 16, x at 2 ms", BASES[1], BASES[2]),
+                                   ("16 vs 20, x at 2 ms", BASES[2], FINER_BASE)):
+        step = paired_step(rows, coarse, fine_base)
+        if step is not None:
+            out[key] = {"pairedMean": round(step[0], 4), "pairedNoise": round(step[1], 4),
+                        "pairedResolved": abs(step[0]) > step[1]}
+    return out
+
+
+def with_paired_steps(goalsDict, rows):
+    """goalsDict with paired_goal_fields added to its entries"""
+    for key, fields in paired_goal_fields(rows).items():
+        if key in goalsDict:
+            goalsDict[key].update(fields)
+    return goalsDict
+
+
 def finer_goals(finerRows):
     """The goals the fourth level measures (finer_level_rows): 16 against 20
     cells and 20 against the Richardson value of 12, 16 and 20, on x at 2 ms
@@ -1378,7 +1427,7 @@ def analyse(runs):
         print("detachmentConvergence: the family's histories are not all here; its "
               "converged values (richardson.csv, reference_*.csv, goals.json but its "
               "tau entries, speedAccuracy.*, convergence.png) are kept as committed")
-        write_goals({**carried_goals(paired), **finer_goals(finer)})
+        write_goals(with_paired_steps({**carried_goals(paired), **finer_goals(finer)}, rows))
         print("Results: " + RESULTS)
         return
     write_csv(os.path.join(RESULTS, "richardson.csv"), rRows)
@@ -1390,7 +1439,8 @@ def analyse(runs):
     if speed:
         write_csv(os.path.join(RESULTS, "speedAccuracy.csv"), speed)
         plot_speed_accuracy(speed, os.path.join(RESULTS, "speedAccuracy.png"))
-    write_goals({**goals(histories, rRows, detachRows, paired, runs), **finer_goals(finer)})
+    write_goals(with_paired_steps({**goals(histories, rRows, detachRows, paired, runs),
+                                   **finer_goals(finer)}, rows))
     plot(histories, rRows, runs, os.path.join(RESULTS, "convergence.png"))
     print("Results: " + RESULTS)
 
@@ -1403,6 +1453,9 @@ def write_goals(g):
         shown = ""
         if "demonstrated" in v and v["met"] and not v["demonstrated"]:
             shown = f", not shown: below the finest's grid-phase noise {v['phaseNoise']:.3f}"
+        if "pairedMean" in v:
+            shown += (f"; phase by phase {v['pairedMean']:+.4f} +- {v['pairedNoise']:.4f}"
+                      f"{'' if v['pairedResolved'] else ' (inside its noise)'}")
         print(f"{key}: {v['measured']:.4f} (goal {v['goal']}) "
               f"{'met' if v['met'] else 'NOT met'}{shown}")
 
