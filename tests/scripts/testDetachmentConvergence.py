@@ -369,6 +369,9 @@ mirrored = pf.with_mirror_images(rows)
 check(len(mirrored) == 7 and mirrored[-1]["phase"] == "phase4" and mirrored[-1]["cells"] == 20
       and mirrored[-1]["mirrorOf"] == "phase2" and mirrored[-1]["fhx_N"] == 5.0,
       f"pocket-force mirror images: {mirrored}")
+check(pf.mirror_of(8, "phase4") == "phase2" and pf.mirror_of(20, "phase5") == "phase3"
+      and pf.mirror_of(8, "phase2") is None and pf.mirror_of(8, "phase0") is None
+      and pf.mirror_of(8, "phase4", 0.6) is None, "pocket-force mirror phases")
 # A level finer than 16 is set against the value 8, 12 and 16 predict there
 rows = [{"cells": n, "phase": "phase0", "fine": "upstream", "fhx_N": v, "fhy_N": 1.0}
         for n, v in ((8, 1.0 - 1.0 / 64), (12, 1.0 - 1.0 / 144), (16, 1.0 - 1.0 / 256),

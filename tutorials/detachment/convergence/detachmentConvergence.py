@@ -1028,20 +1028,17 @@ def paired_step(rows, coarse, fine_base, run="attractive", fine="upstream"):
     both have (as the phase means weight them) and its noise, twice the
     standard error over the distinct phases (a mirror image's run is not a
     second sample); None without two distinct phases"""
-    def x(name):
-        return next((float(r["dx_2ms_um"]) for r in rows if r["set"] == name
-                     and r["run"] == run and r["fine"] == fine
-                     and r["dx_2ms_um"] not in ("", None)), None)
+    by_set = {r["set"]: r for r in rows if r["run"] == run and r["fine"] == fine
+              and r["dx_2ms_um"] not in ("", None)}
     diffs, distinct = [], []
-    for phase in ("",) + tuple(ALL_PHASES):
-        a, b = (x(base + (f"-{phase}" if phase else "")) for base in (coarse, fine_base))
+    for suffix in [""] + [f"-{phase}" for phase in ALL_PHASES]:
+        a, b = by_set.get(coarse + suffix), by_set.get(fine_base + suffix)
         if a is None or b is None:
             continue
-        diffs.append((a - b) / b)
-        name = f"{fine_base}-{phase}" if phase else fine_base
-        if not next((r["mirrorOf"] for r in rows if r["set"] == name and r.get("mirrorOf")),
-                    None):
-            distinct.append((a - b) / b)
+        diff = float(a["dx_2ms_um"]) / float(b["dx_2ms_um"]) - 1.0
+        diffs.append(diff)
+        if not b.get("mirrorOf"):
+            distinct.append(diff)
     if len(distinct) < 2:
         return None
     _, std = mean_std(distinct)

@@ -60,8 +60,6 @@ COMPONENTS = ("fhx_N", "fhy_N")
 # pocket (the fine with them): where the fine's drag goes as the grid phase
 # changes
 POCKET_COMPONENTS = ("fhx_touching_N", "fhx_pocket_N")
-# Phases 4 and 5 are 2 and 3 mirrored in z (detachmentConvergence.mirror_image)
-MIRROR_OF = {"phase4": "phase2", "phase5": "phase3"}
 # The resolutions of the Richardson value; a finer one is compared with it
 RICHARDSON_CELLS = (8, 12, 16)
 # A bed sphere touches a fine when their surfaces are this close (relative to
@@ -187,42 +185,53 @@ def summary_rows(rows, cells_list):
             for cells in cells_list:
                 values = [r[comp] for r in rows if r["cells"] == cells and r["fine"] == fine
                           and r.get(comp) is not None]
-                m, std = study.mean_std(values) if values else (float("nan"), None)
-                level[cells] = (m, std, len(values))
-                std = float("nan") if std is None else std
-                out.append({"fine": fine, "component": comp, "cells": cells,
-                            "phases": len(values), "mean_N": m, "std_N": std,
-                            "relStd": abs(std / m) if m else float("nan")})
+                level[cells] = (*(study.mean_std(values) if values else (float("nan"), None)),
+                                len(values))
             family = [level.get(c) for c in RICHARDSON_CELLS]
-            if any(f is None or f[0] != f[0] for f in family):
-                continue
-            p, value, gci = study.richardson(*(f[0] for f in family))
-            uncertainty = gci + study.finest_noise([f[1] for f in family],
-                                                   [f[2] for f in family])
-            for r in out:
-                if (r["fine"], r["component"]) == (fine, comp) and r["cells"] not in \
-                        RICHARDSON_CELLS and r["phases"] and p is not None:
-                    r["predicted_N"] = study.richardson_curve(value, family[-1][0], p, r["cells"])
-            out.append({"fine": fine, "component": comp, "cells": "extrapolated",
-                        "phases": None, "mean_N": value, "std_N": uncertainty,
-                        "relStd": abs(uncertainty / value), "order": p})
+            fit = None
+            if all(f is not None and f[0] == f[0] for f in family):
+                fit = study.richardson(*(f[0] for f in family))
+            for cells, (m, std, count) in level.items():
+                std = float("nan") if std is None else std
+                row = {"fine": fine, "component": comp, "cells": cells, "phases": count,
+                       "mean_N": m, "std_N": std, "relStd": abs(std / m) if m else float("nan")}
+                if fit and fit[0] is not None and cells not in RICHARDSON_CELLS and count:
+                    row["predicted_N"] = study.richardson_curve(fit[1], family[-1][0], fit[0],
+                                                                cells)
+                out.append(row)
+            if fit:
+                p, value, gci = fit
+                uncertainty = gci + study.finest_noise([f[1] for f in family],
+                                                       [f[2] for f in family])
+                out.append({"fine": fine, "component": comp, "cells": "extrapolated",
+                            "phases": None, "mean_N": value, "std_N": uncertainty,
+                            "relStd": abs(uncertainty / value), "order": p})
     return out
+
+
+def mirror_of(cells, phase, tau=1.0, collision="trt"):
+    """The phase whose run is this one's mirrored in z about the fines' plane
+    (study.mirror_image: the same force on each fine), None if none"""
+    image = study.mirror_image(study_set(cells, phase, tau, collision))
+    return image and image.rsplit("-", 1)[1]
 
 
 def with_mirror_images(rows):
     """rows and, for a (collision, tau, resolution) run at the eight phases
-    (phase 6 or 7 among them) without phase 4 or 5, the rows of its mirror
-    image (phase 2, 3: the scene mirrored in z about the fines' plane, the
-    same force on each fine), marked mirrorOf"""
-    have = {(r["collision"], r["tau"], r["cells"], r["phase"]) for r in rows}
+    (phase 6 or 7 among them), the rows of each phase not run whose mirror
+    image ran (mirror_of), marked mirrorOf"""
+    have = {(r["collision"], r["tau"], r["cells"], r["phase"]): r for r in rows
+            if r["fine"] == "upstream"}
     eight = {key[:3] for key in have if key[3] in ("phase6", "phase7")}
     out = list(rows)
-    for r in rows:
-        for phase, image in MIRROR_OF.items():
-            key = (r["collision"], r["tau"], r["cells"])
-            if r["phase"] == image and not r.get("mirrorOf") and key in eight \
-                    and key + (phase,) not in have:
-                out.append({**r, "phase": phase, "mirrorOf": image})
+    for collision, tau, cells in sorted(eight):
+        for phase in PHASES:
+            image = mirror_of(cells, phase, tau, collision)
+            if image and (collision, tau, cells, phase) not in have \
+                    and (collision, tau, cells, image) in have:
+                out += [{**r, "phase": phase, "mirrorOf": image} for r in rows
+                        if (r["collision"], r["tau"], r["cells"], r["phase"])
+                        == (collision, tau, cells, image) and not r.get("mirrorOf")]
     return out
 
 
@@ -341,8 +350,8 @@ def arguments():
             if study_set(cells, "phase0", tau, args.collision) not in study.SETS:
                 sys.exit(f"convergence/pocketForce: -cells, -tau, -collision: no study set at "
                          f"{cells} cells per diameter, tau {tau:g}, {args.collision} (expected "
-                         "trt at 8, 12, 16 or 20 at tau 1, 8 at tau 0.6 or 1.5; trtNT1 at 8, tau 0.6 "
-                         "or 1.5)")
+                         "trt at 8, 12, 16 or 20 at tau 1, 8 at tau 0.6 or 1.5; trtNT1 at 8, "
+                         "tau 0.6 or 1.5)")
     for phase in args.phases.split():
         if phase not in PHASES:
             sys.exit(f"convergence/pocketForce: -phases: unknown phase '{phase}' "
