@@ -124,6 +124,9 @@ add_test(NAME scripts.loggedRun
 # The detachment convergence study's Richardson analysis and committed goals
 add_test(NAME scripts.detachmentConvergence
     COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testDetachmentConvergence.py)
+# The lift-off study and the first-order fit of the detachment's finest levels
+add_test(NAME scripts.liftOff
+    COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testLiftOff.py)
 # The detachment tutorial's committed full-length runs (fullLength/)
 add_test(NAME scripts.detachmentFullLength
     COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testDetachmentFullLength.py)

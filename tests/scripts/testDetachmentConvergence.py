@@ -11,19 +11,9 @@ import json
 import math
 import os
 import re
-import sys
 
-PROJECT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-STUDY = os.path.join(PROJECT, "tutorials", "detachment", "convergence")
-sys.path.insert(0, STUDY)
+from studyChecks import STUDY, check, finish
 import detachmentConvergence as dc  # noqa: E402
-
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
 
 
 for order in (1.0, 2.0, 3.5):
@@ -463,7 +453,4 @@ if os.path.exists(methods):
           f"methodConvergence.csv: the lattice's converged row {lbmConverged} is not "
           f"richardson.csv's {reference}")
 
-if failures:
-    print("\n".join(failures))
-    sys.exit(1)
-print("detachment convergence analysis: all checks passed")
+finish("detachment convergence analysis: all checks passed")

@@ -1022,6 +1022,68 @@ def finer_level_rows(stats):
     return out
 
 
+# The three finest levels of the reference family, fitted at first order: a
+# test of the Richardson reference, whose order (2.1) comes from the three
+# coarsest. First order is that of the resistance of the fines' creeping gap
+# from 8, 12 and 16 cells per diameter (liftOff.py: 1.06 at 30 nm), and that
+# resistance orders the grid phases' x at 2 ms at every level
+FINEST_BASES = CALIBRATED_BASES[1:] + (FINER_BASE,)
+
+
+def first_order_limit(values, cells):
+    """The least-squares line of values on 1/cells: its value at 1/cells = 0
+    and its largest residual"""
+    xs = [1.0 / c for c in cells]
+    mx, my = sum(xs) / len(xs), sum(values) / len(values)
+    slope = sum((x - mx) * (y - my) for x, y in zip(xs, values)) / \
+        sum((x - mx) ** 2 for x in xs)
+    limit = my - slope * mx
+    return limit, max(abs(limit + slope * x - y) for x, y in zip(xs, values))
+
+
+def first_order_rows(rows, detachRows, reference):
+    """Per converged quantity (CONVERGED) of the upstream fine: first_order_limit
+    of FINEST_BASES phase by phase, its mean over the phases all three
+    have and its noise (twice the standard error over the distinct phases: a
+    mirror image's run is not a second sample), the largest residual of the
+    phase means' line, and the Richardson reference (family_converged's row)
+    with the distance from it"""
+    cells = [set_settings(b)["cells"] for b in FINEST_BASES]
+    out = []
+    for key, _, uncertaintyKey, label in CONVERGED:
+        source = detachRows if key == "t_detach_ms" else rows
+        value = {r["set"]: float(r[key]) for r in source if r["run"] == "attractive"
+                 and r["fine"] == "upstream" and r.get(key) not in (None, "")}
+        mirrored = {r["set"] for r in rows if r.get("mirrorOf")}
+        limits, distinct, means = [], [], [[] for _ in cells]
+        for suffix in [""] + [f"-{p}" for p in ALL_PHASES]:
+            names = [b + suffix for b in FINEST_BASES]
+            if any(n not in value for n in names):
+                continue
+            limit, _ = first_order_limit([value[n] for n in names], cells)
+            limits.append(limit)
+            if not any(n in mirrored for n in names):
+                distinct.append(limit)
+            for k, n in enumerate(names):
+                means[k].append(value[n])
+        if len(distinct) < 2:
+            continue
+        _, std = mean_std(distinct)
+        mean = sum(limits) / len(limits)
+        _, residual = first_order_limit([sum(m) / len(m) for m in means], cells)
+        row = {"quantity": label, "cells": "/".join(str(c) for c in cells),
+               "phases": len(limits), "distinctPhases": len(distinct),
+               "limit": round(mean, 5), "noise": round(2.0 * std / math.sqrt(len(distinct)), 5),
+               "largestResidual": round(residual, 5)}
+        if reference and reference.get(key) is not None:
+            ref, unc = reference[key], reference[uncertaintyKey]
+            row.update({"reference": ref, "referenceUncertainty": unc,
+                        "distanceFromReference": round(relative(mean, ref), 4),
+                        "withinReference": abs(mean - ref) <= unc})
+        out.append(row)
+    return out
+
+
 def paired_step(rows, coarse, fine_base, run="attractive", fine="upstream"):
     """x at 2 ms of the base coarse against fine_base phase by phase
     (convergence.csv's rows): the mean relative difference over the phases
@@ -1420,6 +1482,10 @@ def analyse(runs):
     if finer:
         write_csv(os.path.join(RESULTS, "finerLevel.csv"), finer)
         plot_finer_level(finerStats, os.path.join(RESULTS, "finerLevel.png"))
+    converged = family_converged(family_stats(rows, detachRows, CALIBRATED_BASES))
+    firstOrder = first_order_rows(rows, detachRows, converged[0] if converged else None)
+    if firstOrder:
+        write_csv(os.path.join(RESULTS, "firstOrderFit.csv"), firstOrder)
     if not rRows:
         print("detachmentConvergence: the family's histories are not all here; its "
               "converged values (richardson.csv, reference_*.csv, goals.json but its "

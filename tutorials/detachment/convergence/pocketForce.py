@@ -84,11 +84,11 @@ def run_folder(cells, phase, tau=1.0, collision="trt"):
     return os.path.join(RUNS, name)
 
 
-def build_case(cells, phase, tau, collision, folder):
-    """The case and its scene.json by ../Allrun with the study set's settings,
-    with a run of one microsecond (the case is what is wanted, not the run)"""
-    args = study.allrun_args(study_set(cells, phase, tau, collision), "attractive", 1e-6,
-                             os.path.join(folder, "build"))
+def build_case(name, folder):
+    """The case and its scene.json by ../Allrun with the study set name's
+    settings, with a run of one microsecond (the case is what is wanted, not
+    the run)"""
+    args = study.allrun_args(name, "attractive", 1e-6, os.path.join(folder, "build"))
     subprocess.run(args, cwd=study.TUTORIAL, check=True, stdout=subprocess.DEVNULL)
     return os.path.join(folder, "build", "attractive", "case", "scene.json")
 
@@ -113,7 +113,7 @@ def run_held(cells, phase, tau, collision, end):
         print(f"{name}: kept (results exist)")
         return folder
     os.makedirs(folder, exist_ok=True)
-    scene = held_scene(build_case(cells, phase, tau, collision, folder), end)
+    scene = held_scene(build_case(study_set(cells, phase, tau, collision), folder), end)
     with open(os.path.join(folder, "scene.json"), "w") as f:
         json.dump(scene, f, indent=1)
     print(f"{name}: lbmDem to {end:g} s", flush=True)
@@ -123,25 +123,30 @@ def run_held(cells, phase, tau, collision, end):
     return folder
 
 
-def touching(scene, fine_id):
-    """The ids of the fixed spheres within TOUCHING_GAP of the fine (nearest
-    periodic image along the periodic axes)"""
+def surface_gaps(scene, fine_id, lift=0.0):
+    """The surface gap from the fine, raised by lift, to each fixed sphere
+    (nearest periodic image along the periodic axes), by id"""
     box = scene["box"]
     length = [h - lo for h, lo in zip(box["hi"], box["lo"])]
-    by_id = {p["id"]: p for p in scene["particles"]}
-    fine = by_id[fine_id]
-    out = []
+    fine = next(p for p in scene["particles"] if p["id"] == fine_id)
+    centre = [fine["position"][0], fine["position"][1] + lift, fine["position"][2]]
+    out = {}
     for p in scene["particles"]:
         if not p.get("fixed"):
             continue
-        d = [a - b for a, b in zip(p["position"], fine["position"])]
+        d = [a - b for a, b in zip(p["position"], centre)]
         for k, kind in enumerate(box["boundaries"]):
             if kind == "periodic":
                 d[k] -= length[k] * round(d[k] / length[k])
-        gap = math.sqrt(sum(c * c for c in d)) - p["radius"] - fine["radius"]
-        if gap < TOUCHING_GAP * fine["radius"]:
-            out.append(p["id"])
+        out[p["id"]] = math.sqrt(sum(c * c for c in d)) - p["radius"] - fine["radius"]
     return out
+
+
+def touching(scene, fine_id):
+    """The ids of the fixed spheres within TOUCHING_GAP of the fine"""
+    radius = next(p["radius"] for p in scene["particles"] if p["id"] == fine_id)
+    return [pid for pid, gap in surface_gaps(scene, fine_id).items()
+            if gap < TOUCHING_GAP * radius]
 
 
 def forces(folder):

@@ -1,0 +1,168 @@
+#!/usr/bin/env python3
+"""The lift-off study (tutorials/detachment/convergence/liftOff.py) and the
+first-order fit of the detachment's finest levels (detachmentConvergence.py):
+the towed scene, the gaps of a lifted fine, the interpolation at a lift, the
+phase pairing and the convergence statistics on series of known order. Then,
+when the study's results are committed, that its tables hold what the README
+reports: R is the sum of its two parts, the lattice's resistance converges at
+first order, and the first-order fit lies within the Richardson reference."""
+import csv
+import json
+import math
+import os
+
+from studyChecks import STUDY, check, finish
+import detachmentConvergence as dc  # noqa: E402
+import liftOff as lo  # noqa: E402
+
+
+def close(a, b, tol=1e-9):
+    return abs(a - b) <= tol * max(abs(a), abs(b), 1e-300)
+
+
+# The towed scene: no body force, the free fines locked and moving up at the
+# speed, the bed untouched
+scene = {"fluid": {"bodyForce": [500.0, 0.0, 0.0]},
+         "particles": [{"id": 1, "fixed": True}, {"id": 21}],
+         "time": {"end": 1.0}, "output": {"directory": "lbmDem", "interval": 0.1}}
+path = os.path.join(os.environ.get("TMPDIR", "/tmp"), "liftOffScene.json")
+with open(path, "w") as f:
+    json.dump(scene, f)
+towed = lo.towed_scene(path, 2e-3, 3e-4)
+fine, bed = towed["particles"][1], towed["particles"][0]
+check(towed["fluid"]["bodyForce"] == [0.0, 0.0, 0.0] and fine["lockTranslation"] is True
+      and fine["velocity"] == [0.0, 2e-3, 0.0] and "velocity" not in bed
+      and "lockTranslation" not in bed and towed["time"]["end"] == 3e-4
+      and towed["output"]["directory"] == "towed" and close(towed["output"]["interval"], 1e-5),
+      f"towed scene: {towed}")
+
+# A lifted fine's gap to a bed sphere below it at 53 degrees from the
+# vertical (the detachment's contacts: normal (0.8, -0.6)), across the
+# periodic x: at rest 0.02, raised by 0.1 the distance of the centres is
+# |(1.616, -1.212 - 0.1)| (radii 1)
+box = {"lo": [0.0, 0.0, 0.0], "hi": [10.0, 10.0, 10.0],
+       "boundaries": ["periodic", "wall", "periodic"]}
+pocket = {"box": box, "particles": [
+    {"id": 21, "position": [9.0, 5.0, 5.0], "radius": 1.0},
+    {"id": 1, "fixed": True, "position": [0.616, 5.0 - 1.212, 5.0], "radius": 1.0}]}
+gaps = lo.pocketForce.surface_gaps(pocket, 21, 0.1)
+check(close(lo.pocketForce.surface_gaps(pocket, 21)[1], 0.02, 1e-12)
+      and close(gaps[1], math.hypot(1.616, 1.312) - 2.0, 1e-12),
+      f"lifted gap: {gaps}, at rest {lo.pocketForce.surface_gaps(pocket, 21)}")
+
+# Linear between the samples around the lift, the ends stretched by a part in
+# 1e6 (a position's round-off), None beyond
+xs, ys = [0.0, 1.0, 3.0], [10.0, 20.0, 0.0]
+check(lo.interpolate(xs, ys, 0.5) == 15.0 and lo.interpolate(xs, ys, 2.0) == 10.0
+      and abs(lo.interpolate(xs, ys, 3.0 + 1e-7)) < 1e-5 and lo.interpolate(xs, ys, 3.1) is None,
+      "lift interpolation")
+
+# Statistics on R = 2 - 1/N pN-like values: first order exactly; the phase
+# scatter a factor per phase; the widened family paired at its phases
+def fake_rows(family, cells, values_by_phase):
+    return [{"family": family, "cells": cells, "phase": phase, "fine": "upstream",
+             "lift_m": lift, "gap_m": 1e-8, "R_N": value, "lattice_N": value / 3.0,
+             "law_N": 2.0 * value / 3.0}
+            for phase, value in values_by_phase.items() for lift in lo.LIFTS]
+
+
+rows = []
+for n in (8, 12, 16, 20):
+    rows += fake_rows("reference", n, {"phase0": 2.0 - 1.0 / n, "phase2": 1.1 * (2.0 - 1.0 / n)})
+rows += fake_rows("widened", 12, {"phase0": 1.05 * (2.0 - 1.0 / 12), "phase1": 5.0})
+rows = lo.with_mirror_images(rows)
+copied = [r for r in rows if r.get("mirrorOf")]
+check(len(copied) == 4 * len(lo.LIFTS) and all(r["phase"] == "phase4" and
+                                               r["mirrorOf"] == "phase2" for r in copied),
+      f"lift-off mirror images: {[(r['family'], r['cells'], r['phase']) for r in copied]}")
+summary = {(r["family"], r["cells"], r["lift_m"]): r for r in lo.summary_rows(rows)}
+lift = lo.LIFTS[0]
+limit = summary[("reference", "extrapolated", lift)]
+mean20 = (2.0 + 1.1 * 2 * 2.0 - (1.0 + 1.1 * 2) / 20) / 3.0  # phases 0, 2 and 4 (2's)
+check(close(limit["order"], 1.0, 1e-6) and close(limit["R_N"], 2.0 * 3.2 / 3.0, 1e-9)
+      and close(limit["firstOrder_R_N"], limit["R_N"], 1e-9)
+      and close(summary[("reference", 20, lift)]["predicted_R_N"], mean20, 1e-9)
+      and summary[("reference", 16, lift)]["phases"] == 3,
+      f"lift-off summary: {limit}, {summary[('reference', 20, lift)]}")
+widened = summary[("widened", 12, lift)]
+check(close(widened["vsReference"], 0.05, 1e-12) and math.isnan(widened["std_vsReference"]),
+      f"lift-off widened against the reference at its phases: {widened}")
+
+# The first-order fit: exact on f = L + C / N, phase by phase, a mirror copy
+# not a second sample
+limit, residual = dc.first_order_limit([0.5 + 3.0 / n for n in (12, 16, 20)], (12, 16, 20))
+check(close(limit, 0.5, 1e-12) and residual < 1e-12, f"first-order limit: {limit} {residual}")
+conv, det = [], []
+for base, n in zip(dc.FINEST_BASES, (12, 16, 20)):
+    for suffix, scale, image in (("", 1.0, None), ("-phase2", 1.2, None),
+                                 ("-phase4", 1.2, "phase2"), ("-phase6", 0.9, None)):
+        row = {"set": base + suffix, "run": "attractive", "fine": "upstream",
+               "mirrorOf": image and base + "-" + image}
+        for key, _, _, _ in dc.CONVERGED[:-1]:
+            row[key] = scale * (0.4 + 3.0 / n)
+        conv.append(row)
+        det.append({"set": base + suffix, "run": "attractive", "fine": "upstream",
+                    "t_detach_ms": scale * (1.5 - 0.8 / n)})
+fit = {r["quantity"]: r for r in dc.first_order_rows(conv, det, {"dx_2ms_um": 0.5,
+                                                                  "uncertainty_2ms_um": 0.1})}
+distinct = [0.4, 1.2 * 0.4, 0.9 * 0.4]
+check(fit["2ms"]["phases"] == 4 and fit["2ms"]["distinctPhases"] == 3
+      and close(fit["2ms"]["limit"], round(0.4 * (1.0 + 2.4 + 0.9) / 4, 5), 1e-12)
+      and close(fit["2ms"]["noise"], round(2.0 * dc.mean_std(distinct)[1] / math.sqrt(3), 5),
+                1e-12)
+      and fit["2ms"]["withinReference"] is True and "reference" not in fit["tDetach"]
+      and close(fit["tDetach"]["limit"], round(1.5 * 4.3 / 4, 5), 1e-12),
+      f"first-order rows: {fit}")
+
+# Each family's phases but the mirror images of earlier ones
+check(lo.phases_of("reference", 16) == ["phase0", "phase1", "phase2", "phase3", "phase6",
+                                        "phase7"]
+      and lo.phases_of("widened", 12) == ["phase0", "phase1", "phase2", "phase3"]
+      and lo.phases_of("widened", 16) == [], "lift-off phases")
+
+# The committed tables
+table = os.path.join(STUDY, "results", "liftOff.csv")
+if os.path.exists(table):
+    with open(table) as f:
+        committed = list(csv.DictReader(f))
+    for r in committed:
+        check(close(float(r["R_N"]), float(r["lattice_N"]) + float(r["law_N"]), 1e-5)
+              and float(r["R_N"]) > 0 and float(r["gap_m"]) > 2e-8,
+              f"liftOff.csv: R is not the sum of its parts, or not against the lift: {r}")
+summary_table = os.path.join(STUDY, "results", "liftOffSummary.csv")
+if os.path.exists(summary_table):
+    with open(summary_table) as f:
+        by = {(r["family"], r["cells"], float(r["lift_m"])): r for r in csv.DictReader(f)}
+    for lift in lo.LIFTS:
+        means = [float(by[("reference", str(n), lift)]["R_N"]) for n in (8, 12, 16)]
+        # Each level resists more than the coarser one, and the gap's
+        # resistance at 50 nm converges at first order (0.7 to 1.5)
+        check(means[0] < means[1] < means[2], f"liftOffSummary.csv: not monotone at {lift}")
+        # The fourth level lies within 2% of what 8, 12 and 16 predict there
+        finer = by.get(("reference", "20", lift))
+        if finer:
+            check(abs(float(finer["R_N"]) / float(finer["predicted_R_N"]) - 1.0) < 0.02,
+                  f"liftOffSummary.csv: 20 cells off the prediction at {lift}: {finer}")
+    order = float(by[("reference", "extrapolated", lo.LIFTS[0])]["order"])
+    check(0.7 < order < 1.5, f"liftOffSummary.csv: order {order} at 50 nm is not first")
+    for n in ("8", "12", "16", "20"):
+        creeping, resolved = by.get(("reference", n, lo.LIFTS[0])), by.get(("reference", n,
+                                                                             lo.LIFTS[-1]))
+        if creeping and resolved:
+            # The grid phase scatters the creeping gap's resistance, five times and more
+            # the one-cell gap's, and orders the detachment's x at 2 ms by it
+            check(float(creeping["std_R_N"]) / float(creeping["R_N"])
+                  > 5 * float(resolved["std_R_N"]) / float(resolved["R_N"])
+                  and float(creeping["corr_lnR_lnx2ms"]) < -0.9,
+                  f"liftOffSummary.csv at {n} cells: {creeping}")
+fit_table = os.path.join(STUDY, "results", "firstOrderFit.csv")
+if os.path.exists(fit_table):
+    with open(fit_table) as f:
+        for r in csv.DictReader(f):
+            # The three levels lie on their line within the phases' noise, and
+            # the line's limit within the Richardson reference's uncertainty
+            check(float(r["largestResidual"]) < float(r["noise"])
+                  and r.get("withinReference") in (None, "", "True"),
+                  f"firstOrderFit.csv: {r}")
+
+finish("lift-off study: all checks passed")
