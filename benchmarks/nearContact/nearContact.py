@@ -84,6 +84,8 @@ def fluid_section(s):
             f["magic"] = s.magic
     if s.solidWeighting:
         f["solidWeighting"] = s.solidWeighting
+    if s.solidCollision:
+        f["solidCollision"] = s.solidCollision
     return f
 
 
@@ -92,7 +94,8 @@ def collision_label(s):
     resolvedDemFoam: its fluid step as a diffusion number"""
     if s.method == "resolvedDemFoam":
         return f"resolvedDemFoam-D{s.diffusion:g}"
-    return s.collision + (f"-{s.solidWeighting}" if s.solidWeighting else "")
+    return s.collision + (f"-{s.solidWeighting}" if s.solidWeighting else "") \
+        + (f"-{s.solidCollision}" if s.solidCollision else "")
 
 
 def tau_label(s):
@@ -559,6 +562,9 @@ def parse(argv):
     p.add_argument("-solidWeighting", default=None,
                    choices=["nobleTorczynski", "fixedPermeability", "nobleTorczynskiTau1"],
                    help="fluid.solidWeighting (default: the collision's own)")
+    p.add_argument("-solidCollision", default=None,
+                   choices=["bounceBackNonEquilibrium", "superposition"],
+                   help="fluid.solidCollision (default: the scene's, bounceBackNonEquilibrium)")
     p.add_argument("-magic", type=float, default=None)
     p.add_argument("-lubrication", default="paper", choices=["paper", "corrected", "none"])
     p.add_argument("-normalCutoff", type=float, default=None)

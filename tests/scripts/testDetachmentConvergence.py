@@ -399,6 +399,14 @@ if os.path.exists(table):
             if phase in by_phase and image in by_phase:
                 check(abs(by_phase[phase] / by_phase[image] - 1.0) < 1e-6,
                       f"pocketForce.csv: {key} {phase} is not {image} mirrored")
+    # The superposition operator's held drag is the same at every grid phase
+    superposition = [v for key, by_phase in mirrors.items()
+                     if key[0] == "trtSP" and key[3] == "upstream"
+                     for v in by_phase.values()]
+    if len(superposition) > 1:
+        m = sum(superposition) / len(superposition)
+        check(max(abs(v / m - 1.0) for v in superposition) < 5e-3,
+              f"pocketForce.csv: trtSP's held drag scatters over the phases: {superposition}")
 summary_table = os.path.join(STUDY, "results", "pocketForceSummary.csv")
 if os.path.exists(summary_table):
     with open(summary_table) as f:

@@ -155,6 +155,12 @@ if os.path.exists(summary_table):
                   > 5 * float(resolved["std_R_N"]) / float(resolved["R_N"])
                   and float(creeping["corr_lnR_lnx2ms"]) < -0.9,
                   f"liftOffSummary.csv at {n} cells: {creeping}")
+    # The superposition operator: the resistance the same at every grid phase
+    for lift in lo.LIFTS:
+        row = by.get(("superposition", "8", lift))
+        if row:
+            check(float(row["std_R_N"]) < 5e-3 * float(row["R_N"]),
+                  f"liftOffSummary.csv: superposition scatters over the phases at {lift}: {row}")
 fit_table = os.path.join(STUDY, "results", "firstOrderFit.csv")
 if os.path.exists(fit_table):
     with open(fit_table) as f:

@@ -5,14 +5,18 @@ fine among four bed spheres converges, where the single-contact tests
 (benchmarks/nearContact) cannot say.
 
 Usage: convergence/liftOff [-cells "8 12 16"] [-phases "phase0 ..."]
-                           [-family reference|widened] [-speed V] [-end T]
+                           [-family reference|widened|superposition] [-speed V]
+                           [-end T]
                            [-analyse-only]
 
 Each (resolution, phase) builds the attractive case with ../Allrun and the
 settings of the convergence study's set of the family (reference: the
 reference family lbm-trt-corrected-N-tangential0.15[-phaseK], the case's law;
 widened: lbm-trt-corrected-N-widened0.4[-phaseK], the widened-gap normal form
-that meets the single-contact goals), switches the channel's body force off
+that meets the single-contact goals; superposition: the reference family
+with the partial cells' superposition operator, fluid.solidCollision, in
+place of the bounce-back of the non-equilibrium part), switches the
+channel's body force off
 and tows both fines straight up from rest at their resting gap of 20 nm
 (lockTranslation, velocity [0, V, 0], default 1e-3 m/s; rotation is locked in
 the case) for 3e-4 s, 300 nm. Each fine touches four bed spheres (its normals
@@ -56,7 +60,10 @@ import pocketForce
 RESULTS = study.RESULTS
 RUNS = os.path.join(RESULTS, "liftOff")
 FAMILIES = {"reference": "lbm-trt-corrected-{cells}-tangential0.15",
-            "widened": "lbm-trt-corrected-{cells}-widened0.4"}
+            "widened": "lbm-trt-corrected-{cells}-widened0.4",
+            "superposition": "lbm-trt-corrected-{cells}-tangential0.15"}
+# The fluid keys a family changes in its set's scene
+FLUID_EDITS = {"superposition": {"solidCollision": "superposition"}}
 FINE_IDS = pocketForce.FINE_IDS
 LIFTS = (5e-8, 1e-7, 2e-7, 3e-7)
 RICHARDSON_CELLS = pocketForce.RICHARDSON_CELLS
@@ -72,11 +79,13 @@ def run_folder(family, cells, phase):
     return os.path.join(RUNS, f"{family}-{cells}-{phase}")
 
 
-def towed_scene(path, speed, end):
-    """The case's scene without the channel's body force, the free fines towed
-    straight up at speed from where they rest, run to end"""
+def towed_scene(path, speed, end, fluid_edits=None):
+    """The case's scene without the channel's body force (and with
+    fluid_edits), the free fines towed straight up at speed from where they
+    rest, run to end"""
     with open(path) as f:
         scene = json.load(f)
+    scene["fluid"].update(fluid_edits or {})
     scene["fluid"]["bodyForce"] = [0.0, 0.0, 0.0]
     for p in scene["particles"]:
         if not p.get("fixed"):
@@ -98,7 +107,7 @@ def run_towed(family, cells, phase, speed, end):
     if not os.path.exists(built):
         built = pocketForce.build_case(set_name(family, cells, phase), folder)
     with open(os.path.join(folder, "scene.json"), "w") as f:
-        json.dump(towed_scene(built, speed, end), f, indent=1)
+        json.dump(towed_scene(built, speed, end, FLUID_EDITS.get(family)), f, indent=1)
     print(f"{name}: lbmDem to {end:g} s", flush=True)
     with open(os.path.join(folder, "log.lbmDem"), "w") as log:
         subprocess.run(["lbmDem", "scene.json"], cwd=folder, check=True, stdout=log,
@@ -241,8 +250,9 @@ def summary_rows(rows):
                     row["std_" + part] = std
                 if family != "reference":
                     row.update(against_reference(rows, family, lift, cells))
-                correlation = correlation_with_displacement(rows, family, lift, cells,
-                                                            displacement)
+                # (a family that edits its sets' scenes has no detachment runs of its own)
+                correlation = None if family in FLUID_EDITS else \
+                    correlation_with_displacement(rows, family, lift, cells, displacement)
                 if correlation is not None:
                     row["corr_lnR_lnx2ms"] = correlation
                 if fit and fit[0] is not None and cells not in RICHARDSON_CELLS:
@@ -272,16 +282,17 @@ def plot(rows, summary, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
-    for family, marker in (("reference", "o"), ("widened", "s")):
+    fig, axes = plt.subplots(1, 2, figsize=(13, 4.2))
+    styles = {"reference": ("o", 0.0, "full"), "widened": ("s", 0.3, "none"),
+              "superposition": ("^", -0.3, "none")}
+    for family, (marker, shift, fill) in styles.items():
         for k, lift in enumerate(LIFTS):
             pts = [(r["cells"], r["R_N"]) for r in rows if (r["family"], r["lift_m"], r["fine"])
                    == (family, lift, "upstream")]
             if not pts:
                 continue
-            axes[0].plot([p[0] + (0.3 if family == "widened" else 0) for p in pts],
-                         [p[1] * 1e12 for p in pts], marker, color=f"C{k}", alpha=0.6,
-                         fillstyle="full" if family == "reference" else "none",
+            axes[0].plot([p[0] + shift for p in pts], [p[1] * 1e12 for p in pts], marker,
+                         color=f"C{k}", alpha=0.6, fillstyle=fill,
                          label=f"{family}, lift {lift * 1e9:g} nm")
             means = [r for r in summary if (r["family"], r["lift_m"]) == (family, lift)]
             limit = next((r["R_N"] for r in means if r["cells"] == "extrapolated"), None)
@@ -290,8 +301,7 @@ def plot(rows, summary, path):
             levels = [r for r in means if r["cells"] != "extrapolated"]
             axes[1].plot([1.0 / r["cells"] for r in levels],
                          [100 * (r["R_N"] / limit - 1) for r in levels], marker + "-",
-                         color=f"C{k}", fillstyle="full" if family == "reference" else "none",
-                         label=f"{family}, lift {lift * 1e9:g} nm")
+                         color=f"C{k}", fillstyle=fill, label=f"{family}, lift {lift * 1e9:g} nm")
     axes[0].set_xlabel("cells per diameter")
     axes[0].set_ylabel("R, resistance to the lift [pN] (tow 1 mm/s)")
     axes[1].set_xlabel("1 / cells per diameter")
@@ -299,7 +309,8 @@ def plot(rows, summary, path):
     axes[1].set_xlim(left=0)
     for ax in axes:
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=6)
+    axes[0].legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    axes[1].legend(fontsize=6)
     fig.suptitle("The fines lifted off their pockets (TRT, tau 1): the grid phase scatters "
                  "the resistance of the sub-cell gaps, not of the one-cell gap", fontsize=9)
     fig.tight_layout()

@@ -4,7 +4,7 @@ resolution and sub-cell grid phase: is the detachment's grid-phase scatter
 already in the force that starts it?
 
 Usage: convergence/pocketForce [-cells "8 12 16"] [-phases "phase0 ... phase7"]
-                               [-tau "1 0.6 ..."] [-collision trt|trtNT1] [-end T]
+                               [-tau "1 0.6 ..."] [-collision trt|trtNT1|trtSP] [-end T]
                                [-analyse-only]
 
 Each (resolution, phase) builds the attractive case with ../Allrun and the
@@ -17,7 +17,9 @@ lbmDem until the channel flow is steady (default 3e-4 s: 7 times the slowest
 viscous mode's H^2 / (pi^2 nu) = 4e-5 s). -tau runs the study's tau sets
 (lbm-trt-corrected-8-tau0.6[-phaseK], ...) instead, -collision trtNT1 its sets
 with Noble and Torczynski's tau-1 permeability held
-(lbm-trtNT1-corrected-8-tau0.6, ...). The fines' hydrodynamic force at the
+(lbm-trtNT1-corrected-8-tau0.6, ...), -collision trtSP the trt sets with the
+partial cells' superposition operator (fluid.solidCollision) in place of the
+bounce-back of the non-equilibrium part. The fines' hydrodynamic force at the
 end, its change over the last tenth of the run (how steady it is), and the
 force along the flow on the bed spheres each fine touches and on its pocket
 (the fine with them) go to
@@ -31,13 +33,13 @@ force along the flow on the bed spheres each fine touches and on its pocket
                                      uncertainty (the GCI plus the 16-cell phase
                                      noise), and what it predicts at a finer
                                      level (-cells 20)
-    results/pocketForceTau.csv       per collision and tau other than 1,
+    results/pocketForceTau.csv       per collision and tau other than trt's 1,
                                      resolution and component: the held force
                                      against trt's at tau 1 at the same grid
                                      phase (mean and standard deviation over
                                      the phases both have)
     results/pocketForce.png
-Run folders: results/pocketForce/<cells>[-tau<T>][-trtNT1]-<phase>/ (not
+Run folders: results/pocketForce/<cells>[-tau<T>][-trtNT1|-trtSP]-<phase>/ (not
 committed).
 """
 import argparse
@@ -67,11 +69,18 @@ RICHARDSON_CELLS = (8, 12, 16)
 TOUCHING_GAP = 0.05
 
 
+# A collision whose runs are a study set's with the partial cells' solid
+# operator changed in the scene (fluid.solidCollision): the superposition
+# operator, with the set's trt at every other setting
+SOLID_COLLISION = {"trtSP": ("trt", "superposition")}
+
+
 def study_set(cells, phase, tau=1.0, collision="trt"):
     """The convergence study's set of this resolution, grid phase (phase0 its
     unshifted set), tau and collision: phases 4-7 from the reference family
     (the tangential cut-off, all the two families differ in, acts on a moving
     fine only)"""
+    collision = SOLID_COLLISION.get(collision, (collision,))[0]
     base = f"lbm-{collision}-corrected-{cells}" + ("" if tau == 1.0 else f"-tau{tau:g}")
     if phase in study.MORE_PHASES:
         base += "-tangential0.15"
@@ -93,10 +102,13 @@ def build_case(name, folder):
     return os.path.join(folder, "build", "attractive", "case", "scene.json")
 
 
-def held_scene(path, end):
-    """The case's scene with the free fines held in place, run to end"""
+def held_scene(path, end, solid_collision=None):
+    """The case's scene with the free fines held in place, run to end (with
+    the partial cells' solid operator solid_collision where given)"""
     with open(path) as f:
         scene = json.load(f)
+    if solid_collision:
+        scene["fluid"]["solidCollision"] = solid_collision
     for p in scene["particles"]:
         if not p.get("fixed"):
             p["lockTranslation"] = True
@@ -113,7 +125,10 @@ def run_held(cells, phase, tau, collision, end):
         print(f"{name}: kept (results exist)")
         return folder
     os.makedirs(folder, exist_ok=True)
-    scene = held_scene(build_case(study_set(cells, phase, tau, collision), folder), end)
+    built = os.path.join(folder, "build", "attractive", "case", "scene.json")
+    if not os.path.exists(built):
+        built = build_case(study_set(cells, phase, tau, collision), folder)
+    scene = held_scene(built, end, SOLID_COLLISION.get(collision, (None, None))[1])
     with open(os.path.join(folder, "scene.json"), "w") as f:
         json.dump(scene, f, indent=1)
     print(f"{name}: lbmDem to {end:g} s", flush=True)
@@ -307,7 +322,7 @@ def committed_rows(path):
 
 
 def tau_rows(rows):
-    """Per collision and tau other than 1, resolution, fine and component: the
+    """Per collision and tau other than trt's 1, resolution, fine and component: the
     held force relative to trt's at tau 1 at the same grid phase, mean and
     sample standard deviation over the phases both have"""
     def force(collision, tau, cells, phase, fine, comp):
@@ -316,7 +331,7 @@ def tau_rows(rows):
                     None)
     out = []
     for collision, tau, cells in sorted({(r["collision"], r["tau"], r["cells"]) for r in rows
-                                         if r["tau"] != 1.0}):
+                                         if (r["collision"], r["tau"]) != ("trt", 1.0)}):
         for fine in FINE_IDS.values():
             for comp in COMPONENTS:
                 diffs = []
@@ -341,7 +356,7 @@ def arguments():
     parser.add_argument("-phases", default="",
                         help="default: every phase the study has a set for")
     parser.add_argument("-tau", default="1")
-    parser.add_argument("-collision", default="trt", choices=["trt", "trtNT1"])
+    parser.add_argument("-collision", default="trt", choices=["trt", "trtNT1", "trtSP"])
     parser.add_argument("-end", type=float, default=3e-4)
     parser.add_argument("-analyse-only", action="store_true")
     args = parser.parse_args()
