@@ -103,9 +103,7 @@ def run_towed(family, cells, phase, speed, end):
         print(f"{name}: kept (results exist)")
         return
     os.makedirs(folder, exist_ok=True)
-    built = os.path.join(folder, "build", "attractive", "case", "scene.json")
-    if not os.path.exists(built):
-        built = pocketForce.build_case(set_name(family, cells, phase), folder)
+    built = pocketForce.build_case(set_name(family, cells, phase), folder)
     with open(os.path.join(folder, "scene.json"), "w") as f:
         json.dump(towed_scene(built, speed, end, FLUID_EDITS.get(family)), f, indent=1)
     print(f"{name}: lbmDem to {end:g} s", flush=True)
@@ -217,11 +215,6 @@ def correlation_with_displacement(rows, family, lift, cells, displacement):
     return sab / math.sqrt(saa * sbb)
 
 
-def first_order_value(f12, f16):
-    """The limit of f12 and f16 if their error falls as 1/cells"""
-    return f16 + (f16 - f12) * 12.0 / (16.0 - 12.0)
-
-
 def summary_rows(rows):
     """Per family, lift and resolution the upstream fine's phase mean,
     standard deviation and count of R and its parts; per family and lift the
@@ -265,8 +258,8 @@ def summary_rows(rows):
                                            [f[2] for f in family_means])
                 row = {"family": family, "lift_m": lift, "cells": "extrapolated",
                        "R_N": value, "std_R_N": gci + noise, "order": p,
-                       "firstOrder_R_N": first_order_value(family_means[1][0],
-                                                           family_means[2][0])}
+                       "firstOrder_R_N": study.first_order_limit(
+                           [f[0] for f in family_means[1:]], RICHARDSON_CELLS[1:])[0]}
                 finer = stats.get(20, {}).get("R_N")
                 if finer:
                     q, limit, _ = study.richardson(family_means[1][0], family_means[2][0],

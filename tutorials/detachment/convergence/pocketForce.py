@@ -96,7 +96,10 @@ def run_folder(cells, phase, tau=1.0, collision="trt"):
 def build_case(name, folder):
     """The case and its scene.json by ../Allrun with the study set name's
     settings, with a run of one microsecond (the case is what is wanted, not
-    the run)"""
+    the run); a case already built in folder is kept"""
+    built = os.path.join(folder, "build", "attractive", "case", "scene.json")
+    if os.path.exists(built):
+        return built
     args = study.allrun_args(name, "attractive", 1e-6, os.path.join(folder, "build"))
     subprocess.run(args, cwd=study.TUTORIAL, check=True, stdout=subprocess.DEVNULL)
     return os.path.join(folder, "build", "attractive", "case", "scene.json")
@@ -125,10 +128,8 @@ def run_held(cells, phase, tau, collision, end):
         print(f"{name}: kept (results exist)")
         return folder
     os.makedirs(folder, exist_ok=True)
-    built = os.path.join(folder, "build", "attractive", "case", "scene.json")
-    if not os.path.exists(built):
-        built = build_case(study_set(cells, phase, tau, collision), folder)
-    scene = held_scene(built, end, SOLID_COLLISION.get(collision, (None, None))[1])
+    scene = held_scene(build_case(study_set(cells, phase, tau, collision), folder), end,
+                       SOLID_COLLISION.get(collision, (None, None))[1])
     with open(os.path.join(folder, "scene.json"), "w") as f:
         json.dump(scene, f, indent=1)
     print(f"{name}: lbmDem to {end:g} s", flush=True)
