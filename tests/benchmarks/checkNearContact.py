@@ -200,6 +200,42 @@ def check_calibration(folder):
     return failures
 
 
+# The superposition operator's own calibration (TRT, tau 1, 8 cells per
+# diameter, results/superposition/calibration/best.csv): kind -> (the cut-off
+# or widening in cells, its worst predicted error over 0.01-2 a, measured
+# 19.4%, 9.8% and 14.8%), and the lattice alone's worst error of the
+# bounce-back of the non-equilibrium part (results/calibration/best.csv),
+# which the superposition operator's exceeds at every case
+SUPERPOSITION_CALIBRATION = {"normal": ("cutoff_cells", 1.25, 0.20),
+                             "normalWidened": ("widening_cells", 0.45, 0.10),
+                             "tangential": ("cutoff_cells", 0.30, 0.15)}
+
+
+def check_superposition_calibration(folder):
+    """The committed superposition calibration: its cut-offs and widening
+    within their measured errors, and its lattice alone further from the
+    references near contact than the bounce-back of the non-equilibrium part"""
+    failures = []
+    best = os.path.join(folder, "superposition", "calibration", "best.csv")
+    bounce = os.path.join(folder, "calibration", "best.csv")
+    if not (os.path.exists(best) and os.path.exists(bounce)):
+        return failures
+    rows = {r["kind"]: r for r in rows_of(best) if r["collision"] == "trt-superposition"}
+    theirs = {r["kind"]: r for r in rows_of(bounce)
+              if r["collision"] == "trt-nobleTorczynski" and float(r["tau"]) == 1.0}
+    for kind, (column, value, worst) in SUPERPOSITION_CALIBRATION.items():
+        r = rows.get(kind)
+        if r is None or number(r, column) != value or number(r, "worst") > worst:
+            failures.append(f"{best}: {kind}: {r}, not {column} {value} within {worst}")
+            continue
+        print(f"{best}: {kind}: {value} cells, worst {number(r, 'worst'):.3f}")
+        for key in (k for k in r if k.startswith("latticeAlone_") and r[k]):
+            if theirs.get(kind, {}).get(key) and not number(r, key) > number(theirs[kind], key):
+                failures.append(f"{best}: {kind}: {key} {r[key]} not above the bounce-back's "
+                                f"{theirs[kind][key]}")
+    return failures
+
+
 # Noble and Torczynski's tau-1 cells at tau 0.6 and 1.5 against their cell at
 # tau 1 (Noble and Torczynski's weighting, results/calibration/lattice), the
 # sphere's speed in cells per step scaled by tau - 1/2 so that all run at one
@@ -253,6 +289,7 @@ def main(argv):
         failures = check_reduced(argv[1])
     else:
         failures = (check_committed(argv[1]) + check_calibration(argv[1])
+                    + check_superposition_calibration(argv[1])
                     + check_tau_invariance(argv[1]))
     for f in failures:
         print("FAILED: " + f)

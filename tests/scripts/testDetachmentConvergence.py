@@ -461,4 +461,26 @@ if os.path.exists(methods):
           f"methodConvergence.csv: the lattice's converged row {lbmConverged} is not "
           f"richardson.csv's {reference}")
 
+# The superposition operator: the detachment the same at every grid phase of
+# 8 cells per diameter (the bounce-back's scatters 15%), but early against
+# the reference at every level, with the case's law and with its own
+# calibration (x at 2 ms 1.5-2.6 um against 0.56, the detachment 26-28%
+# early at 8 cells and 24% at 12)
+if os.path.exists(methods):
+    with open(os.path.join(STUDY, "results", "convergence.csv")) as f:
+        spread = [float(r["dx_2ms_um"]) for r in csv.DictReader(f)
+                  if r["set"].startswith(dc.SUPERPOSITION_BASES[0] + "-phase")
+                  and not r["set"].endswith(dc.MEAN) and r["run"] == "attractive"
+                  and r["fine"] == "upstream"]
+    if len(spread) > 1:
+        check(max(spread) / min(spread) - 1.0 < 5e-3,
+              f"convergence.csv: the superposition detachment scatters over the phases: {spread}")
+    with open(methods) as f:
+        rows = list(csv.DictReader(f))
+    reference = next(r for r in rows if r["method"] == "lbm" and r["set"] == "converged")
+    for r in (r for r in rows if r["method"] == "lbmSuperposition" and r["cells"]):
+        check(float(r["t_detach_ms"]) < 0.85 * float(reference["t_detach_ms"])
+              and float(r["dx_2ms_um"]) > 2 * float(reference["dx_2ms_um"]),
+              f"methodConvergence.csv: the superposition family against the reference: {r}")
+
 finish("detachment convergence analysis: all checks passed")

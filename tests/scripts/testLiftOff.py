@@ -155,12 +155,24 @@ if os.path.exists(summary_table):
                   > 5 * float(resolved["std_R_N"]) / float(resolved["R_N"])
                   and float(creeping["corr_lnR_lnx2ms"]) < -0.9,
                   f"liftOffSummary.csv at {n} cells: {creeping}")
-    # The superposition operator: the resistance the same at every grid phase
+    # The superposition operator: the resistance the same at every grid phase,
+    # and short of the bounce-back's at the same phases by 15-40% at every
+    # level and gap, with the case's law and with its own single-contact
+    # calibration (which adds 0.1-11%: the gap it lacks is not the law's)
     for lift in lo.LIFTS:
         row = by.get(("superposition", "8", lift))
         if row:
             check(float(row["std_R_N"]) < 5e-3 * float(row["R_N"]),
                   f"liftOffSummary.csv: superposition scatters over the phases at {lift}: {row}")
+        for n in ("8", "12", "16"):
+            plain, calibrated = (by.get((f, n, lift)) for f in
+                                 ("superposition", "superpositionCalibrated"))
+            for row in (r for r in (plain, calibrated) if r):
+                check(-0.40 < float(row["vsReference"]) < -0.15,
+                      f"liftOffSummary.csv: superposition against the reference: {row}")
+            if plain and calibrated:
+                check(0.0 <= float(calibrated["R_N"]) / float(plain["R_N"]) - 1.0 < 0.15,
+                      f"liftOffSummary.csv: the calibration at {lift}, {n} cells: {calibrated}")
 fit_table = os.path.join(STUDY, "results", "firstOrderFit.csv")
 if os.path.exists(fit_table):
     with open(fit_table) as f:

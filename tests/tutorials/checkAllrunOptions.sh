@@ -35,11 +35,15 @@ case "$tutorial" in
         refuse "-np takes a number of processes >= 1, not 'two'" -np two
         refuse "-layout takes pockets or offPeriod" -layout nowhere
         refuse "-solid-weighting takes nobleTorczynski, fixedPermeability or nobleTorczynskiTau1, not 'x'" \
-            -solid-weighting x ;;
+            -solid-weighting x
+        refuse "-solid-collision takes bounceBackNonEquilibrium or superposition, not 'x'" \
+            -solid-collision x ;;
     liberation)
         refuse "-collision takes bgk or trt, not 'mrt'" -collision mrt
         refuse "-solid-weighting takes nobleTorczynski, fixedPermeability or nobleTorczynskiTau1, not 'x'" \
             -solid-weighting x
+        refuse "-solid-collision takes bounceBackNonEquilibrium or superposition, not 'x'" \
+            -solid-collision x
         refuse "-lubrication takes paper or corrected, not 'none'" -lubrication none ;;
     dislodgement)
         refuse "-lattice takes paper or recommended, not 'bgk'" -lattice bgk

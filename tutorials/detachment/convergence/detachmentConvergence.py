@@ -58,7 +58,7 @@ GOAL = 0.05
 # name: (method, cells per diameter, tau, collision (bgk, trt with Noble &
 # Torczynski's weighting, trtFP with the fixed-permeability weighting, trtNT1
 # with Noble and Torczynski's tau-1 cells at every tau (at tau 1 it is
-# trt)),
+# trt), trtSP trt with the superposition operator),
 # lubrication, DEM step factor)
 SETS = {
     "lbm-trt-corrected-8": ("lbm", 8, 1.0, "trt", "corrected", 1),
@@ -182,14 +182,35 @@ for _names, _tangential, _widened in ((PAIR_TANGENTIAL, 0.3, (8.0, 0.4)),
         SETS[_name] = SETS[_source] + ((PHASES[_phase.group(1)],) if _phase else ())
         TANGENTIAL_CUTOFF[_name] = _tangential
         WIDENED_GAP[_name] = _widened
+# The partial cells' superposition operator (trtSP: ../Allrun
+# -solid-collision superposition, in place of the bounce-back of the
+# non-equilibrium part) with the reference family's law at the pocket study's
+# grid phases (the held fines at every phase of 8 cells per diameter, the
+# lifted ones at 8, 12 and 16), and with its own calibration of the law
+# (benchmarks/nearContact/results/superposition: the widened-gap form at 0.45
+# cells per sphere surface within 8 cells, the tangential cut-off 0.30 cells)
+SUPERPOSITION_BASES = tuple(f"lbm-trtSP-corrected-{n}-tangential0.15" for n in (8, 12, 16))
+SUPERPOSITION_CALIBRATED = tuple(f"lbm-trtSP-corrected-{n}-widened0.45-tangential0.3"
+                                 for n in (8, 12, 16))
+for _name in SUPERPOSITION_BASES + SUPERPOSITION_CALIBRATED:
+    _cells = int(_name.split("-")[3])
+    SETS[_name] = ("lbm", _cells, 1.0, "trtSP", "corrected", 1)
+    TANGENTIAL_CUTOFF[_name] = 0.3 if "widened" in _name else 0.15
+    if "widened" in _name:
+        WIDENED_GAP[_name] = (8.0, 0.45)
+for _phase, _shift in ALL_PHASES.items():
+    SETS[f"{SUPERPOSITION_BASES[0]}-{_phase}"] = SETS[SUPERPOSITION_BASES[0]] + (_shift,)
+    TANGENTIAL_CUTOFF[f"{SUPERPOSITION_BASES[0]}-{_phase}"] = 0.15
 # resolvedDemFoam's settings the goals compare with the converged value:
 # the case's law, its own calibration's phase mean at 8 cells per diameter
 # and its 12- and 16-cell runs
 FOAM_SETS = (FOAM_CALIBRATED + (FOAM_WIDENED_BASES[0] + "-phaseMean",)
              + FOAM_WIDENED_BASES[1:])
 # Each method's own convergence study of the detachment: the lattice's
-# reference family and resolvedDemFoam's own calibration
-METHOD_FAMILIES = {"lbm": CALIBRATED_BASES, "foam": FOAM_WIDENED_BASES}
+# reference family, resolvedDemFoam's own calibration and the lattice with
+# the superposition operator and its own calibration
+METHOD_FAMILIES = {"lbm": CALIBRATED_BASES, "foam": FOAM_WIDENED_BASES,
+                   "lbmSuperposition": SUPERPOSITION_CALIBRATED}
 # The tangential cut-off of every other set with the corrected law: the 1/2
 # cell the case had when the family was run (the case now has the
 # calibrated 0.15), passed explicitly so that the sets keep their meaning
@@ -198,7 +219,9 @@ HALF_CELL = 0.5
 COLLISION_ARGS = {"bgk": [],
                   "trt": ["-collision", "trt", "-solid-weighting", "nobleTorczynski"],
                   "trtFP": ["-collision", "trt", "-solid-weighting", "fixedPermeability"],
-                  "trtNT1": ["-collision", "trt", "-solid-weighting", "nobleTorczynskiTau1"]}
+                  "trtNT1": ["-collision", "trt", "-solid-weighting", "nobleTorczynskiTau1"],
+                  "trtSP": ["-collision", "trt", "-solid-weighting", "nobleTorczynski",
+                            "-solid-collision", "superposition"]}
 # The family run with waLBerla's tangential cut-off of 1/2 cell, compared
 # with the calibrated one pair by pair (tangential_rows)
 HALF_CELL_BASES = ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corrected-16")
@@ -208,7 +231,8 @@ HALF_CELL_BASES = ("lbm-trt-corrected-8", "lbm-trt-corrected-12", "lbm-trt-corre
 BASES = CALIBRATED_BASES
 MEAN = "-phaseMean"
 FAMILY = tuple(base + MEAN for base in BASES)
-FAMILIES = HALF_CELL_BASES + CALIBRATED_BASES + WIDENED_BASES + FOAM_WIDENED_BASES[:1]
+FAMILIES = (HALF_CELL_BASES + CALIBRATED_BASES + WIDENED_BASES + FOAM_WIDENED_BASES[:1]
+            + SUPERPOSITION_BASES[:1])
 PAPER = "lbm-bgk-paper-8"
 FINES = ("upstream", "downstream")
 CSV_FILE = {"lbm": "displacement_lbm.csv", "foam": "displacement_foam.csv"}
@@ -828,14 +852,14 @@ def plot_speed_accuracy(rows, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7.5, 5))
-    marker = {"trt": "o", "bgk": "s", "trtFP": "^"}
+    marker = {"trt": "o", "bgk": "s", "trtFP": "^", "trtSP": "v"}
     for r in rows:
-        widened = r.get("normalGapOffset") not in (None, "")
+        widened = r.get("normalGapOffset") not in (None, "") and r["collision"] == "trt"
         colour = "C1" if r["method"] == "foam" else ("C0" if r["lubrication"] == "corrected"
                                                      else "C3")
         ax.errorbar(r["wall_s"], max(r["error_2ms"], 1e-3), yerr=[[0.0], [r["phaseNoise"]]],
-                    fmt="D" if widened else marker.get(r["collision"], "o"), color=colour, ms=7, capsize=2, lw=0.8,
-                    mfc=colour if r["caseLaw"] else "none")
+                    fmt="D" if widened else marker.get(r["collision"], "o"), color=colour,
+                    ms=7, capsize=2, lw=0.8, mfc=colour if r["caseLaw"] else "none")
         ax.annotate(r["set"], (r["wall_s"], max(r["error_2ms"], 1e-3)), fontsize=6,
                     xytext=(4, 3), textcoords="offset points")
     if rows:
@@ -848,7 +872,8 @@ def plot_speed_accuracy(rows, path):
     ax.set_xlabel("wall time, 2 ms of the detachment on 2 cores [s]")
     ax.set_ylabel("|x(2 ms) - converged| / converged")
     ax.set_title("Detachment (attractive): error against cost\n"
-                 "o TRT, s BGK, ^ TRT fixed permeability, D TRT widened-gap normal form; "
+                 "o TRT, s BGK, ^ TRT fixed permeability, D TRT widened-gap normal form, "
+                 "v TRT superposition; "
                  "blue corrected, red eq (23), "
                  "orange resolvedDemFoam;\nbar: a one-phase run's grid-phase scatter; hollow: "
                  "another lubrication law than the reference's (not advised)", fontsize=8)
@@ -1328,19 +1353,20 @@ def method_family_rows(rows, detachRows):
     (family_stats, the upstream fine) with its own Richardson value
     (family_converged); resolvedDemFoam's converged row also carries its
     difference from the lattice's, relative to the lattice's, with the two
-    uncertainties' sum: two discretisations converging to one answer"""
+    uncertainties' sum: two discretisations converging to one answer (or
+    not); so does the superposition operator's"""
     out = []
     for method, bases in METHOD_FAMILIES.items():
         stats = family_stats(rows, detachRows, bases)
         out += [{"method": method, **r} for r in stats + family_converged(stats)]
     converged = {r["method"]: r for r in out if r["set"] == "converged"}
-    if len(converged) == 2:
-        lbm, foam = converged["lbm"], converged["foam"]
+    lbm = converged.get("lbm")
+    for other in (r for method, r in converged.items() if lbm and method != "lbm"):
         for key, _, uncertainty, name in CONVERGED:
-            if key in lbm and key in foam:
-                foam["differenceFromLbm_" + name] = round((foam[key] - lbm[key]) / lbm[key], 4)
-                foam["combinedUncertainty_" + name] = round(
-                    (foam[uncertainty] + lbm[uncertainty]) / lbm[key], 4)
+            if key in lbm and key in other:
+                other["differenceFromLbm_" + name] = round((other[key] - lbm[key]) / lbm[key], 4)
+                other["combinedUncertainty_" + name] = round(
+                    (other[uncertainty] + lbm[uncertainty]) / lbm[key], 4)
     return out
 
 
@@ -1352,8 +1378,10 @@ def plot_method_families(rows, path):
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.3))
     labels = {"lbm": "lbmDem, TRT, the case's law (the reference)",
-              "foam": "resolvedDemFoam, its own calibration"}
-    for (method, label), colour, offset in zip(labels.items(), ("C0", "C3"), (-0.1, 0.1)):
+              "foam": "resolvedDemFoam, its own calibration",
+              "lbmSuperposition": "lbmDem superposition, its own calibration"}
+    for (method, label), colour, offset in zip(labels.items(), ("C0", "C3", "C2"),
+                                               (-0.1, 0.1, 0.2)):
         family = [r for r in rows if r["method"] == method and r["cells"]]
         converged = next((r for r in rows if r["method"] == method and r["set"] == "converged"),
                          None)

@@ -5,18 +5,21 @@ fine among four bed spheres converges, where the single-contact tests
 (benchmarks/nearContact) cannot say.
 
 Usage: convergence/liftOff [-cells "8 12 16"] [-phases "phase0 ..."]
-                           [-family reference|widened|superposition] [-speed V]
-                           [-end T]
+                           [-family reference|widened|superposition|
+                                    superpositionCalibrated] [-speed V] [-end T]
                            [-analyse-only]
 
 Each (resolution, phase) builds the attractive case with ../Allrun and the
 settings of the convergence study's set of the family (reference: the
 reference family lbm-trt-corrected-N-tangential0.15[-phaseK], the case's law;
 widened: lbm-trt-corrected-N-widened0.4[-phaseK], the widened-gap normal form
-that meets the single-contact goals; superposition: the reference family
-with the partial cells' superposition operator, fluid.solidCollision, in
-place of the bounce-back of the non-equilibrium part), switches the
-channel's body force off
+that meets the single-contact goals; superposition:
+lbm-trtSP-corrected-N-tangential0.15[-phaseK], the reference family with the
+partial cells' superposition operator (../Allrun -solid-collision) in place
+of the bounce-back of the non-equilibrium part; superpositionCalibrated:
+lbm-trtSP-corrected-N-widened0.45-tangential0.3, the same operator with the
+law calibrated for it on the single contacts), switches the channel's body
+force off
 and tows both fines straight up from rest at their resting gap of 20 nm
 (lockTranslation, velocity [0, V, 0], default 1e-3 m/s; rotation is locked in
 the case) for 3e-4 s, 300 nm. Each fine touches four bed spheres (its normals
@@ -61,9 +64,8 @@ RESULTS = study.RESULTS
 RUNS = os.path.join(RESULTS, "liftOff")
 FAMILIES = {"reference": "lbm-trt-corrected-{cells}-tangential0.15",
             "widened": "lbm-trt-corrected-{cells}-widened0.4",
-            "superposition": "lbm-trt-corrected-{cells}-tangential0.15"}
-# The fluid keys a family changes in its set's scene
-FLUID_EDITS = {"superposition": {"solidCollision": "superposition"}}
+            "superposition": "lbm-trtSP-corrected-{cells}-tangential0.15",
+            "superpositionCalibrated": "lbm-trtSP-corrected-{cells}-widened0.45-tangential0.3"}
 FINE_IDS = pocketForce.FINE_IDS
 LIFTS = (5e-8, 1e-7, 2e-7, 3e-7)
 RICHARDSON_CELLS = pocketForce.RICHARDSON_CELLS
@@ -79,13 +81,11 @@ def run_folder(family, cells, phase):
     return os.path.join(RUNS, f"{family}-{cells}-{phase}")
 
 
-def towed_scene(path, speed, end, fluid_edits=None):
-    """The case's scene without the channel's body force (and with
-    fluid_edits), the free fines towed straight up at speed from where they
-    rest, run to end"""
+def towed_scene(path, speed, end):
+    """The case's scene without the channel's body force, the free fines
+    towed straight up at speed from where they rest, run to end"""
     with open(path) as f:
         scene = json.load(f)
-    scene["fluid"].update(fluid_edits or {})
     scene["fluid"]["bodyForce"] = [0.0, 0.0, 0.0]
     for p in scene["particles"]:
         if not p.get("fixed"):
@@ -105,7 +105,7 @@ def run_towed(family, cells, phase, speed, end):
     os.makedirs(folder, exist_ok=True)
     built = pocketForce.build_case(set_name(family, cells, phase), folder)
     with open(os.path.join(folder, "scene.json"), "w") as f:
-        json.dump(towed_scene(built, speed, end, FLUID_EDITS.get(family)), f, indent=1)
+        json.dump(towed_scene(built, speed, end), f, indent=1)
     print(f"{name}: lbmDem to {end:g} s", flush=True)
     with open(os.path.join(folder, "log.lbmDem"), "w") as log:
         subprocess.run(["lbmDem", "scene.json"], cwd=folder, check=True, stdout=log,
@@ -243,9 +243,8 @@ def summary_rows(rows):
                     row["std_" + part] = std
                 if family != "reference":
                     row.update(against_reference(rows, family, lift, cells))
-                # (a family that edits its sets' scenes has no detachment runs of its own)
-                correlation = None if family in FLUID_EDITS else \
-                    correlation_with_displacement(rows, family, lift, cells, displacement)
+                correlation = correlation_with_displacement(rows, family, lift, cells,
+                                                            displacement)
                 if correlation is not None:
                     row["corr_lnR_lnx2ms"] = correlation
                 if fit and fit[0] is not None and cells not in RICHARDSON_CELLS:
@@ -271,13 +270,14 @@ def summary_rows(rows):
 
 def plot(rows, summary, path):
     """R of the upstream fine by resolution and phase at each lift, and each
-    level's phase mean against the extrapolated value"""
+    level's phase mean against the reference family's extrapolated value"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.2))
     styles = {"reference": ("o", 0.0, "full"), "widened": ("s", 0.3, "none"),
-              "superposition": ("^", -0.3, "none")}
+              "superposition": ("^", -0.3, "none"),
+              "superpositionCalibrated": ("v", -0.15, "none")}
     for family, (marker, shift, fill) in styles.items():
         for k, lift in enumerate(LIFTS):
             pts = [(r["cells"], r["R_N"]) for r in rows if (r["family"], r["lift_m"], r["fine"])
@@ -287,18 +287,19 @@ def plot(rows, summary, path):
             axes[0].plot([p[0] + shift for p in pts], [p[1] * 1e12 for p in pts], marker,
                          color=f"C{k}", alpha=0.6, fillstyle=fill,
                          label=f"{family}, lift {lift * 1e9:g} nm")
-            means = [r for r in summary if (r["family"], r["lift_m"]) == (family, lift)]
-            limit = next((r["R_N"] for r in means if r["cells"] == "extrapolated"), None)
+            limit = next((r["R_N"] for r in summary if (r["family"], r["lift_m"], r["cells"])
+                          == ("reference", lift, "extrapolated")), None)
             if limit is None:
                 continue
-            levels = [r for r in means if r["cells"] != "extrapolated"]
+            levels = [r for r in summary if (r["family"], r["lift_m"]) == (family, lift)
+                      and r["cells"] != "extrapolated"]
             axes[1].plot([1.0 / r["cells"] for r in levels],
                          [100 * (r["R_N"] / limit - 1) for r in levels], marker + "-",
                          color=f"C{k}", fillstyle=fill, label=f"{family}, lift {lift * 1e9:g} nm")
     axes[0].set_xlabel("cells per diameter")
     axes[0].set_ylabel("R, resistance to the lift [pN] (tow 1 mm/s)")
     axes[1].set_xlabel("1 / cells per diameter")
-    axes[1].set_ylabel("phase mean against the Richardson value [%]")
+    axes[1].set_ylabel("phase mean against the reference's Richardson value [%]")
     axes[1].set_xlim(left=0)
     for ax in axes:
         ax.grid(alpha=0.3)
@@ -308,6 +309,11 @@ def plot(rows, summary, path):
                  "the resistance of the sub-cell gaps, not of the one-cell gap", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
+
+
+def order_text(p):
+    """An observed order, or what its absence means (study.observed_order)"""
+    return "none (not in 0.05-10: the finest and the levels' range)" if p is None else f"{p:.2f}"
 
 
 def committed_rows(path):
@@ -392,10 +398,10 @@ def main():
     for r in summary:
         extra = ""
         if r["cells"] == "extrapolated":
-            extra = (f", order {r['order'] or 0:.2f}, first order "
+            extra = (f", order {order_text(r['order'])}, first order "
                      f"{r['firstOrder_R_N'] * 1e12:.1f} pN")
             if "order_12_16_20" in r:
-                extra += (f"; 12, 16, 20: order {r['order_12_16_20'] or 0:.2f}, "
+                extra += (f"; 12, 16, 20: order {order_text(r['order_12_16_20'])}, "
                           f"{r['R_12_16_20_N'] * 1e12:.1f} pN")
         elif "predicted_R_N" in r:
             extra = f", predicted {r['predicted_R_N'] * 1e12:.1f} pN"

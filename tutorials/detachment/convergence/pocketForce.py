@@ -17,9 +17,10 @@ lbmDem until the channel flow is steady (default 3e-4 s: 7 times the slowest
 viscous mode's H^2 / (pi^2 nu) = 4e-5 s). -tau runs the study's tau sets
 (lbm-trt-corrected-8-tau0.6[-phaseK], ...) instead, -collision trtNT1 its sets
 with Noble and Torczynski's tau-1 permeability held
-(lbm-trtNT1-corrected-8-tau0.6, ...), -collision trtSP the trt sets with the
-partial cells' superposition operator (fluid.solidCollision) in place of the
-bounce-back of the non-equilibrium part. The fines' hydrodynamic force at the
+(lbm-trtNT1-corrected-8-tau0.6, ...), -collision trtSP the study's sets with
+the partial cells' superposition operator (../Allrun -solid-collision) in
+place of the bounce-back of the non-equilibrium part
+(lbm-trtSP-corrected-8-tangential0.15[-phaseK]). The fines' hydrodynamic force at the
 end, its change over the last tenth of the run (how steady it is), and the
 force along the flow on the bed spheres each fine touches and on its pocket
 (the fine with them) go to
@@ -69,20 +70,14 @@ RICHARDSON_CELLS = (8, 12, 16)
 TOUCHING_GAP = 0.05
 
 
-# A collision whose runs are a study set's with the partial cells' solid
-# operator changed in the scene (fluid.solidCollision): the superposition
-# operator, with the set's trt at every other setting
-SOLID_COLLISION = {"trtSP": ("trt", "superposition")}
-
-
 def study_set(cells, phase, tau=1.0, collision="trt"):
     """The convergence study's set of this resolution, grid phase (phase0 its
-    unshifted set), tau and collision: phases 4-7 from the reference family
-    (the tangential cut-off, all the two families differ in, acts on a moving
-    fine only)"""
-    collision = SOLID_COLLISION.get(collision, (collision,))[0]
+    unshifted set), tau and collision: phases 4-7, and every phase of a
+    collision whose family has only the calibrated tangential cut-off, from
+    the -tangential0.15 sets (the tangential cut-off, all the two families
+    differ in, acts on a moving fine only)"""
     base = f"lbm-{collision}-corrected-{cells}" + ("" if tau == 1.0 else f"-tau{tau:g}")
-    if phase in study.MORE_PHASES:
+    if phase in study.MORE_PHASES or base not in study.SETS:
         base += "-tangential0.15"
     return base if phase == "phase0" else f"{base}-{phase}"
 
@@ -105,13 +100,10 @@ def build_case(name, folder):
     return os.path.join(folder, "build", "attractive", "case", "scene.json")
 
 
-def held_scene(path, end, solid_collision=None):
-    """The case's scene with the free fines held in place, run to end (with
-    the partial cells' solid operator solid_collision where given)"""
+def held_scene(path, end):
+    """The case's scene with the free fines held in place, run to end"""
     with open(path) as f:
         scene = json.load(f)
-    if solid_collision:
-        scene["fluid"]["solidCollision"] = solid_collision
     for p in scene["particles"]:
         if not p.get("fixed"):
             p["lockTranslation"] = True
@@ -128,8 +120,7 @@ def run_held(cells, phase, tau, collision, end):
         print(f"{name}: kept (results exist)")
         return folder
     os.makedirs(folder, exist_ok=True)
-    scene = held_scene(build_case(study_set(cells, phase, tau, collision), folder), end,
-                       SOLID_COLLISION.get(collision, (None, None))[1])
+    scene = held_scene(build_case(study_set(cells, phase, tau, collision), folder), end)
     with open(os.path.join(folder, "scene.json"), "w") as f:
         json.dump(scene, f, indent=1)
     print(f"{name}: lbmDem to {end:g} s", flush=True)
