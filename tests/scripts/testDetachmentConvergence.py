@@ -464,8 +464,8 @@ if os.path.exists(methods):
 # The superposition operator: the detachment the same at every grid phase of
 # 8 cells per diameter (the bounce-back's scatters 15%), but early against
 # the reference at every level, with the case's law and with its own
-# calibration (x at 2 ms 1.5-2.6 um against 0.56, the detachment 26-28%
-# early at 8 cells and 24% at 12)
+# calibration (x at 2 ms 1.3-2.6 um against 0.56, the detachment 21-28%
+# early at 8, 12 and 16 cells)
 if os.path.exists(methods):
     with open(os.path.join(STUDY, "results", "convergence.csv")) as f:
         spread = [float(r["dx_2ms_um"]) for r in csv.DictReader(f)

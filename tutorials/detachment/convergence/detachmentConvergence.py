@@ -873,10 +873,9 @@ def plot_speed_accuracy(rows, path):
     ax.set_ylabel("|x(2 ms) - converged| / converged")
     ax.set_title("Detachment (attractive): error against cost\n"
                  "o TRT, s BGK, ^ TRT fixed permeability, D TRT widened-gap normal form, "
-                 "v TRT superposition; "
-                 "blue corrected, red eq (23), "
-                 "orange resolvedDemFoam;\nbar: a one-phase run's grid-phase scatter; hollow: "
-                 "another lubrication law than the reference's (not advised)", fontsize=8)
+                 "v TRT superposition;\nblue corrected, red eq (23), orange resolvedDemFoam; "
+                 "bar: a one-phase run's grid-phase scatter;\nhollow: another lubrication law "
+                 "than the reference's (not advised)", fontsize=8)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7)
     fig.tight_layout()
