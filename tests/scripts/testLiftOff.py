@@ -133,6 +133,14 @@ summary_table = os.path.join(STUDY, "results", "liftOffSummary.csv")
 if os.path.exists(summary_table):
     with open(summary_table) as f:
         by = {(r["family"], r["cells"], float(r["lift_m"])): r for r in csv.DictReader(f)}
+    # The summary is the committed table's, whichever run folders are here
+    if os.path.exists(table):
+        again = lo.summary_rows(lo.with_mirror_images(lo.committed_rows(table)))
+        def committed_R(r):
+            row = by.get((r["family"], str(r["cells"]), r["lift_m"]))
+            return float(row["R_N"]) if row else float("nan")
+        check(len(again) == len(by) and all(close(r["R_N"], committed_R(r), 1e-5) for r in again),
+              "liftOffSummary.csv is not the summary of liftOff.csv")
     for lift in lo.LIFTS:
         means = [float(by[("reference", str(n), lift)]["R_N"]) for n in (8, 12, 16)]
         # Each level resists more than the coarser one, and the gap's

@@ -351,7 +351,9 @@ def arguments():
                 sys.exit(f"convergence/liftOff: -cells, -phases: the study has no set "
                          f"{set_name(args.family, cells, phase)} (expected the reference "
                          "family at 8, 12, 16 or 20 cells per diameter with phases 0-7, "
-                         "the widened one at 8 or 12 with phases 0-3)")
+                         "the widened one at 8 or 12 with phases 0-3, the superposition "
+                         "one at 8 with phases 0-7 and at 12 or 16 with phase0, its "
+                         "calibrated one at 8, 12 or 16 with phase0)")
     return args
 
 
@@ -392,6 +394,8 @@ def main():
     rows.sort(key=lambda r: (list(FAMILIES).index(r["family"]), r["cells"], r["phase"],
                              list(FINE_IDS.values()).index(r["fine"]), r["lift_m"]))
     pocketForce.write(table, rows)
+    # The summary from the table as written (six digits), whichever runs are here
+    rows = with_mirror_images(committed_rows(table))
     summary = summary_rows(rows)
     pocketForce.write(os.path.join(RESULTS, "liftOffSummary.csv"), summary)
     plot(rows, summary, os.path.join(RESULTS, "liftOff.png"))
