@@ -192,12 +192,11 @@ for _names, _tangential, _widened in ((PAIR_TANGENTIAL, 0.3, (8.0, 0.4)),
 SUPERPOSITION_BASES = tuple(f"lbm-trtSP-corrected-{n}-tangential0.15" for n in (8, 12, 16))
 SUPERPOSITION_CALIBRATED = tuple(f"lbm-trtSP-corrected-{n}-widened0.45-tangential0.3"
                                  for n in (8, 12, 16))
-for _name in SUPERPOSITION_BASES + SUPERPOSITION_CALIBRATED:
-    _cells = int(_name.split("-")[3])
-    SETS[_name] = ("lbm", _cells, 1.0, "trtSP", "corrected", 1)
-    TANGENTIAL_CUTOFF[_name] = 0.3 if "widened" in _name else 0.15
-    if "widened" in _name:
-        WIDENED_GAP[_name] = (8.0, 0.45)
+for _cells, _base, _calibrated in zip((8, 12, 16), SUPERPOSITION_BASES,
+                                      SUPERPOSITION_CALIBRATED):
+    SETS[_base] = SETS[_calibrated] = ("lbm", _cells, 1.0, "trtSP", "corrected", 1)
+    TANGENTIAL_CUTOFF[_base], TANGENTIAL_CUTOFF[_calibrated] = 0.15, 0.3
+    WIDENED_GAP[_calibrated] = (8.0, 0.45)
 for _phase, _shift in ALL_PHASES.items():
     SETS[f"{SUPERPOSITION_BASES[0]}-{_phase}"] = SETS[SUPERPOSITION_BASES[0]] + (_shift,)
     TANGENTIAL_CUTOFF[f"{SUPERPOSITION_BASES[0]}-{_phase}"] = 0.15
