@@ -80,6 +80,23 @@ double normalGapFunction(const CorrectedLubricationParameters& p, int leakySurfa
     return (1.0 / hEff - 1.0 / (hEff + g)) - (1.0 / hc - 1.0 / (hc + g));
 }
 
+//- The pocket term's gap function [-] at hEff (the header): between two spheres below its range
+double pocketGapFunction(const CorrectedLubricationParameters& p, int leakySurfaces, double a1,
+                         double hEff)
+{
+    if (leakySurfaces != 2 || !(p.pocketDeficit > 0.0) || !(hEff < p.pocketRange)) return 0.0;
+    return p.pocketDeficit / a1 * (std::sqrt(a1 / hEff) - std::sqrt(a1 / p.pocketRange));
+}
+
+//- The normal part's resistance on sphere 1 per unit approach speed [kg/s] at hEff
+double normalResistance(const CorrectedLubricationParameters& p, const CorrectedCoefficients& c,
+                        double a1, double hEff)
+{
+    double gap = pocketGapFunction(p, c.leakySurfaces, a1, hEff);
+    if (hEff < p.normalCutoff) gap += a1 * normalGapFunction(p, c.leakySurfaces, hEff);
+    return 6.0 * constants::pi * p.viscosity * a1 * c.normal * gap;
+}
+
 ForceTorque corrected(const CorrectedLubricationParameters& p, const CorrectedCoefficients& c,
                       double a1, double h, const Eigen::Vector3d& n, const Eigen::Vector3d& u12,
                       const Eigen::Vector3d& omega1, const Eigen::Vector3d& omega2)
@@ -87,11 +104,7 @@ ForceTorque corrected(const CorrectedLubricationParameters& p, const CorrectedCo
     ForceTorque out;
     const double hEff = std::max(h, p.innerCutoff);
     const double forceScale = 6.0 * constants::pi * p.viscosity * a1;
-    if (hEff < p.normalCutoff)
-    {
-        out.force = forceScale * c.normal * a1 * normalGapFunction(p, c.leakySurfaces, hEff)
-                    * u12.dot(n) * n;
-    }
+    out.force = normalResistance(p, c, a1, hEff) * u12.dot(n) * n;
     const double tangentialCutoff = p.tangentialCutoffOf(c.leakySurfaces);
     if (hEff < tangentialCutoff)
     {
@@ -136,10 +149,7 @@ correctedLubricationCoefficients(const CorrectedLubricationParameters& p, double
     const double h = p.innerCutoff;
     const double viscous = constants::pi * p.viscosity * a1;
     CorrectedLubricationCoefficients out;
-    if (h < p.normalCutoff)
-    {
-        out.normal = 6.0 * viscous * c.normal * a1 * normalGapFunction(p, c.leakySurfaces, h);
-    }
+    out.normal = normalResistance(p, c, a1, h);
     const double tangentialCutoff = p.tangentialCutoffOf(c.leakySurfaces);
     if (h < tangentialCutoff)
     {

@@ -88,6 +88,18 @@ double lubricationForceSpherePlate(const LubricationParameters& p, double a, dou
 // is left out, as in the references. The forces oppose the relative sliding and approach, the
 // torques the relative spin: the power
 // -(F1.u1 + T1.omega1 + F2.u2 + T2.omega2) is never negative.
+//
+// The pocket term (pocketDeficit l > 0, between two spheres only): a fine seated among
+// several bed spheres draws the fluid under it through the sub-cell gaps of all its contacts
+// at once, and the lattice resolves that collective flow less the coarser its cell: lifted
+// off its pocket (tutorials/detachment/convergence/liftOff, 8 to 20 cells per diameter,
+// gaps 0.015-0.09 a) the resistance falls short of its converged value by an amount
+// proportional to the cell and to eps^(-1/2) at every gap. The term adds that shortfall,
+//   6 pi mu a1 kappa^2/(1+kappa)^2 (l/a1) (eps^(-1/2) - eps_r^(-1/2)) (u12.n12) n12,
+// l proportional to the cell, eps_r = h_r/a1 its range (pocketRange h_r, zero and continuous
+// there). It is a closure of the pocket, not of one contact: two lone spheres approaching each
+// other do not lack it (benchmarks/nearContact meets Brenner's series without it), so a scene
+// whose spheres meet in pairs leaves it off.
 
 struct CorrectedLubricationParameters
 {
@@ -109,6 +121,10 @@ struct CorrectedLubricationParameters
     //  (benchmarks/nearContact: 0.30 cells for a towed sliding pair where
     //  the wall wants 0.15)
     std::optional<double> pairTangentialCutoff = std::nullopt;
+    //- Length l of the pocket term between two spheres [m] (above); 0 switches it off
+    double pocketDeficit = 0.0;
+    //- Range h_r of the pocket term [m]: zero at and beyond it
+    double pocketRange = 0.0;
 
     //- The tangential cut-off of a gap with leakySurfaces sphere surfaces
     //  (2: two spheres, 1: a sphere at a wall) [m]

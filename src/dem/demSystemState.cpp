@@ -129,6 +129,11 @@ Configuration configurationOf(const Box& box, const ForceLaws& laws, bool lockRo
                 c.emplace_back("laws.lubrication.normalGapOffset", q.normalGapOffset);
             if (q.pairTangentialCutoff)
                 c.emplace_back("laws.lubrication.pairTangentialCutoff", *q.pairTangentialCutoff);
+            if (q.pocketDeficit > 0.0)
+            {
+                c.emplace_back("laws.lubrication.pocketDeficit", q.pocketDeficit);
+                c.emplace_back("laws.lubrication.pocketRange", q.pocketRange);
+            }
         }
     }
     c.emplace_back("laws.gravity", laws.gravity ? 1.0 : 0.0);

@@ -60,43 +60,47 @@ struct LubricationLaw
     //  corrected model outerRange is its reach, the larger cut-off [m]
     colloid::LubricationParameters parameters;
     Model model = Model::paper;
-    //- The corrected model's cut-offs in cells of cellSize [m] (0: that part
-    //  off); unused by eq (23)
-    double normalCutoffCells = 0.0;
-    double tangentialCutoffCells = 0.0;
-    //- The widened-gap form's widening per sphere surface in cells (0: the
-    //  cut-off form; src/colloid/lubrication.h)
-    double normalGapOffsetCells = 0.0;
-    //- The tangential cut-off between two spheres in cells; unset:
-    //  tangentialCutoffCells
-    std::optional<double> pairTangentialCutoffCells = std::nullopt;
+    //- The corrected model's lengths in cells (src/colloid/lubrication.h)
+    struct CorrectedCells
+    {
+        //- Cut-offs (0: that part off)
+        double normalCutoff = 0.0;
+        double tangentialCutoff = 0.0;
+        //- The widened-gap form's widening per sphere surface (0: the cut-off form)
+        double normalGapOffset = 0.0;
+        //- The tangential cut-off between two spheres; unset: tangentialCutoff
+        std::optional<double> pairTangentialCutoff = std::nullopt;
+        //- The pocket term's length (0: off) and range
+        double pocketDeficit = 0.0;
+        double pocketRange = 0.0;
+    };
+    //- The corrected model's lengths in cells of cellSize [m]; unused by eq (23)
+    CorrectedCells cells = {};
     double cellSize = 0.0;
 
-    //- The corrected model's parameters, cut-offs in metres
+    //- The corrected model's parameters, lengths in metres
     colloid::CorrectedLubricationParameters corrected() const
     {
         colloid::CorrectedLubricationParameters c{
-            parameters.viscosity, parameters.innerCutoff, normalCutoffCells * cellSize,
-            tangentialCutoffCells * cellSize, normalGapOffsetCells * cellSize};
-        if (pairTangentialCutoffCells)
-            c.pairTangentialCutoff = *pairTangentialCutoffCells * cellSize;
+            parameters.viscosity, parameters.innerCutoff, cells.normalCutoff * cellSize,
+            cells.tangentialCutoff * cellSize, cells.normalGapOffset * cellSize};
+        if (cells.pairTangentialCutoff)
+            c.pairTangentialCutoff = *cells.pairTangentialCutoff * cellSize;
+        c.pocketDeficit = cells.pocketDeficit * cellSize;
+        c.pocketRange = cells.pocketRange * cellSize;
         return c;
     }
-    //- Makes it the corrected model, cut-offs and gap offset in cells of
-    //  cell [m], with outerRange its reach
-    void setCorrected(double normalCells, double tangentialCells, double cell,
-                      double gapOffsetCells = 0.0,
-                      std::optional<double> pairTangentialCells = std::nullopt)
+    //- Makes it the corrected model, lengths in cells of cell [m], with
+    //  outerRange its reach
+    void setCorrected(const CorrectedCells& lengths, double cell)
     {
         model = Model::corrected;
-        normalCutoffCells = normalCells;
-        tangentialCutoffCells = tangentialCells;
-        normalGapOffsetCells = gapOffsetCells;
-        pairTangentialCutoffCells = pairTangentialCells;
+        cells = lengths;
         cellSize = cell;
         const colloid::CorrectedLubricationParameters c = corrected();
         parameters.outerRange =
-            std::max({c.normalCutoff, c.tangentialCutoffOf(1), c.tangentialCutoffOf(2)});
+            std::max({c.normalCutoff, c.tangentialCutoffOf(1), c.tangentialCutoffOf(2),
+                      c.pocketDeficit > 0.0 ? c.pocketRange : 0.0});
     }
 };
 

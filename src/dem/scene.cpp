@@ -162,7 +162,8 @@ LubricationLaw readLubrication(const SceneSection& s, double smallestRadius,
     if (corrected)
     {
         s.allowOnly({"model", "viscosity", "innerCutoff", "normalCutoff", "tangentialCutoff",
-                     "pairTangentialCutoff", "normalGapOffset", "cellSize"});
+                     "pairTangentialCutoff", "normalGapOffset", "pocketDeficit", "pocketRange",
+                     "cellSize"});
         readCorrectedLubrication(JsonLookup(s), correctedCell(s, fluid), l);
         return l;
     }
@@ -268,24 +269,33 @@ std::string particleName(const Scene& scene, std::size_t k)
 
 void readCorrectedLubrication(const SectionLookup& s, double cell, LubricationLaw& l)
 {
-    const double normal = s.nonNegative("normalCutoff", "normal cut-off [cells]",
-                                        defaults::lubricationNormalCutoffCells);
-    const double tangential = s.nonNegative("tangentialCutoff", "tangential cut-off [cells]",
-                                            defaults::lubricationTangentialCutoffCells);
-    const double gapOffset = s.nonNegative(
+    LubricationLaw::CorrectedCells c;
+    c.normalCutoff = s.nonNegative("normalCutoff", "normal cut-off [cells]",
+                                   defaults::lubricationNormalCutoffCells);
+    c.tangentialCutoff = s.nonNegative("tangentialCutoff", "tangential cut-off [cells]",
+                                       defaults::lubricationTangentialCutoffCells);
+    c.normalGapOffset = s.nonNegative(
         "normalGapOffset", "widening of the resolved gap per sphere surface [cells]", 0.0);
-    if (gapOffset > 0.0 && !(normal > 0.0))
+    if (c.normalGapOffset > 0.0 && !(c.normalCutoff > 0.0))
     {
         s.fail("normalGapOffset", "the widened-gap form acts below normalCutoff, its range; "
                                   "normalCutoff is 0 (the normal part off)");
     }
-    std::optional<double> pairTangential;
     if (s.has("pairTangentialCutoff"))
     {
-        pairTangential =
+        c.pairTangentialCutoff =
             s.nonNegative("pairTangentialCutoff", "tangential cut-off between two spheres [cells]");
     }
-    l.setCorrected(normal, tangential, cell, gapOffset, pairTangential);
+    c.pocketDeficit = s.nonNegative("pocketDeficit", "length of the pocket term [cells]", 0.0);
+    if (c.pocketDeficit > 0.0)
+    {
+        c.pocketRange = s.positive("pocketRange", "range of the pocket term [cells]");
+    }
+    else if (s.has("pocketRange"))
+    {
+        s.fail("pocketRange", "the range of the pocket term, which pocketDeficit > 0 switches on");
+    }
+    l.setCorrected(c, cell);
 }
 
 DlvoLaw readDlvoLaw(const SectionLookup& s, double smallestRadius)

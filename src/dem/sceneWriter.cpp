@@ -131,13 +131,18 @@ json sceneToJson(const Scene& scene)
             forces["lubrication"] = {{"model", "corrected"},
                                      {"viscosity", l.viscosity},
                                      {"innerCutoff", l.innerCutoff},
-                                     {"normalCutoff", law.normalCutoffCells},
-                                     {"tangentialCutoff", law.tangentialCutoffCells},
+                                     {"normalCutoff", law.cells.normalCutoff},
+                                     {"tangentialCutoff", law.cells.tangentialCutoff},
                                      {"cellSize", law.cellSize}};
-            if (law.normalGapOffsetCells > 0.0)
-                forces["lubrication"]["normalGapOffset"] = law.normalGapOffsetCells;
-            if (law.pairTangentialCutoffCells)
-                forces["lubrication"]["pairTangentialCutoff"] = *law.pairTangentialCutoffCells;
+            if (law.cells.normalGapOffset > 0.0)
+                forces["lubrication"]["normalGapOffset"] = law.cells.normalGapOffset;
+            if (law.cells.pairTangentialCutoff)
+                forces["lubrication"]["pairTangentialCutoff"] = *law.cells.pairTangentialCutoff;
+            if (law.cells.pocketDeficit > 0.0)
+            {
+                forces["lubrication"]["pocketDeficit"] = law.cells.pocketDeficit;
+                forces["lubrication"]["pocketRange"] = law.cells.pocketRange;
+            }
         }
         else
         {

@@ -536,3 +536,88 @@ TEST(CorrectedLubrication, PairTangentialCutoffActsBetweenSpheresOnly)
     const CorrectedLubricationCoefficients c = correctedLubricationCoefficients(p, a, a);
     EXPECT_NEAR(c.tangential, expected / U, 1e-12 * expected / U);
 }
+
+// ---- The pocket term between two spheres (pocketDeficit, pocketRange)
+
+namespace
+{
+// The normal part off, so that the pocket term stands alone
+CorrectedLubricationParameters pocketLaw()
+{
+    CorrectedLubricationParameters p{mu, 1e-3 * a, 0.0, 0.0};
+    p.pocketDeficit = 4.0 * a;
+    p.pocketRange = 0.5 * a;
+    return p;
+}
+
+// The force on sphere 1 of two equal spheres pulled apart along x at relative speed v
+double pocketForce(const CorrectedLubricationParameters& p, double h, double v = 1e-4)
+{
+    const Vector3d n(1.0, 0.0, 0.0);
+    return correctedLubricationSphereSphere(p, a, a, h, n, {Vector3d::Zero(), Vector3d::Zero()},
+                                            {Vector3d(v, 0, 0), Vector3d::Zero()})
+        .force.x();
+}
+} // namespace
+
+TEST(CorrectedLubrication, PocketTermIsTheCellLengthTimesTheInverseRootGap)
+{
+    // F1 = 6 pi mu a (1/4) (l/a) (sqrt(a/h) - sqrt(a/h_r)) v along n12 for two equal spheres
+    // separating at v: sphere 1 is drawn after sphere 2
+    const CorrectedLubricationParameters p = pocketLaw();
+    const double v = 1e-4;
+    for (double h : {1e-2 * a, 0.05 * a, 0.3 * a})
+    {
+        const double expected = 1.5 * pi * mu * a * v * (p.pocketDeficit / a)
+                                * (std::sqrt(a / h) - std::sqrt(a / p.pocketRange));
+        EXPECT_NEAR(pocketForce(p, h, v), expected, 1e-12 * expected) << "h " << h;
+    }
+    // four times the gap, half the singular part
+    const double rootRange = std::sqrt(a / p.pocketRange);
+    EXPECT_NEAR((pocketForce(p, 4e-2 * a) / (1.5 * pi * mu * a * v * 4.0) + rootRange),
+                0.5 * (pocketForce(p, 1e-2 * a) / (1.5 * pi * mu * a * v * 4.0) + rootRange),
+                1e-12);
+    // proportional to its length: twice l, twice the force; off at l = 0
+    CorrectedLubricationParameters twice = p;
+    twice.pocketDeficit *= 2.0;
+    EXPECT_NEAR(pocketForce(twice, 0.05 * a), 2.0 * pocketForce(p, 0.05 * a),
+                1e-12 * pocketForce(p, 0.05 * a));
+    twice.pocketDeficit = 0.0;
+    EXPECT_EQ(pocketForce(twice, 0.05 * a), 0.0);
+}
+
+TEST(CorrectedLubrication, PocketTermIsZeroAtItsRangeAndAtAWall)
+{
+    const CorrectedLubricationParameters p = pocketLaw();
+    const double hr = p.pocketRange;
+    EXPECT_EQ(pocketForce(p, hr), 0.0);
+    EXPECT_EQ(pocketForce(p, 2.0 * hr), 0.0);
+    EXPECT_NEAR(pocketForce(p, hr * (1.0 - 1e-9)), 0.0, 1e-8 * pocketForce(p, 0.5 * hr));
+    EXPECT_GT(pocketForce(p, 0.99 * hr), 0.0) << "resists the separation up to its range";
+    // a pocket is spheres: a sphere at a wall does not get it
+    const ForceTorque w = correctedLubricationSphereWall(
+        p, a, 0.01 * a, down, {Vector3d(0, 0, 1e-4), Vector3d::Zero()}, Vector3d::Zero());
+    EXPECT_EQ(w.force.norm(), 0.0);
+    // beside the normal part: the two add
+    CorrectedLubricationParameters both = p;
+    both.normalCutoff = 0.2 * a;
+    CorrectedLubricationParameters normalOnly = both;
+    normalOnly.pocketDeficit = 0.0;
+    const double h = 0.02 * a;
+    EXPECT_NEAR(pocketForce(both, h), pocketForce(normalOnly, h) + pocketForce(p, h),
+                1e-12 * pocketForce(both, h));
+}
+
+TEST(CorrectedLubrication, PocketTermHeldAtTheInnerCutoffAndInTheStepBound)
+{
+    const CorrectedLubricationParameters p = pocketLaw();
+    const double hMin = p.innerCutoff, v = 1e-4;
+    EXPECT_EQ(pocketForce(p, 0.5 * hMin), pocketForce(p, hMin));
+    EXPECT_EQ(pocketForce(p, -hMin), pocketForce(p, hMin)) << "overlap keeps the value at h_min";
+    // the step bound's normal coefficient is the pair's resistance at h_min: F1 / v
+    const CorrectedLubricationCoefficients c = correctedLubricationCoefficients(p, a, a);
+    EXPECT_NEAR(c.normal, pocketForce(p, hMin, v) / v, 1e-12 * c.normal);
+    const CorrectedLubricationCoefficients atWall =
+        correctedLubricationCoefficients(p, a, std::numeric_limits<double>::infinity());
+    EXPECT_EQ(atWall.normal, 0.0);
+}

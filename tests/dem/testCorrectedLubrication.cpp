@@ -29,8 +29,8 @@ LubricationLaw correctedLaw()
     LubricationLaw law;
     law.parameters = {1e-3, 0.01 * r, 2.0 / 3.0 * cell};
     law.model = LubricationLaw::Model::corrected;
-    law.normalCutoffCells = 2.0 / 3.0;
-    law.tangentialCutoffCells = 0.5;
+    law.cells.normalCutoff = 2.0 / 3.0;
+    law.cells.tangentialCutoff = 0.5;
     law.cellSize = cell;
     return law;
 }
@@ -142,7 +142,7 @@ TEST(CorrectedLubricationDem, StepBoundTakesTheStiffestDashpot)
     // The normal part off: the tangential dashpots at h_min set the bound,
     // the spin's tighter than the translation's unless rotation is locked
     ForceLaws laws = lubricationOnly();
-    laws.lubrication->normalCutoffCells = 0.0;
+    laws.lubrication->cells.normalCutoff = 0.0;
     const CorrectedLubricationParameters c = laws.lubrication->corrected();
     const double mass = rho * 4.0 / 3.0 * 3.141592653589793 * r * r * r;
     const CorrectedLubricationCoefficients pair = correctedLubricationCoefficients(c, r, r);

@@ -250,6 +250,19 @@ INSTANTIATE_TEST_SUITE_P(
                  },
                  "forces.lubrication.normalGapOffset: the widened-gap form acts below "
                  "normalCutoff, its range; normalCutoff is 0 (the normal part off)"},
+        BadScene{"correctedPocketRangeWithoutPocket",
+                 [](json& s) {
+                     s["forces"]["lubrication"] = {{"model", "corrected"}, {"viscosity", 1e-3},
+                                                   {"cellSize", 5e-7}, {"pocketRange", 8}};
+                 },
+                 "forces.lubrication.pocketRange: the range of the pocket term, which "
+                 "pocketDeficit > 0 switches on"},
+        BadScene{"correctedPocketWithoutRange",
+                 [](json& s) {
+                     s["forces"]["lubrication"] = {{"model", "corrected"}, {"viscosity", 1e-3},
+                                                   {"cellSize", 5e-7}, {"pocketDeficit", 17.3}};
+                 },
+                 "forces.lubrication.pocketRange"},
         BadScene{"correctedWithOuterRange",
                  [](json& s) {
                      s["forces"]["lubrication"]["model"] = "corrected";
@@ -275,41 +288,52 @@ TEST(Scene, CorrectedLubricationReadsItsCutoffsInCells)
     ASSERT_TRUE(s.laws.lubrication);
     const LubricationLaw& l = *s.laws.lubrication;
     EXPECT_EQ(l.model, LubricationLaw::Model::corrected);
-    EXPECT_EQ(l.normalCutoffCells, 2.0 / 3.0);
-    EXPECT_EQ(l.tangentialCutoffCells, 0.25);
+    EXPECT_EQ(l.cells.normalCutoff, 2.0 / 3.0);
+    EXPECT_EQ(l.cells.tangentialCutoff, 0.25);
     EXPECT_EQ(l.cellSize, 5e-7);
     EXPECT_DOUBLE_EQ(l.corrected().normalCutoff, 5e-7 * 2.0 / 3.0);
     EXPECT_DOUBLE_EQ(l.parameters.outerRange, 5e-7 * 2.0 / 3.0) << "its reach";
     EXPECT_EQ(l.parameters.innerCutoff, 1e-8);
-    EXPECT_EQ(l.normalGapOffsetCells, 0.0) << "the cut-off form unless asked for";
+    EXPECT_EQ(l.cells.normalGapOffset, 0.0) << "the cut-off form unless asked for";
     (void)buildSystem(s);
 
     // the widened-gap form: its widening in cells too, normalCutoff its range
     scene["forces"]["lubrication"]["normalGapOffset"] = 0.4;
     scene["forces"]["lubrication"]["normalCutoff"] = 8;
     const Scene w = readScene(writeScene(scene, "correctedWidenedGap"));
-    EXPECT_EQ(w.laws.lubrication->normalGapOffsetCells, 0.4);
+    EXPECT_EQ(w.laws.lubrication->cells.normalGapOffset, 0.4);
     EXPECT_DOUBLE_EQ(w.laws.lubrication->corrected().normalGapOffset, 0.4 * 5e-7);
     EXPECT_DOUBLE_EQ(w.laws.lubrication->parameters.outerRange, 8 * 5e-7) << "its reach";
-    EXPECT_FALSE(w.laws.lubrication->pairTangentialCutoffCells) << "unset: tangentialCutoff";
+    EXPECT_FALSE(w.laws.lubrication->cells.pairTangentialCutoff) << "unset: tangentialCutoff";
     EXPECT_DOUBLE_EQ(w.laws.lubrication->corrected().tangentialCutoffOf(2),
                      w.laws.lubrication->corrected().tangentialCutoff);
 
     // the pair's own tangential cut-off, in cells, part of the reach
     scene["forces"]["lubrication"]["pairTangentialCutoff"] = 12;
     const Scene t = readScene(writeScene(scene, "correctedPairTangential"));
-    EXPECT_EQ(t.laws.lubrication->pairTangentialCutoffCells, 12.0);
+    EXPECT_EQ(t.laws.lubrication->cells.pairTangentialCutoff, 12.0);
     EXPECT_DOUBLE_EQ(t.laws.lubrication->corrected().tangentialCutoffOf(2), 12 * 5e-7);
     EXPECT_DOUBLE_EQ(t.laws.lubrication->corrected().tangentialCutoffOf(1), 0.25 * 5e-7)
         << "the wall keeps tangentialCutoff";
     EXPECT_DOUBLE_EQ(t.laws.lubrication->parameters.outerRange, 12 * 5e-7) << "its reach";
     scene["forces"]["lubrication"].erase("pairTangentialCutoff");
 
+    // the pocket term: its length and range in cells, its range part of the reach
+    scene["forces"]["lubrication"]["pocketDeficit"] = 17.3;
+    scene["forces"]["lubrication"]["pocketRange"] = 10;
+    const Scene k = readScene(writeScene(scene, "correctedPocket"));
+    EXPECT_EQ(k.laws.lubrication->cells.pocketDeficit, 17.3);
+    EXPECT_DOUBLE_EQ(k.laws.lubrication->corrected().pocketDeficit, 17.3 * 5e-7);
+    EXPECT_DOUBLE_EQ(k.laws.lubrication->corrected().pocketRange, 10 * 5e-7);
+    EXPECT_DOUBLE_EQ(k.laws.lubrication->parameters.outerRange, 10 * 5e-7) << "its reach";
+    scene["forces"]["lubrication"].erase("pocketDeficit");
+    scene["forces"]["lubrication"].erase("pocketRange");
+
     scene["forces"]["lubrication"].erase("cellSize");
     scene["fluid"] = {{"spacing", 2.5e-7}};
     const Scene f = readScene(writeScene(scene, "correctedFluidSpacing"));
     EXPECT_EQ(f.laws.lubrication->cellSize, 2.5e-7);
-    EXPECT_EQ(f.laws.lubrication->tangentialCutoffCells, 0.25);
+    EXPECT_EQ(f.laws.lubrication->cells.tangentialCutoff, 0.25);
 
     // "paper" is eq (23), as without the key
     scene = validScene();

@@ -131,16 +131,19 @@ std::string differences(const Scene& a, const Scene& b)
         num("outerRange", pa.outerRange, pb.outerRange);
         flag("lubrication.model", la.lubrication->model == LubricationLaw::Model::corrected,
              lb.lubrication->model == LubricationLaw::Model::corrected);
-        num("normalCutoff", la.lubrication->normalCutoffCells, lb.lubrication->normalCutoffCells);
-        num("tangentialCutoff", la.lubrication->tangentialCutoffCells,
-            lb.lubrication->tangentialCutoffCells);
-        num("normalGapOffset", la.lubrication->normalGapOffsetCells,
-            lb.lubrication->normalGapOffsetCells);
-        flag("pairTangentialCutoff", la.lubrication->pairTangentialCutoffCells.has_value(),
-             lb.lubrication->pairTangentialCutoffCells.has_value());
-        if (la.lubrication->pairTangentialCutoffCells && lb.lubrication->pairTangentialCutoffCells)
-            num("pairTangentialCutoff", *la.lubrication->pairTangentialCutoffCells,
-                *lb.lubrication->pairTangentialCutoffCells);
+        num("normalCutoff", la.lubrication->cells.normalCutoff, lb.lubrication->cells.normalCutoff);
+        num("tangentialCutoff", la.lubrication->cells.tangentialCutoff,
+            lb.lubrication->cells.tangentialCutoff);
+        num("normalGapOffset", la.lubrication->cells.normalGapOffset,
+            lb.lubrication->cells.normalGapOffset);
+        flag("pairTangentialCutoff", la.lubrication->cells.pairTangentialCutoff.has_value(),
+             lb.lubrication->cells.pairTangentialCutoff.has_value());
+        if (la.lubrication->cells.pairTangentialCutoff && lb.lubrication->cells.pairTangentialCutoff)
+            num("pairTangentialCutoff", *la.lubrication->cells.pairTangentialCutoff,
+                *lb.lubrication->cells.pairTangentialCutoff);
+        num("pocketDeficit", la.lubrication->cells.pocketDeficit,
+            lb.lubrication->cells.pocketDeficit);
+        num("pocketRange", la.lubrication->cells.pocketRange, lb.lubrication->cells.pocketRange);
         num("cellSize", la.lubrication->cellSize, lb.lubrication->cellSize);
     }
     flag("gravity", la.gravity.has_value(), lb.gravity.has_value());
@@ -220,7 +223,8 @@ TEST(SceneWriter, CorrectedLubricationRoundTrips)
     doc["forces"]["lubrication"] = {{"model", "corrected"}, {"viscosity", 1.002e-3},
                                     {"innerCutoff", 2.1e-8}, {"normalCutoff", 0.6667},
                                     {"tangentialCutoff", 0.3}, {"normalGapOffset", 0.4},
-                                    {"pairTangentialCutoff", 0.6}};
+                                    {"pairTangentialCutoff", 0.6}, {"pocketDeficit", 17.3},
+                                    {"pocketRange", 8}};
     const Scene original = readScene(writeText(doc.dump(), "corrected.json"));
     const Scene back = roundTrip(original, "correctedBack.json");
     EXPECT_EQ(differences(original, back), "");

@@ -76,7 +76,7 @@ FOAM_OPTIONAL_KEYS = {
         "dlvoCoeffs.wallPotential", "dlvoCoeffs.relativePermittivity",
         "normalCoeffs.innerCutoff", "normalCoeffs.outerRange", "correctedCoeffs.normalCutoff",
         "correctedCoeffs.tangentialCutoff", "correctedCoeffs.pairTangentialCutoff",
-        "correctedCoeffs.normalGapOffset",
+        "correctedCoeffs.normalGapOffset", "correctedCoeffs.pocketDeficit",
         "correctedCoeffs.innerCutoff",
         "gravity.fluidDensity"],
     "system/placeParticlesDict": [],

@@ -210,7 +210,7 @@ JSON_OPTIONAL_KEYS = [
     "forces.dlvo.relativePermittivity", "forces.lubrication.innerCutoff",
     "forces.lubrication.model", "forces.lubrication.normalCutoff",
     "forces.lubrication.tangentialCutoff", "forces.lubrication.pairTangentialCutoff",
-    "forces.lubrication.normalGapOffset",
+    "forces.lubrication.normalGapOffset", "forces.lubrication.pocketDeficit",
     "forces.lubrication.cellSize",
     "forces.damping.translational", "forces.damping.rotational",
     "forces.gravity.fluidDensity", "fluid.demSubSteps", "fluid.maxMach",

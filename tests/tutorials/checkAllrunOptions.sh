@@ -6,7 +6,10 @@ root="$1"
 tutorial="$2"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cp -r "$root/tutorials/$tutorial" "$work/$tutorial"
+# The tutorial without its studies' run folders (convergence/results: gigabytes
+# in a working tree that has run them), which no Allrun option reads
+tar -C "$root/tutorials" --exclude="$tutorial/convergence/results" -cf - "$tutorial" \
+    | tar -C "$work" -xf -
 mkdir -p "$work/$tutorial/results" && touch "$work/$tutorial/results/kept"
 failures=0
 refuse()
@@ -29,6 +32,8 @@ case "$tutorial" in
         refuse "-tangential-cutoff takes a length in cells >= 0, not '-1'" -tangential-cutoff -1
         refuse "-tangential-cutoff takes a length in cells >= 0, not 'x'" -tangential-cutoff x
         refuse "-normal-gap-offset takes a length in cells >= 0, not '-0.4'" -normal-gap-offset -0.4
+        refuse "-pocket-deficit takes a length in cells >= 0, not 'x'" -pocket-deficit x
+        refuse "-pocket-range takes a length in cells > 0, not '0'" -pocket-range 0
         refuse "-pair-tangential-cutoff takes a length in cells >= 0, not '-0.3'" -pair-tangential-cutoff -0.3
         refuse "-cells takes an even number" -cells 7
         refuse "-np takes a number of processes >= 1, not '0'" -np 0

@@ -30,7 +30,7 @@ Foam::lubricationModels::corrected::corrected
         coeffs,
         {
             "normalCutoff", "tangentialCutoff", "pairTangentialCutoff",
-            "normalGapOffset", "innerCutoff"
+            "normalGapOffset", "pocketDeficit", "pocketRange", "innerCutoff"
         }
     );
 

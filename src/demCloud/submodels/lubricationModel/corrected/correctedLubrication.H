@@ -17,6 +17,10 @@ Description
         normalGapOffset   0;      // [cells] >= 0, default 0: the widened-gap
                                   // form of the normal part, normalCutoff
                                   // its range
+        pocketDeficit     0;      // [cells] >= 0, default 0: the pocket
+                                  // term between spheres (lubrication.h)
+        pocketRange       8;      // [cells] > 0, its range; needs
+                                  // pocketDeficit > 0
         innerCutoff       2e-8;   // h_min [m] > 0, default 1% smallest radius
 
 SourceFiles
