@@ -127,6 +127,9 @@ add_test(NAME scripts.detachmentConvergence
 # The lift-off study and the first-order fit of the detachment's finest levels
 add_test(NAME scripts.liftOff
     COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testLiftOff.py)
+# The deficit model of the detachment's x at 2 ms (lift-off resistance and held drag)
+add_test(NAME scripts.deficitModel
+    COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testDeficitModel.py)
 # The detachment tutorial's committed full-length runs (fullLength/)
 add_test(NAME scripts.detachmentFullLength
     COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testDetachmentFullLength.py)

@@ -114,6 +114,27 @@ check(fit["2ms"]["phases"] == 4 and fit["2ms"]["distinctPhases"] == 3
       and close(fit["tDetach"]["limit"], round(1.5 * 4.3 / 4, 5), 1e-12),
       f"first-order rows: {fit}")
 
+# The pocket fit recovers the length whose first-order additions flatten
+# levels made to lack it: R = R_inf - 12 u shape(cells) at every gap
+shape8 = lo.pocket_shape(3e-8, 8)
+check(close(shape8, (3e-8 / 2e-6) ** -0.5 - (8 * 0.5e-6 / 2e-6) ** -0.5, 1e-12)
+      and close(lo.pocket_shape(3e-8, 16), 0.5 * ((3e-8 / 2e-6) ** -0.5 - 1.0), 1e-12)
+      and lo.pocket_shape(5e-6, 8) == 0.0, "pocket term's shape")
+fake_rows_ = [{"family": "reference", "cells": 8, "lift_m": lift, "gap_m": 3e-8 * (k + 1)}
+              for k, lift in enumerate(lo.LIFTS)]
+fake_summary = []
+for k, lift in enumerate(lo.LIFTS):
+    u = 2e-11 * (k + 1)
+    for cells in (8, 12, 16, 20):
+        fake_summary.append({"family": "reference", "cells": cells, "lift_m": lift,
+                             "R_N": 1e-9 - 12 * u * lo.pocket_shape(3e-8 * (k + 1), cells),
+                             "law_N": 1e-10})
+    fake_summary.append({"family": "pocket", "cells": 8, "lift_m": lift, "R_N": 0.0,
+                         "law_N": 1e-10 + 17.3 * u * lo.pocket_shape(3e-8 * (k + 1), 8)})
+fitted = [r for r in lo.pocket_fit(fake_rows_, fake_summary) if r["cells"] == "levels"]
+check(len(fitted) == 4 and all(close(r["fittedDeficit"], 12.0, 1e-9) for r in fitted),
+      f"pocket fit: {fitted}")
+
 # Each family's phases but the mirror images of earlier ones
 check(lo.phases_of("reference", 16) == ["phase0", "phase1", "phase2", "phase3", "phase6",
                                         "phase7"]
@@ -181,6 +202,23 @@ if os.path.exists(summary_table):
             if plain and calibrated:
                 check(0.0 <= float(calibrated["R_N"]) / float(plain["R_N"]) - 1.0 < 0.15,
                       f"liftOffSummary.csv: the calibration at {lift}, {n} cells: {calibrated}")
+# The pocket term: fitted on the reference family's levels, it leaves R the
+# same at 8, 12, 16 and 20 cells per diameter at every gap (within 1%, where
+# the family spreads by 5-15%), at the length the study runs (within 10% of
+# the fit's); at 8 cells it adds 30-60% to the reference's resistance
+pocket_table = os.path.join(STUDY, "results", "pocketFit.csv")
+if os.path.exists(pocket_table):
+    with open(pocket_table) as f:
+        levels = [r for r in csv.DictReader(f) if r["cells"] == "levels"]
+    check(len(levels) == len(lo.LIFTS), f"pocketFit.csv: {len(levels)} lifts")
+    for r in levels:
+        check(float(r["pocketSpread"]) < 0.01 and 0.05 < float(r["referenceSpread"]) < 0.15
+              and abs(float(r["fittedDeficit"]) / float(r["deficit"]) - 1.0) < 0.1,
+              f"pocketFit.csv: {r}")
+    for lift in lo.LIFTS:
+        row = by.get(("pocket", "8", lift))
+        check(row is not None and 0.3 < float(row["vsReference"]) < 0.6,
+              f"liftOffSummary.csv: the pocket term at 8 cells, {lift}: {row}")
 fit_table = os.path.join(STUDY, "results", "firstOrderFit.csv")
 if os.path.exists(fit_table):
     with open(fit_table) as f:

@@ -37,6 +37,8 @@ import shutil
 import subprocess
 import sys
 
+import deficitModel
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 TUTORIAL = os.path.dirname(HERE)
 RESULTS = os.path.join(HERE, "results")
@@ -200,16 +202,33 @@ for _cells, _base, _calibrated in zip((8, 12, 16), SUPERPOSITION_BASES,
 for _phase, _shift in ALL_PHASES.items():
     SETS[f"{SUPERPOSITION_BASES[0]}-{_phase}"] = SETS[SUPERPOSITION_BASES[0]] + (_shift,)
     TANGENTIAL_CUTOFF[f"{SUPERPOSITION_BASES[0]}-{_phase}"] = 0.15
+# The reference family with the corrected law's pocket term between spheres
+# (../Allrun -pocket-deficit: 17.3 cells within 8, src/colloid/lubrication.h),
+# fitted on the fines lifted off their pockets (convergence/liftOff): it
+# makes their resistance the same at 8, 12, 16 and 20 cells per diameter
+# (0.7% worst over the four gaps, where the family spreads by 17%), the test
+# of whether the pocket's normal resistance is what moves x at 2 ms with
+# the resolution. At every grid phase of 8 and 12 cells per diameter
+POCKET_DEFICIT = {}
+POCKET_RANGE = 8.0
+POCKET_BASES = tuple(f"lbm-trt-corrected-{n}-pocket17.3" for n in (8, 12, 16))
+for _base in POCKET_BASES:
+    _source = _base.replace("-pocket17.3", "-tangential0.15")
+    for _suffix in [""] + [f"-{p}" for p in ALL_PHASES]:
+        SETS[_base + _suffix] = SETS[_source + _suffix]
+        TANGENTIAL_CUTOFF[_base + _suffix] = 0.15
+        POCKET_DEFICIT[_base + _suffix] = 17.3
 # resolvedDemFoam's settings the goals compare with the converged value:
 # the case's law, its own calibration's phase mean at 8 cells per diameter
 # and its 12- and 16-cell runs
 FOAM_SETS = (FOAM_CALIBRATED + (FOAM_WIDENED_BASES[0] + "-phaseMean",)
              + FOAM_WIDENED_BASES[1:])
 # Each method's own convergence study of the detachment: the lattice's
-# reference family, resolvedDemFoam's own calibration and the lattice with
-# the superposition operator and its own calibration
+# reference family, resolvedDemFoam's own calibration, the lattice with
+# the superposition operator and its own calibration, and the reference
+# family with the pocket term
 METHOD_FAMILIES = {"lbm": CALIBRATED_BASES, "foam": FOAM_WIDENED_BASES,
-                   "lbmSuperposition": SUPERPOSITION_CALIBRATED}
+                   "lbmSuperposition": SUPERPOSITION_CALIBRATED, "lbmPocket": POCKET_BASES}
 # The tangential cut-off of every other set with the corrected law: the 1/2
 # cell the case had when the family was run (the case now has the
 # calibrated 0.15), passed explicitly so that the sets keep their meaning
@@ -231,7 +250,7 @@ BASES = CALIBRATED_BASES
 MEAN = "-phaseMean"
 FAMILY = tuple(base + MEAN for base in BASES)
 FAMILIES = (HALF_CELL_BASES + CALIBRATED_BASES + WIDENED_BASES + FOAM_WIDENED_BASES[:1]
-            + SUPERPOSITION_BASES[:1])
+            + SUPERPOSITION_BASES[:1] + POCKET_BASES)
 PAPER = "lbm-bgk-paper-8"
 FINES = ("upstream", "downstream")
 CSV_FILE = {"lbm": "displacement_lbm.csv", "foam": "displacement_foam.csv"}
@@ -279,6 +298,9 @@ def allrun_args(name, run, end, output):
     if name in WIDENED_GAP:
         cutoff, offset = WIDENED_GAP[name]
         args += ["-normal-cutoff", f"{cutoff:g}", "-normal-gap-offset", f"{offset:g}"]
+    if name in POCKET_DEFICIT:
+        args += ["-pocket-deficit", f"{POCKET_DEFICIT[name]:g}",
+                 "-pocket-range", f"{POCKET_RANGE:g}"]
     return args
 
 
@@ -837,7 +859,8 @@ def speed_accuracy_rows(rows, richardsonRows, run):
         s = {k: v for k, v in set_settings(base).items() if not k.startswith("shift")}
         out.append({"set": base, "run": run, **s, "phases": len(runs_),
                     "caseLaw": int(s["tangentialCutoff"] in (None, law)
-                                   and s["normalGapOffset"] is None),
+                                   and s["normalGapOffset"] is None
+                                   and base not in POCKET_DEFICIT),
                     "wall_s": round(sum(w for _, w in runs_) / len(runs_), 1),
                     "error_2ms": round(max(e for e, _ in runs_), 4),
                     "phaseNoise": round(phase_scatter(scatter[s["method"]], s["cells"])
@@ -1377,9 +1400,10 @@ def plot_method_families(rows, path):
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.3))
     labels = {"lbm": "lbmDem, TRT, the case's law (the reference)",
               "foam": "resolvedDemFoam, its own calibration",
-              "lbmSuperposition": "lbmDem superposition, its own calibration"}
-    for (method, label), colour, offset in zip(labels.items(), ("C0", "C3", "C2"),
-                                               (-0.1, 0.1, 0.2)):
+              "lbmSuperposition": "lbmDem superposition, its own calibration",
+              "lbmPocket": "lbmDem, the case's law with the pocket term"}
+    for (method, label), colour, offset in zip(labels.items(), ("C0", "C3", "C2", "C4"),
+                                               (-0.1, 0.1, 0.2, -0.2)):
         family = [r for r in rows if r["method"] == method and r["cells"]]
         converged = next((r for r in rows if r["method"] == method and r["set"] == "converged"),
                          None)
@@ -1499,6 +1523,12 @@ def analyse(runs):
     families = method_family_rows(rows, detachRows)
     write_csv(os.path.join(RESULTS, "methodConvergence.csv"), families)
     plot_method_families(families, os.path.join(RESULTS, "methodConvergence.png"))
+    deficits = deficitModel.deficit_rows(
+        rows, RESULTS, {set_settings(b)["cells"]: b for b in CALIBRATED_BASES + (FINER_BASE,)},
+        {set_settings(b)["cells"]: b for b in POCKET_BASES},
+        [""] + [f"-{p}" for p in ALL_PHASES])
+    if deficits:
+        write_csv(os.path.join(RESULTS, "deficitModel.csv"), deficits)
     # Every level at the grid phases the fourth has (a phase mean over other
     # phases would differ by the phases' scatter, not by the resolution)
     finest = {r["set"][len(FINER_BASE):].lstrip("-") for r in rows

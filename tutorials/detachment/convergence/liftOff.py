@@ -6,7 +6,7 @@ fine among four bed spheres converges, where the single-contact tests
 
 Usage: convergence/liftOff [-cells "8 12 16"] [-phases "phase0 ..."]
                            [-family reference|widened|superposition|
-                                    superpositionCalibrated] [-speed V] [-end T]
+                                    superpositionCalibrated|pocket] [-speed V] [-end T]
                            [-analyse-only]
 
 Each (resolution, phase) builds the attractive case with ../Allrun and the
@@ -18,7 +18,9 @@ lbm-trtSP-corrected-N-tangential0.15[-phaseK], the reference family with the
 partial cells' superposition operator (../Allrun -solid-collision) in place
 of the bounce-back of the non-equilibrium part; superpositionCalibrated:
 lbm-trtSP-corrected-N-widened0.45-tangential0.3, the same operator with the
-law calibrated for it on the single contacts), switches the channel's body
+law calibrated for it on the single contacts; pocket:
+lbm-trt-corrected-N-pocket17.3[-phaseK], the reference family with the
+corrected law's pocket term), switches the channel's body
 force off
 and tows both fines straight up from rest at their resting gap of 20 nm
 (lockTranslation, velocity [0, V, 0], default 1e-3 m/s; rotation is locked in
@@ -47,6 +49,12 @@ cells per diameter to 0.9 at 20) goes to
                                  20; the widened family against the reference
                                  at the same phases
     results/liftOff.png
+    results/pocketFit.csv        the pocket term's length fitted so that the
+                                 reference family's levels plus what the term
+                                 adds (scaled from the pocket family's 8-cell
+                                 law part) give one R at every level: per lift
+                                 and level the two families' R, per lift the
+                                 fit and the levels' spread with and without it
 Run folders: results/liftOff/<family>-<cells>-<phase>/ (not committed).
 """
 import argparse
@@ -65,7 +73,8 @@ RUNS = os.path.join(RESULTS, "liftOff")
 FAMILIES = {"reference": "lbm-trt-corrected-{cells}-tangential0.15",
             "widened": "lbm-trt-corrected-{cells}-widened0.4",
             "superposition": "lbm-trtSP-corrected-{cells}-tangential0.15",
-            "superpositionCalibrated": "lbm-trtSP-corrected-{cells}-widened0.45-tangential0.3"}
+            "superpositionCalibrated": "lbm-trtSP-corrected-{cells}-widened0.45-tangential0.3",
+            "pocket": "lbm-trt-corrected-{cells}-pocket17.3"}
 FINE_IDS = pocketForce.FINE_IDS
 LIFTS = (5e-8, 1e-7, 2e-7, 3e-7)
 RICHARDSON_CELLS = pocketForce.RICHARDSON_CELLS
@@ -223,7 +232,7 @@ def summary_rows(rows):
     prediction at each other level"""
     out = []
     displacement = displacement_at_end()
-    for family in sorted({r["family"] for r in rows}):
+    for family in sorted({r["family"] for r in rows}, key=lambda f: (f != "reference", f)):
         levels = sorted({r["cells"] for r in rows if r["family"] == family})
         for lift in LIFTS:
             stats = {c: {part: level_stats(rows, family, lift, c, part) for part in PARTS}
@@ -268,6 +277,70 @@ def summary_rows(rows):
     return out
 
 
+# The case's fines (case/system/placeParticlesDict): the pocket term's eps = h / a
+FINE_RADIUS = 2e-6
+
+
+def pocket_shape(gap, cells):
+    """The pocket term's gap function per unit length (l/a) at this gap and
+    resolution, times the cell over the 8-cell one's (src/colloid/lubrication.h):
+    what the term adds at each level, relative to 8 cells per diameter"""
+    eps, eps_r = gap / FINE_RADIUS, study.POCKET_RANGE * 4e-6 / cells / FINE_RADIUS
+    return (8.0 / cells) * max(eps ** -0.5 - eps_r ** -0.5, 0.0)
+
+
+def pocket_fit(rows, summary):
+    """The pocket term's length fitted so that the reference family's phase
+    means plus what the term adds make the resistance the same at every
+    level: per level and lift, the reference's R, the pocket family's
+    predicted R (the term's part scaled from the pocket family's measured
+    law part at 8 cells) and, where run, its measured R; per lift the
+    fitted length and the levels' spread. None without the 8-cell pocket run"""
+    by = {(r["family"], r["cells"], r["lift_m"]): r for r in summary}
+    levels = sorted(c for c in {r["cells"] for r in summary if r["family"] == "reference"}
+                    if c != "extrapolated")
+    gaps = {lift: sum(r["gap_m"] for r in rows if r["lift_m"] == lift and r["family"]
+                      == "reference" and r["cells"] == 8) /
+            sum(1 for r in rows if r["lift_m"] == lift and r["family"] == "reference"
+                and r["cells"] == 8) for lift in LIFTS}
+    if any(("pocket", 8, lift) not in by for lift in LIFTS):
+        return None
+    deficit = study.POCKET_DEFICIT[study.POCKET_BASES[0]]
+    # The term's part at 8 cells per unit length: the pocket family's law part less the reference's
+    unit = {lift: (by[("pocket", 8, lift)]["law_N"] - by[("reference", 8, lift)]["law_N"])
+            / deficit / pocket_shape(gaps[lift], 8) for lift in LIFTS}
+    added = {(c, lift): unit[lift] * pocket_shape(gaps[lift], c) for c in levels for lift in LIFTS}
+    reference = {(c, lift): by[("reference", c, lift)]["R_N"] for c in levels for lift in LIFTS}
+    # least squares: the length whose additions leave the least spread over the levels
+    num = den = 0.0
+    for lift in LIFTS:
+        a = [added[(c, lift)] for c in levels]
+        r = [reference[(c, lift)] for c in levels]
+        am, rm = sum(a) / len(a), sum(r) / len(r)
+        num += sum((x - am) * (y - rm) for x, y in zip(a, r))
+        den += sum((x - am) ** 2 for x in a)
+    fitted = -num / den
+    out = []
+    for lift in LIFTS:
+        predicted = [reference[(c, lift)] + deficit * added[(c, lift)] for c in levels]
+        mean = sum(predicted) / len(predicted)
+        for c, value in zip(levels, predicted):
+            measured = by.get(("pocket", c, lift))
+            out.append({"lift_m": lift, "gap_m": gaps[lift], "cells": c,
+                        "reference_R_N": reference[(c, lift)], "pocket_R_N": value,
+                        "measured_R_N": measured["R_N"] if measured else None})
+        spread = math.sqrt(sum((v - mean) ** 2 for v in predicted) / (len(predicted) - 1))
+        ref = [reference[(c, lift)] for c in levels]
+        refMean = sum(ref) / len(ref)
+        out.append({"lift_m": lift, "gap_m": gaps[lift], "cells": "levels",
+                    "reference_R_N": refMean, "pocket_R_N": mean,
+                    "referenceSpread": math.sqrt(sum((v - refMean) ** 2 for v in ref)
+                                                 / (len(ref) - 1)) / refMean,
+                    "pocketSpread": spread / mean, "fittedDeficit": fitted,
+                    "deficit": deficit})
+    return out
+
+
 def plot(rows, summary, path):
     """R of the upstream fine by resolution and phase at each lift, and each
     level's phase mean against the reference family's extrapolated value"""
@@ -277,7 +350,7 @@ def plot(rows, summary, path):
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.2))
     styles = {"reference": ("o", 0.0, "full"), "widened": ("s", 0.3, "none"),
               "superposition": ("^", -0.3, "none"),
-              "superpositionCalibrated": ("v", -0.15, "none")}
+              "superpositionCalibrated": ("v", -0.15, "none"), "pocket": ("D", 0.15, "none")}
     for family, (marker, shift, fill) in styles.items():
         for k, lift in enumerate(LIFTS):
             pts = [(r["cells"], r["R_N"]) for r in rows if (r["family"], r["lift_m"], r["fine"])
@@ -399,6 +472,14 @@ def main():
     summary = summary_rows(rows)
     pocketForce.write(os.path.join(RESULTS, "liftOffSummary.csv"), summary)
     plot(rows, summary, os.path.join(RESULTS, "liftOff.png"))
+    fit = pocket_fit(rows, summary)
+    if fit:
+        pocketForce.write(os.path.join(RESULTS, "pocketFit.csv"), fit)
+        for r in (r for r in fit if r["cells"] == "levels"):
+            print(f"pocket term at a {r['gap_m'] * 1e9:.0f} nm gap: the levels spread by "
+                  f"{100 * r['referenceSpread']:.1f}% (reference) and "
+                  f"{100 * r['pocketSpread']:.1f}% (with {r['deficit']:g} cells; "
+                  f"the fit gives {r['fittedDeficit']:.2f})")
     for r in summary:
         extra = ""
         if r["cells"] == "extrapolated":
