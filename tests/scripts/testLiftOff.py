@@ -215,6 +215,13 @@ if os.path.exists(pocket_table):
         check(float(r["pocketSpread"]) < 0.01 and 0.05 < float(r["referenceSpread"]) < 0.15
               and abs(float(r["fittedDeficit"]) / float(r["deficit"]) - 1.0) < 0.1,
               f"pocketFit.csv: {r}")
+    with open(pocket_table) as f:
+        measured = [r for r in csv.DictReader(f) if r["measured_R_N"]]
+    # where the pocket family ran, it gives the R predicted from its 8-cell law part
+    # (the lattice part does not depend on the law: the motion is prescribed)
+    check(len(measured) >= 4 and all(abs(float(r["measured_R_N"]) / float(r["pocket_R_N"]) - 1.0)
+                                     < 0.01 for r in measured),
+          f"pocketFit.csv: measured against predicted: {measured}")
     for lift in lo.LIFTS:
         row = by.get(("pocket", "8", lift))
         check(row is not None and 0.3 < float(row["vsReference"]) < 0.6,
