@@ -1401,7 +1401,7 @@ def plot_method_families(rows, path):
     labels = {"lbm": "lbmDem, TRT, the case's law (the reference)",
               "foam": "resolvedDemFoam, its own calibration",
               "lbmSuperposition": "lbmDem superposition, its own calibration",
-              "lbmPocket": "lbmDem, the case's law with the pocket term"}
+              "lbmPocket": "lbmDem with the pocket term, the case's law"}
     for (method, label), colour, offset in zip(labels.items(), ("C0", "C3", "C2", "C4"),
                                                (-0.1, 0.1, 0.2, -0.2)):
         family = [r for r in rows if r["method"] == method and r["cells"]]
