@@ -60,7 +60,7 @@ def x_2ms(rows, name):
     return None if r is None else float(r["dx_2ms_um"])
 
 
-def phase_mean(rows, base, phases):
+def level_mean(rows, base, phases):
     """The mean x at 2 ms over the grid phases of base that ran (the mirror
     images' rows included), and their count"""
     values = [x for x in (x_2ms(rows, base + s) for s in phases) if x is not None]
@@ -81,7 +81,7 @@ def sensitivities(rows, reference, pocket, phases, R, pocketR, F):
                               / math.log(pocketR[cells] / R[cells])))
     betaR = sum(b for _, b in pairs) / len(pairs)
     levels = [(math.log(F[c]), math.log(x) - betaR * math.log(R[c]))
-              for c, (x, _) in ((c, phase_mean(rows, b, phases)) for c, b in reference.items())
+              for c, (x, _) in ((c, level_mean(rows, b, phases)) for c, b in reference.items())
               if x and c in F and c in R]
     fm = sum(f for f, _ in levels) / len(levels)
     ym = sum(y for _, y in levels) / len(levels)
@@ -103,7 +103,7 @@ def deficit_rows(rows, results, reference, pocket, phases):
     out = []
     for family, bases, resistance in (("reference", reference, R), ("pocket", pocket, pocketR)):
         for cells, base in sorted(bases.items()):
-            x, count = phase_mean(rows, base, phases)
+            x, count = level_mean(rows, base, phases)
             if x is None or cells not in F or cells not in resistance:
                 continue
             estimate = (x * (Rinf / resistance[cells]) ** betaR * (Finf / F[cells]) ** betaF)

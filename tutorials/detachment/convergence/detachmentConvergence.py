@@ -206,18 +206,19 @@ for _phase, _shift in ALL_PHASES.items():
 # (../Allrun -pocket-deficit: 17.3 cells within 8, src/colloid/lubrication.h),
 # fitted on the fines lifted off their pockets (convergence/liftOff): it
 # makes their resistance the same at 8, 12, 16 and 20 cells per diameter
-# (0.7% worst over the four gaps, where the family spreads by 17%), the test
-# of whether the pocket's normal resistance is what moves x at 2 ms with
-# the resolution. At every grid phase of 8 and 12 cells per diameter
-POCKET_DEFICIT = {}
+# (0.7% worst over the four gaps, where the family spreads by 8-12%), the
+# test of whether the pocket's normal resistance is what moves x at 2 ms
+# with the resolution. Its sets at every grid phase of 8, 12 and 16 cells
+# per diameter (the study ran all eight at 8 and 12, phase 0 at 16)
+POCKET_LENGTH = 17.3
 POCKET_RANGE = 8.0
-POCKET_BASES = tuple(f"lbm-trt-corrected-{n}-pocket17.3" for n in (8, 12, 16))
-for _base in POCKET_BASES:
-    _source = _base.replace("-pocket17.3", "-tangential0.15")
+POCKET_DEFICIT = {}
+POCKET_BASES = tuple(f"lbm-trt-corrected-{n}-pocket{POCKET_LENGTH:g}" for n in (8, 12, 16))
+for _cells, _base in zip((8, 12, 16), POCKET_BASES):
     for _suffix in [""] + [f"-{p}" for p in ALL_PHASES]:
-        SETS[_base + _suffix] = SETS[_source + _suffix]
+        SETS[_base + _suffix] = SETS[f"lbm-trt-corrected-{_cells}-tangential0.15{_suffix}"]
         TANGENTIAL_CUTOFF[_base + _suffix] = 0.15
-        POCKET_DEFICIT[_base + _suffix] = 17.3
+        POCKET_DEFICIT[_base + _suffix] = POCKET_LENGTH
 # resolvedDemFoam's settings the goals compare with the converged value:
 # the case's law, its own calibration's phase mean at 8 cells per diameter
 # and its 12- and 16-cell runs
@@ -266,7 +267,8 @@ def set_settings(name):
             "shiftX": shift[0], "shiftZ": shift[1],
             "tangentialCutoff": TANGENTIAL_CUTOFF.get(
                 name, HALF_CELL if lubrication == "corrected" else None),
-            "normalGapOffset": WIDENED_GAP.get(name, (None, None))[1]}
+            "normalGapOffset": WIDENED_GAP.get(name, (None, None))[1],
+            "pocketDeficit": POCKET_DEFICIT.get(name)}
 
 
 def dem_substeps(name, run):
@@ -298,9 +300,9 @@ def allrun_args(name, run, end, output):
     if name in WIDENED_GAP:
         cutoff, offset = WIDENED_GAP[name]
         args += ["-normal-cutoff", f"{cutoff:g}", "-normal-gap-offset", f"{offset:g}"]
-    if name in POCKET_DEFICIT:
-        args += ["-pocket-deficit", f"{POCKET_DEFICIT[name]:g}",
-                 "-pocket-range", f"{POCKET_RANGE:g}"]
+    if s["pocketDeficit"] is not None:
+        args += ["-pocket-deficit", f"{s['pocketDeficit']:g}", "-pocket-range",
+                 f"{POCKET_RANGE:g}"]
     return args
 
 
@@ -860,7 +862,7 @@ def speed_accuracy_rows(rows, richardsonRows, run):
         out.append({"set": base, "run": run, **s, "phases": len(runs_),
                     "caseLaw": int(s["tangentialCutoff"] in (None, law)
                                    and s["normalGapOffset"] is None
-                                   and base not in POCKET_DEFICIT),
+                                   and s["pocketDeficit"] is None),
                     "wall_s": round(sum(w for _, w in runs_) / len(runs_), 1),
                     "error_2ms": round(max(e for e, _ in runs_), 4),
                     "phaseNoise": round(phase_scatter(scatter[s["method"]], s["cells"])

@@ -277,7 +277,8 @@ def summary_rows(rows):
     return out
 
 
-# The case's fines (case/system/placeParticlesDict): the pocket term's eps = h / a
+# The case's fines (case/system/placeParticlesDict): the pocket term's eps = h / a,
+# the cell their diameter over the cells per diameter
 FINE_RADIUS = 2e-6
 
 
@@ -285,7 +286,8 @@ def pocket_shape(gap, cells):
     """The pocket term's gap function per unit length (l/a) at this gap and
     resolution, times the cell over the 8-cell one's (src/colloid/lubrication.h):
     what the term adds at each level, relative to 8 cells per diameter"""
-    eps, eps_r = gap / FINE_RADIUS, study.POCKET_RANGE * 4e-6 / cells / FINE_RADIUS
+    cell = 2.0 * FINE_RADIUS / cells
+    eps, eps_r = gap / FINE_RADIUS, study.POCKET_RANGE * cell / FINE_RADIUS
     return (8.0 / cells) * max(eps ** -0.5 - eps_r ** -0.5, 0.0)
 
 
@@ -297,47 +299,38 @@ def pocket_fit(rows, summary):
     law part at 8 cells) and, where run, its measured R; per lift the
     fitted length and the levels' spread. None without the 8-cell pocket run"""
     by = {(r["family"], r["cells"], r["lift_m"]): r for r in summary}
-    levels = sorted(c for c in {r["cells"] for r in summary if r["family"] == "reference"}
-                    if c != "extrapolated")
-    gaps = {lift: sum(r["gap_m"] for r in rows if r["lift_m"] == lift and r["family"]
-                      == "reference" and r["cells"] == 8) /
-            sum(1 for r in rows if r["lift_m"] == lift and r["family"] == "reference"
-                and r["cells"] == 8) for lift in LIFTS}
     if any(("pocket", 8, lift) not in by for lift in LIFTS):
         return None
-    deficit = study.POCKET_DEFICIT[study.POCKET_BASES[0]]
+    levels = sorted(c for c in {r["cells"] for r in summary if r["family"] == "reference"}
+                    if c != "extrapolated")
+    gaps = {lift: study.mean_std([r["gap_m"] for r in rows if (r["family"], r["cells"],
+                                                                r["lift_m"]) ==
+                                  ("reference", 8, lift)])[0] for lift in LIFTS}
+    length = study.POCKET_LENGTH
     # The term's part at 8 cells per unit length: the pocket family's law part less the reference's
     unit = {lift: (by[("pocket", 8, lift)]["law_N"] - by[("reference", 8, lift)]["law_N"])
-            / deficit / pocket_shape(gaps[lift], 8) for lift in LIFTS}
-    added = {(c, lift): unit[lift] * pocket_shape(gaps[lift], c) for c in levels for lift in LIFTS}
-    reference = {(c, lift): by[("reference", c, lift)]["R_N"] for c in levels for lift in LIFTS}
+            / length / pocket_shape(gaps[lift], 8) for lift in LIFTS}
+    added = {lift: [unit[lift] * pocket_shape(gaps[lift], c) for c in levels] for lift in LIFTS}
+    reference = {lift: [by[("reference", c, lift)]["R_N"] for c in levels] for lift in LIFTS}
     # least squares: the length whose additions leave the least spread over the levels
     num = den = 0.0
     for lift in LIFTS:
-        a = [added[(c, lift)] for c in levels]
-        r = [reference[(c, lift)] for c in levels]
-        am, rm = sum(a) / len(a), sum(r) / len(r)
-        num += sum((x - am) * (y - rm) for x, y in zip(a, r))
-        den += sum((x - am) ** 2 for x in a)
-    fitted = -num / den
+        am, rm = (study.mean_std(v)[0] for v in (added[lift], reference[lift]))
+        num += sum((x - am) * (y - rm) for x, y in zip(added[lift], reference[lift]))
+        den += sum((x - am) ** 2 for x in added[lift])
     out = []
     for lift in LIFTS:
-        predicted = [reference[(c, lift)] + deficit * added[(c, lift)] for c in levels]
-        mean = sum(predicted) / len(predicted)
-        for c, value in zip(levels, predicted):
+        predicted = [r + length * a for r, a in zip(reference[lift], added[lift])]
+        for c, ref, value in zip(levels, reference[lift], predicted):
             measured = by.get(("pocket", c, lift))
             out.append({"lift_m": lift, "gap_m": gaps[lift], "cells": c,
-                        "reference_R_N": reference[(c, lift)], "pocket_R_N": value,
+                        "reference_R_N": ref, "pocket_R_N": value,
                         "measured_R_N": measured["R_N"] if measured else None})
-        spread = math.sqrt(sum((v - mean) ** 2 for v in predicted) / (len(predicted) - 1))
-        ref = [reference[(c, lift)] for c in levels]
-        refMean = sum(ref) / len(ref)
+        (refMean, refStd), (mean, std) = study.mean_std(reference[lift]), study.mean_std(predicted)
         out.append({"lift_m": lift, "gap_m": gaps[lift], "cells": "levels",
                     "reference_R_N": refMean, "pocket_R_N": mean,
-                    "referenceSpread": math.sqrt(sum((v - refMean) ** 2 for v in ref)
-                                                 / (len(ref) - 1)) / refMean,
-                    "pocketSpread": spread / mean, "fittedDeficit": fitted,
-                    "deficit": deficit})
+                    "referenceSpread": refStd / refMean, "pocketSpread": std / mean,
+                    "fittedDeficit": -num / den, "deficit": length})
     return out
 
 
