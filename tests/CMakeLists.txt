@@ -124,7 +124,10 @@ add_test(NAME scripts.loggedRun
 # The detachment convergence study's Richardson analysis and committed goals
 add_test(NAME scripts.detachmentConvergence
     COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testDetachmentConvergence.py)
-# The lift-off study and the first-order fit of the detachment's finest levels
+# The detachment study's reference: the first-order fit of its finest levels
+add_test(NAME scripts.detachmentReference
+    COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testDetachmentReference.py)
+# The lift-off study
 add_test(NAME scripts.liftOff
     COMMAND ${FINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/testLiftOff.py)
 # The deficit model of the detachment's x at 2 ms (lift-off resistance and held drag)

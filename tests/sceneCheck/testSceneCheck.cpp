@@ -403,21 +403,26 @@ TEST(SceneCheck, MovingContactAdviceTakesTheCheapestSettingWithinTheAccuracy)
         sceneCheck::movingContactAdvice(sceneCheck::readMovingContactTable(noisy.string()), 0.10,
                                         noisy.string());
     EXPECT_NE(noisyAdvice.text.find("(b-12;"), std::string::npos) << noisyAdvice.text;
-    // A cheaper setting within 10% with another lubrication law than the
-    // reference's is charted, not advised
+    // A cheaper setting within 10% that is not advised (another lubrication
+    // law than the reference's, its family not shown to converge to it) is
+    // charted, not advised; an advised one with the widened-gap normal form
+    // says so (column normalGapOffset, empty for the cut-off form)
     const fs::path law = outputDir / "movingContactLaw.csv";
     std::ofstream(law) << "set,method,cells,tau,collision,lubrication,phases,wall_s,error_2ms,"
-                          "referenceUncertainty,caseLaw\n"
-                          "other-8,lbm,8,0.6,trt,corrected,2,600,0.05,0.04,0\n"
-                          "b-12,lbm,12,1.0,trt,corrected,4,1000,0.08,0.04,1\n";
+                          "referenceUncertainty,advised,normalGapOffset\n"
+                          "other-8,lbm,8,0.6,trt,corrected,2,600,0.05,0.04,0,\n"
+                          "b-12,lbm,12,1.0,trt,corrected,4,1000,0.08,0.04,1,0.3\n";
     const auto lawRows = sceneCheck::readMovingContactTable(law.string());
-    EXPECT_FALSE(lawRows[0].caseLaw);
-    EXPECT_TRUE(lawRows[1].caseLaw);
+    EXPECT_FALSE(lawRows[0].advised);
+    EXPECT_TRUE(lawRows[1].advised);
+    EXPECT_DOUBLE_EQ(lawRows[0].normalGapOffset, 0.0);
+    EXPECT_DOUBLE_EQ(lawRows[1].normalGapOffset, 0.3);
     const auto lawAdvice = sceneCheck::movingContactAdvice(lawRows, 0.10, law.string());
-    EXPECT_NE(lawAdvice.text.find("(b-12;"), std::string::npos) << lawAdvice.text;
+    EXPECT_NE(lawAdvice.text.find("corrected lubrication with the widened-gap normal form "
+                                  "(0.3 cells), 12 cells per diameter (b-12;"),
+              std::string::npos) << lawAdvice.text;
     const auto noLaw = sceneCheck::movingContactAdvice({lawRows[0]}, 0.10, law.string());
-    EXPECT_NE(noLaw.text.find("No setting of the reference's lubrication law"), std::string::npos)
-        << noLaw.text;
+    EXPECT_NE(noLaw.text.find("No advised setting"), std::string::npos) << noLaw.text;
     // A table without a needed column names it
     const fs::path bad = outputDir / "badMovingContact.csv";
     std::ofstream(bad) << "set,method,cells\na,lbm,8\n";

@@ -4,7 +4,8 @@
 ln x = c + beta_R ln R + beta_F ln F it recovers both sensitivities and
 gives every level the same converged x; then, on the committed tables, that
 the two sensitivities are those the README reports and the levels' estimates
-agree with one another and with the first-order fit of the reference family."""
+agree with one another and with the study's reference, the first-order fit of the
+reference family."""
 import csv
 import math
 import os
@@ -61,15 +62,23 @@ if os.path.exists(path):
     mean = sum(estimates) / len(estimates)
     # R lets the fines out (x falls steeply as R rises, the same at 8 and 12
     # cells per diameter), the drag holds them (the held drag's own phase
-    # slope is 4.4); the levels agree within 5% of their mean, and that mean
-    # lies inside the first-order fit's band
+    # slope is 4.4); the reference family's levels agree within 3% of their
+    # mean, every level within 8% of the mean of all, the pocket family's
+    # rise with the resolution (a deficit of its own beside the drag's), and
+    # the mean lies inside the reference's band
     check(-4.5 < float(model["betaR"]) < -3.0 and float(model["betaR_std"]) < 0.3
           and 3.0 < float(model["betaF"]) < 5.5, f"deficitModel.csv: {model}")
-    check(len(levels) >= 6 and max(abs(e / mean - 1.0) for e in estimates) < 0.05,
+    reference = [float(r["converged_2ms_um"]) for r in levels if r["family"] == "reference"]
+    pocket = [float(r["converged_2ms_um"]) for r in sorted(
+        (r for r in levels if r["family"] == "pocket"), key=lambda r: int(r["cells"]))]
+    check(len(levels) >= 6 and max(abs(e / mean - 1.0) for e in estimates) < 0.08
+          and max(abs(e / (sum(reference) / len(reference)) - 1.0) for e in reference) < 0.03
+          and all(a < b for a, b in zip(pocket, pocket[1:])),
           f"deficitModel.csv: the levels' estimates {estimates}")
-    with open(os.path.join(STUDY, "results", "firstOrderFit.csv")) as f:
-        fit = next(r for r in csv.DictReader(f) if r["quantity"] == "2ms")
-    check(abs(mean - float(fit["limit"])) < float(fit["noise"]) and
+    with open(os.path.join(STUDY, "results", "reference.csv")) as f:
+        fit = next(r for r in csv.DictReader(f) if r["fine"] == "upstream"
+                   and float(r["time_ms"]) == 2.0)
+    check(abs(mean - float(fit["extrapolated_um"])) < float(fit["phaseNoise_um"]) and
           math.isclose(float(model["converged_2ms_um"]), mean, rel_tol=1e-3),
           f"deficitModel.csv: {mean} against the first-order fit {fit}")
 

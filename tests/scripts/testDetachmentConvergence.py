@@ -422,20 +422,30 @@ if os.path.exists(summary_table):
                   f"pocketForceSummary.csv at {cells} cells: {fine} {pocket}")
 
 # The committed tangential cut-off table: each resolution's mean is that of
-# its sets' rows in convergence.csv
+# its sets' rows in convergence.csv, each error is taken from the study's
+# reference (reference.csv, the upstream fine at 2 ms), and the study
+# family's converged row is its Richardson value (richardson.csv)
 tangential = os.path.join(STUDY, "results", "tangentialCutoff.csv")
 if os.path.exists(tangential):
     with open(os.path.join(STUDY, "results", "convergence.csv")) as f:
         sets = list(csv.DictReader(f))
+    with open(os.path.join(STUDY, "results", "reference.csv")) as f:
+        ref = next(r for r in csv.DictReader(f) if r["fine"] == "upstream"
+                   and float(r["time_ms"]) == 2.0)
+    with open(os.path.join(STUDY, "results", "richardson.csv")) as f:
+        rich = next(r for r in csv.DictReader(f) if r["run"] == "attractive"
+                    and r["fine"] == "upstream" and float(r["time_ms"]) == 2.0)
     with open(tangential) as f:
         for r in csv.DictReader(f):
+            check(abs(float(r["reference_2ms_um"]) - float(ref["extrapolated_um"])) < 1e-5
+                  and abs(float(r["referenceUncertainty_2ms_um"])
+                          - float(ref["uncertainty_um"])) < 1e-5,
+                  f"tangentialCutoff.csv: {r['set']}'s reference is not reference.csv's")
             if r["set"] == "converged":
-                # The study's family (the calibrated cut-off) from its sets'
-                # rows is the committed reference
                 if float(r["tangentialCutoff"]) == dc.TANGENTIAL_CUTOFF[dc.BASES[0]]:
-                    check(abs(float(r["dx_2ms_um"]) - float(r["reference_2ms_um"])) < 1e-4
+                    check(abs(float(r["dx_2ms_um"]) - float(rich["extrapolated_um"])) < 1e-4
                           and abs(float(r["uncertainty_2ms_um"])
-                                  - float(r["referenceUncertainty_2ms_um"])) < 1e-4,
+                                  - float(rich["uncertainty_um"])) < 1e-4,
                           f"tangentialCutoff.csv: the study family's converged value {r}"
                           " is not richardson.csv's")
                 continue
@@ -463,9 +473,9 @@ if os.path.exists(methods):
 
 # The superposition operator: the detachment the same at every grid phase of
 # 8 cells per diameter (the bounce-back's scatters 15%), but early against
-# the reference at every level, with the case's law and with its own
-# calibration (x at 2 ms 1.3-2.6 um against 0.56, the detachment 21-28%
-# early at 8, 12 and 16 cells)
+# the lattice's own Richardson value at every level, with the case's law and
+# with its own calibration (x at 2 ms 1.3-2.6 um against 0.56, the
+# detachment 21-28% early at 8, 12 and 16 cells)
 if os.path.exists(methods):
     with open(os.path.join(STUDY, "results", "convergence.csv")) as f:
         spread = [float(r["dx_2ms_um"]) for r in csv.DictReader(f)

@@ -1,18 +1,16 @@
 #!/usr/bin/env python3
-"""The lift-off study (tutorials/detachment/convergence/liftOff.py) and the
-first-order fit of the detachment's finest levels (detachmentConvergence.py):
-the towed scene, the gaps of a lifted fine, the interpolation at a lift, the
+"""The lift-off study (tutorials/detachment/convergence/liftOff.py): the
+towed scene, the gaps of a lifted fine, the interpolation at a lift, the
 phase pairing and the convergence statistics on series of known order. Then,
 when the study's results are committed, that its tables hold what the README
-reports: R is the sum of its two parts, the lattice's resistance converges at
-first order, and the first-order fit lies within the Richardson reference."""
+reports: R is the sum of its two parts and the lattice's resistance
+converges at first order."""
 import csv
 import json
 import math
 import os
 
 from studyChecks import STUDY, check, finish
-import detachmentConvergence as dc  # noqa: E402
 import liftOff as lo  # noqa: E402
 
 
@@ -87,32 +85,6 @@ check(close(limit["order"], 1.0, 1e-6) and close(limit["R_N"], 2.0 * 3.2 / 3.0, 
 widened = summary[("widened", 12, lift)]
 check(close(widened["vsReference"], 0.05, 1e-12) and math.isnan(widened["std_vsReference"]),
       f"lift-off widened against the reference at its phases: {widened}")
-
-# The first-order fit: exact on f = L + C / N, phase by phase, a mirror copy
-# not a second sample
-limit, residual = dc.first_order_limit([0.5 + 3.0 / n for n in (12, 16, 20)], (12, 16, 20))
-check(close(limit, 0.5, 1e-12) and residual < 1e-12, f"first-order limit: {limit} {residual}")
-conv, det = [], []
-for base, n in zip(dc.FINEST_BASES, (12, 16, 20)):
-    for suffix, scale, image in (("", 1.0, None), ("-phase2", 1.2, None),
-                                 ("-phase4", 1.2, "phase2"), ("-phase6", 0.9, None)):
-        row = {"set": base + suffix, "run": "attractive", "fine": "upstream",
-               "mirrorOf": image and base + "-" + image}
-        for key, _, _, _ in dc.CONVERGED[:-1]:
-            row[key] = scale * (0.4 + 3.0 / n)
-        conv.append(row)
-        det.append({"set": base + suffix, "run": "attractive", "fine": "upstream",
-                    "t_detach_ms": scale * (1.5 - 0.8 / n)})
-fit = {r["quantity"]: r for r in dc.first_order_rows(conv, det, {"dx_2ms_um": 0.5,
-                                                                  "uncertainty_2ms_um": 0.1})}
-distinct = [0.4, 1.2 * 0.4, 0.9 * 0.4]
-check(fit["2ms"]["phases"] == 4 and fit["2ms"]["distinctPhases"] == 3
-      and close(fit["2ms"]["limit"], round(0.4 * (1.0 + 2.4 + 0.9) / 4, 5), 1e-12)
-      and close(fit["2ms"]["noise"], round(2.0 * dc.mean_std(distinct)[1] / math.sqrt(3), 5),
-                1e-12)
-      and fit["2ms"]["withinReference"] is True and "reference" not in fit["tDetach"]
-      and close(fit["tDetach"]["limit"], round(1.5 * 4.3 / 4, 5), 1e-12),
-      f"first-order rows: {fit}")
 
 # The pocket fit recovers the length whose first-order additions flatten
 # levels made to lack it: R = R_inf - 12 u shape(cells) at every gap
@@ -226,14 +198,5 @@ if os.path.exists(pocket_table):
         row = by.get(("pocket", "8", lift))
         check(row is not None and 0.3 < float(row["vsReference"]) < 0.6,
               f"liftOffSummary.csv: the pocket term at 8 cells, {lift}: {row}")
-fit_table = os.path.join(STUDY, "results", "firstOrderFit.csv")
-if os.path.exists(fit_table):
-    with open(fit_table) as f:
-        for r in csv.DictReader(f):
-            # The three levels lie on their line within the phases' noise, and
-            # the line's limit within the Richardson reference's uncertainty
-            check(float(r["largestResidual"]) < float(r["noise"])
-                  and r.get("withinReference") in (None, "", "True"),
-                  f"firstOrderFit.csv: {r}")
 
 finish("lift-off study: all checks passed")

@@ -62,8 +62,11 @@ std::string describe(const MovingContactSetting& s)
     std::ostringstream d;
     d << (s.method == "foam" ? std::string("resolvedDemFoam") : "lbmDem " + s.collision);
     if (s.method != "foam") d << " tau " << s.tau;
-    d << ", " << s.lubrication << " lubrication, " << s.cellsPerDiameter << " cells per diameter ("
-      << s.set << "; error " << percent(s.error) << " at 2 ms"
+    d << ", " << s.lubrication << " lubrication";
+    if (s.normalGapOffset > 0.0)
+        d << " with the widened-gap normal form (" << s.normalGapOffset << " cells)";
+    d << ", " << s.cellsPerDiameter << " cells per diameter (" << s.set << "; error "
+      << percent(s.error) << " at 2 ms"
       << (s.phases > 1         ? ", the worst of " + std::to_string(s.phases) + " grid phases"
           : s.phaseNoise > 0.0 ? ", one grid phase: up to " + percent(s.phaseNoise) + " more"
                                : "")
@@ -102,7 +105,9 @@ std::vector<MovingContactSetting> readMovingContactTable(const std::string& file
         s.error = value("error_2ms");
         s.referenceUncertainty = value("referenceUncertainty");
         if (col.at.count("phaseNoise")) s.phaseNoise = value("phaseNoise");
-        if (col.at.count("caseLaw")) s.caseLaw = value("caseLaw") != 0.0;
+        if (col.at.count("advised")) s.advised = value("advised") != 0.0;
+        if (col.at.count("normalGapOffset") && !text("normalGapOffset").empty())
+            s.normalGapOffset = value("normalGapOffset");
         rows.push_back(s);
     }
     if (rows.empty()) throw std::runtime_error(file + ": the moving-contact table has no rows");
@@ -131,7 +136,7 @@ MovingContactAdvice movingContactAdvice(const std::vector<MovingContactSetting>&
     const MovingContactSetting* best = nullptr;
     for (const MovingContactSetting& s : settings)
     {
-        if (!s.caseLaw) continue;
+        if (!s.advised) continue;
         const double bound = s.error + s.phaseNoise;
         if (!best || bound < best->error + best->phaseNoise) best = &s;
         if (bound <= within && (!cheapest || s.wallTime < cheapest->wallTime)) cheapest = &s;
@@ -150,7 +155,7 @@ MovingContactAdvice movingContactAdvice(const std::vector<MovingContactSetting>&
     else if (best)
         t << "No setting measured is within " << percent(within)
           << "; the most accurate: " << describe(*best) << ".";
-    else t << "No setting of the reference's lubrication law is in the table.";
+    else t << "No advised setting is in the table.";
     a.text = t.str();
     return a;
 }

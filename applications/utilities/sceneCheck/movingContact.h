@@ -25,12 +25,16 @@ struct MovingContactSetting
     //- Run at one phase: the scatter a single run has at its resolution
     //  (column phaseNoise, optional, 0 without it)
     double phaseNoise = 0.0;
+    //- The corrected law's widened-gap normal form, cells per sphere
+    //  surface (column normalGapOffset, optional, empty or absent: none)
+    double normalGapOffset = 0.0;
     //- The converged value's relative uncertainty
     double referenceUncertainty = 0.0;
-    //- Run with the reference's own lubrication law (column caseLaw,
-    //  optional, 1 without it): a setting with another law is charted, not
-    //  advised, since its error may be one bias cancelling another
-    bool caseLaw = true;
+    //- Of the reference's own lubrication law, or of a family whose own
+    //  convergence study reaches the reference (column advised, optional, 1
+    //  without it): another setting is charted, not advised, since its
+    //  error may be one bias cancelling another
+    bool advised = true;
 };
 
 struct MovingContactAdvice
@@ -46,9 +50,9 @@ struct MovingContactAdvice
 //  and the missing column or bad value
 std::vector<MovingContactSetting> readMovingContactTable(const std::string& file);
 
-//- The advice for the requested relative accuracy: the cheapest setting of
-//  the reference's law whose error plus phase noise is within it, where the
-//  study's uncertainty resolves it (else within that uncertainty)
+//- The advice for the requested relative accuracy: the cheapest advised
+//  setting whose error plus phase noise is within it, where the study's
+//  uncertainty resolves it (else within that uncertainty)
 MovingContactAdvice movingContactAdvice(const std::vector<MovingContactSetting>& settings,
                                         double accuracy, const std::string& source);
 

@@ -7,25 +7,29 @@ Usage (through ./run): detachmentConvergence.py [-sets "NAME ..."]
     [-list]
 
 The reference is a convergence study, not the other method: the x
-displacement of each fine at 0.5, 1 and 2 ms from lbmDem with TRT and the
-case's corrected lubrication (the calibrated tangential cut-off, 0.15
-cells) at 8, 12 and 16 cells per diameter (N), each N the mean
-over the grid phases run (the unshifted set and its -phaseN sets, the lattice
-moved by a fraction of a cell), with the observed order p from the three
-(refinement ratios 1.5 and 4/3, solved for p), the Richardson value
-f16 + (f16 - f12) / ((16/12)^p - 1) and its uncertainty, Roache's grid
-convergence index 1.25 |f16 - f12| / ((16/12)^p - 1) plus the finest's
-grid-phase noise (phase_noise). The same for the detachment time, when a fine
-has moved 0.25 um. Each set's error is taken from that value; the goals are
-those of the near-contact accuracy work: 12 against 16 within 5%, each
-method's finest within 5% of the extrapolated value, and the tau = 0.6 /
-tau = 1 spread of the corrected lattice within 5%; a goal below the finest's
-grid-phase noise is met by chance and marked not demonstrated.
+displacement of each fine from lbmDem with TRT and the case's corrected
+lubrication (the calibrated tangential cut-off, 0.15 cells) at 8, 12, 16
+and 20 cells per diameter (N), each N the mean over the grid phases run (the
+unshifted set and its -phaseN sets, the lattice moved by a fraction of a
+cell). Its three finest levels, fitted phase by phase on 1/N (first order,
+the order of the pocket's lift-off resistance that sets x at 2 ms) and
+averaged over the phases, give the reference history, x at 0.5, 1 and 2 ms
+and the detachment time (when a fine has moved 0.25 um), each with its
+uncertainty: the phases' noise plus the largest distance at 2 ms of the
+deficit model's estimates (deficitModel.py) from it (reference.csv). The
+Richardson value of 8, 12 and 16 (the observed order p from the three,
+refinement ratios 1.5 and 4/3, f16 + (f16 - f12) / ((16/12)^p - 1), with
+Roache's grid convergence index plus the finest's grid-phase noise) is
+written beside it (richardson.csv). Each set's error is taken from the
+reference; the goals are those of the near-contact accuracy work: 12
+against 16 within 5%, each method's finest within 5% of the reference, and
+the tau = 0.6 / tau = 1 spread of the corrected lattice within 5%; a goal
+below the grid-phase noise is met by chance and marked not demonstrated.
 
-A fourth level, 20 cells per diameter (FINER_BASE, with whatever grid phases
-have run), tests that extrapolation (finer_level_rows): the value 8, 12 and
-16 predict at 20 against the measured one, and the order and Richardson value
-of 12, 16 and 20.
+The fourth level, 20 cells per diameter (FINER_BASE), also tests the
+Richardson extrapolation (finer_level_rows): the value 8, 12 and 16 predict
+at 20 against the measured one, and the order and Richardson value of 12,
+16 and 20.
 """
 import argparse
 import csv
@@ -230,6 +234,9 @@ FOAM_SETS = (FOAM_CALIBRATED + (FOAM_WIDENED_BASES[0] + "-phaseMean",)
 # family with the pocket term
 METHOD_FAMILIES = {"lbm": CALIBRATED_BASES, "foam": FOAM_WIDENED_BASES,
                    "lbmSuperposition": SUPERPOSITION_CALIBRATED, "lbmPocket": POCKET_BASES}
+# The families whose law is fitted on this scene (the pocket term on its
+# lift-off): charted, never advised for a scene's moving contact
+SCENE_FITTED = ("lbmPocket",)
 # The tangential cut-off of every other set with the corrected law: the 1/2
 # cell the case had when the family was run (the case now has the
 # calibrated 0.15), passed explicitly so that the sets keep their meaning
@@ -251,7 +258,7 @@ BASES = CALIBRATED_BASES
 MEAN = "-phaseMean"
 FAMILY = tuple(base + MEAN for base in BASES)
 FAMILIES = (HALF_CELL_BASES + CALIBRATED_BASES + WIDENED_BASES + FOAM_WIDENED_BASES[:1]
-            + SUPERPOSITION_BASES[:1] + POCKET_BASES)
+            + SUPERPOSITION_BASES[:1] + POCKET_BASES + (FINER_BASE,))
 PAPER = "lbm-bgk-paper-8"
 FINES = ("upstream", "downstream")
 CSV_FILE = {"lbm": "displacement_lbm.csv", "foam": "displacement_foam.csv"}
@@ -635,21 +642,26 @@ def richardson_rows(histories, runs):
     return rows
 
 
-def extrapolated_at_end(richardsonRows, run, fine):
-    """The Richardson value at 2 ms; None where the family has no order
-    there (the finest is then the reference, and no error can be taken
-    from it for the finest itself)"""
-    for r in richardsonRows:
+def extrapolated_at_end(convergedRows, run, fine):
+    """The extrapolated value at 2 ms (richardson_rows' or reference_rows');
+    None where the family has no order there (the finest is then the
+    converged value, and no error can be taken from it for the finest
+    itself)"""
+    for r in convergedRows:
         if (r["run"] == run and r["fine"] == fine and r["time_ms"] == TIMES[-1] * 1e3
                 and r["order"]):
             return r["extrapolated_um"] * 1e-6
     return None
 
 
-def goals(histories, richardsonRows, detachRows, pairedRows, runs):
+def goals(histories, richardsonRows, referenceRows, detachRows, pairedRows, runs):
     """Each goal with its measured value (worst over runs and fines): the
     issue's, on x at 2 ms and the history, and the same on the detachment
-    time; the tau spread's from the paired table (tau_goals)"""
+    time, against the reference (referenceRows, reference_rows; its
+    detachment time detachRows' set "reference"); the noise of a step from
+    12 to 16 cells is the 16-cell phase mean's (richardsonRows, the
+    Richardson rows), that of a distance from the reference the
+    reference's; the tau spread's from the paired table (tau_goals)"""
     end = TIMES[-1]
     out = {}
 
@@ -673,18 +685,21 @@ def goals(histories, richardsonRows, detachRows, pairedRows, runs):
         return None if va is None or vb is None else relative(va, vb)
 
     combos = [(run, fine) for run in runs for fine in FINES]
-    xNoise = max((r["phaseNoise_um"] / r["extrapolated_um"] for r in richardsonRows
-                  if r["time_ms"] == end * 1e3), default=None)
+    def relative_noise(rows):
+        return max((float(r["phaseNoise_um"]) / float(r["extrapolated_um"]) for r in rows
+                    if float(r["time_ms"]) == end * 1e3), default=None)
+
+    xNoise, referenceNoise = relative_noise(richardsonRows), relative_noise(referenceRows)
     worst("12 vs 16, x at 2 ms", [pair(FAMILY[1], FAMILY[2], r, f) for r, f in combos], xNoise)
     worst("12 vs 16, history L2", [pair(FAMILY[1], FAMILY[2], r, f, True) for r, f in combos],
           xNoise)
     for finest in (FAMILY[-1],) + FOAM_SETS:
         values = []
         for run, fine in combos:
-            h, ref = histories.get((finest, run)), extrapolated_at_end(richardsonRows, run, fine)
+            h, ref = histories.get((finest, run)), extrapolated_at_end(referenceRows, run, fine)
             if h is not None and ref is not None and at(h, fine, end) is not None:
                 values.append(relative(at(h, fine, end), ref))
-        worst(f"{finest} vs extrapolated, x at 2 ms", values, xNoise)
+        worst(f"{finest} vs extrapolated, x at 2 ms", values, referenceNoise)
 
     def detach(name, run, fine):
         """The set's detachment time (a committed row's too), None if none;
@@ -702,17 +717,20 @@ def goals(histories, richardsonRows, detachRows, pairedRows, runs):
         ta, tb = detach(a, run, fine), detach(b, run, fine)
         return None if ta is None or tb is None else relative(ta, tb)
 
-    tNoise = max((r["phaseNoise_ms"] / r["t_detach_ms"] for r in detachRows
-                  if r["set"] == "converged"), default=None)
+    def relative_time_noise(kind):
+        return max((float(r["phaseNoise_ms"]) / float(r["t_detach_ms"]) for r in detachRows
+                    if r["set"] == kind), default=None)
+
+    tNoise, tReferenceNoise = relative_time_noise("converged"), relative_time_noise("reference")
     worst("12 vs 16, detachment time", [detach_pair(FAMILY[1], FAMILY[2], r, f)
                                         for r, f in combos], tNoise)
     ordered = [(r["run"], r["fine"]) for r in detachRows
-               if r["set"] == "converged" and r.get("order")]
+               if r["set"] == "reference" and r.get("order")]
     worst(f"{FAMILY[-1]} vs extrapolated, detachment time",
-          [detach_pair(FAMILY[2], "converged", r, f) for r, f in ordered])
+          [detach_pair(FAMILY[2], "reference", r, f) for r, f in ordered])
     for foam in FOAM_SETS:
         worst(f"{foam} vs converged, detachment time",
-              [detach_pair(foam, "converged", r, f) for r, f in combos], tNoise)
+              [detach_pair(foam, "reference", r, f) for r, f in combos], tReferenceNoise)
     out.update(tau_goals(pairedRows))
     return out
 
@@ -724,29 +742,31 @@ def fine_ids(name, run):
     return {"upstream": r["upstreamId"], "downstream": r["downstreamId"]}
 
 
-def reference_history(histories, richardsonRows, run):
-    """The converged x history of each fine at the finest set's samples, with
-    its uncertainty (extrapolate): Richardson's with the fine's order at
-    2 ms where the three converge monotonically there (kind richardson),
-    else the finest with the range of the three (kind finest)"""
-    family = [histories.get((name, run)) for name in FAMILY]
-    if any(h is None for h in family):
+def reference_history(histories, modelForm, run):
+    """The reference x history of each fine (phase_first_order of the
+    finest levels' histories) at the 16-cell unshifted set's samples (the
+    finer lattice's time step ends its samples a round-off short), with its
+    uncertainty: the phases' noise plus modelForm's share of the value; []
+    without the levels' histories"""
+    finest = histories.get((BASES[2], run))
+    if finest is None:
         return []
-    h8, h12, h16 = family
     ids = fine_ids(BASES[2], run)
+
+    def mirrored(name):
+        return histories[(name, run)].get("mirrorOf")
+
     rows = []
     for fine in FINES:
-        p = next((r["order"] for r in richardsonRows if r["run"] == run and r["fine"] == fine
-                  and r["time_ms"] == TIMES[-1] * 1e3), None)
-        for time, f16 in zip(h16["time"], h16[fine]):
-            f8, f12 = at(h8, fine, time), at(h12, fine, time)
-            if f8 is None or f12 is None:
+        for time in finest["time"]:
+            fit = phase_first_order(
+                lambda name: at(histories[(name, run)], fine, time)
+                if (name, run) in histories else None, mirrored)
+            if fit is None:
                 break
-            value, uncertainty = extrapolate(f8, f12, f16, p)
-            uncertainty += phase_noise(family, fine, time)
-            rows.append({"time_s": time, "id": ids[fine], "fine": fine, "dx_m": value,
-                         "uncertainty_m": uncertainty, "kind": "richardson" if p else "finest",
-                         "order": p})
+            rows.append({"time_s": time, "id": ids[fine], "fine": fine, "dx_m": fit["limit"],
+                         "uncertainty_m": fit["noise"] + modelForm * fit["limit"],
+                         "kind": "firstOrder", "order": REFERENCE_ORDER})
     return rows
 
 
@@ -766,43 +786,45 @@ def write_csv(path, rows):
         w.writerows(rows)
 
 
-def plot(histories, richardsonRows, runs, path):
+def plot(histories, history, path, run="attractive"):
+    """The reference history (reference_history's rows, the upstream fine)
+    with its band, against the reference family's and the pocket family's
+    phase means at each level (a level's unshifted set where it has one
+    phase), resolvedDemFoam's finest and the paper's setting"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, len(runs), figsize=(6.5 * len(runs), 4.8), squeeze=False)
-    for ax, run in zip(axes[0], runs):
-        for (name, r), h in sorted(histories.items()):
-            if r != run:
-                continue
-            style = "-" if name.startswith("lbm-trt") else ("--" if name.startswith("foam") else ":")
-            t = [v * 1e3 for v in h["time"]]
-            mean = [0.5 * (u + d) * 1e6 for u, d in zip(h["upstream"], h["downstream"])]
-            if name.endswith(MEAN):
-                if h["count"] < 2:
-                    continue
-                std = [0.5 * (u + d) * 1e6 for u, d in zip(h["std_upstream"], h["std_downstream"])]
-                line, = ax.plot(t, mean, "-", lw=2.5, label=f"{name} ({h['count']} phases)")
-                ax.fill_between(t, [m - e for m, e in zip(mean, std)],
-                                [m + e for m, e in zip(mean, std)], color=line.get_color(),
-                                alpha=0.2, lw=0)
-                continue
-            if "-phase" in name:
-                ax.plot(t, mean, "-", lw=0.6, color="0.6")
-                continue
-            ax.plot(t, mean, style, label=name)
-        for fine in FINES:
-            pts = [(row["time_ms"], row["extrapolated_um"], row["uncertainty_um"])
-                   for row in richardsonRows if row["run"] == run and row["fine"] == fine]
-            if pts:
-                ax.errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] for p in pts],
-                            fmt="ko", ms=4, capsize=3,
-                            label="converged value and uncertainty (each fine)" if fine == FINES[0] else None)
-        ax.set_title(f"{run}: mean x displacement of the two fines")
-        ax.set_xlabel("t [ms]")
-        ax.set_ylabel("x displacement [um]")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
+    fig, ax = plt.subplots(figsize=(9.5, 5.0))
+    ref = [r for r in history if r["fine"] == "upstream"]
+    t = [r["time_s"] * 1e3 for r in ref]
+    x = [r["dx_m"] * 1e6 for r in ref]
+    band = [r["uncertainty_m"] * 1e6 for r in ref]
+    ax.fill_between(t, [v - e for v, e in zip(x, band)], [v + e for v, e in zip(x, band)],
+                    color="0.8", lw=0, label="the reference's uncertainty")
+    ax.plot(t, x, "k-", lw=2.5, label="the reference (first order over 12, 16, 20 cells)")
+    curves = ([(b, "-", plt.cm.Blues, "case's law") for b in CALIBRATED_BASES + (FINER_BASE,)]
+              + [(b, "--", plt.cm.Oranges, "pocket term") for b in POCKET_BASES])
+    for k, (base, style, cmap, what) in enumerate(curves):
+        h = histories.get((base + MEAN, run)) or histories.get((base, run))
+        if h is None:
+            continue
+        count = h.get("count", 1)
+        shade = 0.35 + 0.65 * (k % 4 if cmap is plt.cm.Blues else k - 4) / 3.0
+        ax.plot([v * 1e3 for v in h["time"]], [v * 1e6 for v in h["upstream"]], style,
+                color=cmap(min(shade, 1.0)),
+                label=f"lbmDem, {what}, {set_settings(base)['cells']} cells "
+                      f"({count} phase{'s' if count > 1 else ''})")
+    for name, style, colour in ((FOAM_WIDENED_BASES[-1], ":", "C2"), (PAPER, "-.", "C3")):
+        h = histories.get((name, run))
+        if h is not None:
+            ax.plot([v * 1e3 for v in h["time"]], [v * 1e6 for v in h["upstream"]], style,
+                    color=colour, label=name)
+    ax.set_ylim(0.0, 1.5)
+    ax.set_title("Detachment (attractive): x displacement of the upstream fine")
+    ax.set_xlabel("t [ms]")
+    ax.set_ylabel("x displacement [um]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
     fig.tight_layout()
     fig.savefig(path, dpi=120)
 
@@ -814,15 +836,32 @@ def phase_scatter(scatter, cells):
     return scatter[max(known)] if known else 0.0
 
 
-def speed_accuracy_rows(rows, richardsonRows, run):
-    """Each setting's error of the x displacement at 2 ms from the converged
-    value (the mean over the fines; the worst over the grid phases run of
-    it) against its wall time (the mean over them), with the reference's
-    relative uncertainty (errors below it are not resolved) and, for a
-    setting run at one phase, the phase scatter at its resolution. rows:
-    the displacement table (displacement_rows with the committed rows
-    carried), so a set run before histories were kept still counts"""
-    refs = {f: next((r for r in richardsonRows if r["run"] == run and r["fine"] == f
+def reaching_families(families, value, uncertainty):
+    """The sets of each method family (METHOD_FAMILIES) whose own converged
+    x at 2 ms (families: method_family_rows) reaches the reference's value
+    within the two uncertainties, but for a law fitted on this scene
+    (SCENE_FITTED), which another scene need not share"""
+    out = set()
+    for r in families:
+        if (r["set"] == "converged" and r["method"] not in SCENE_FITTED
+                and r.get("dx_2ms_um") is not None
+                and r.get("uncertainty_2ms_um") is not None
+                and abs(r["dx_2ms_um"] - value) <= r["uncertainty_2ms_um"] + uncertainty):
+            out.update(METHOD_FAMILIES[r["method"]])
+    return out
+
+
+def speed_accuracy_rows(rows, referenceRows, methodRows, run):
+    """Each setting's error of the x displacement at 2 ms from the reference
+    (the mean over the fines; the worst over the grid phases run of it)
+    against its wall time (the mean over them), with the reference's
+    relative uncertainty (errors below it are not resolved), for a setting
+    run at one phase the phase scatter at its resolution, and whether
+    sceneCheck advises it (the reference's own law, or a family that
+    reaches the reference: reaching_families). rows: the displacement table
+    (displacement_rows with the committed rows carried), so a set run
+    before histories were kept still counts; methodRows: method_family_rows"""
+    refs = {f: next((r for r in referenceRows if r["run"] == run and r["fine"] == f
                      and float(r["time_ms"]) == TIMES[-1] * 1e3), None) for f in FINES}
     if any(r is None for r in refs.values()):
         return []
@@ -852,17 +891,20 @@ def speed_accuracy_rows(rows, richardsonRows, run):
                 and int(r["phases"]) > 1 and r["phaseStd_2ms_um"] not in (None, "")):
             scatter[r["method"]][int(r["cells"])] = \
                 2.0 * float(r["phaseStd_2ms_um"]) / float(r["dx_2ms_um"])
-    # The reference's own law (or a model without the cut-off): a setting
-    # with another is charted, but sceneCheck does not advise it, since its
-    # error may be one bias cancelling another
+    # The reference's own law (or a model without the cut-off), or a family
+    # whose own convergence reaches the reference: another setting is
+    # charted, but sceneCheck does not advise it, since its error may be one
+    # bias cancelling another
     law = set_settings(BASES[0])["tangentialCutoff"]
+    reaching = reaching_families(methodRows, converged[FINES[0]],
+                                 float(refs[FINES[0]]["uncertainty_um"]))
     out = []
     for base, runs_ in settings.items():
         s = {k: v for k, v in set_settings(base).items() if not k.startswith("shift")}
         out.append({"set": base, "run": run, **s, "phases": len(runs_),
-                    "caseLaw": int(s["tangentialCutoff"] in (None, law)
-                                   and s["normalGapOffset"] is None
-                                   and s["pocketDeficit"] is None),
+                    "advised": int(base in reaching or (s["tangentialCutoff"] in (None, law)
+                                                        and s["normalGapOffset"] is None
+                                                        and s["pocketDeficit"] is None)),
                     "wall_s": round(sum(w for _, w in runs_) / len(runs_), 1),
                     "error_2ms": round(max(e for e, _ in runs_), 4),
                     "phaseNoise": round(phase_scatter(scatter[s["method"]], s["cells"])
@@ -883,7 +925,7 @@ def plot_speed_accuracy(rows, path):
                                                      else "C3")
         ax.errorbar(r["wall_s"], max(r["error_2ms"], 1e-3), yerr=[[0.0], [r["phaseNoise"]]],
                     fmt="D" if widened else marker.get(r["collision"], "o"), color=colour,
-                    ms=7, capsize=2, lw=0.8, mfc=colour if r["caseLaw"] else "none")
+                    ms=7, capsize=2, lw=0.8, mfc=colour if r["advised"] else "none")
         ax.annotate(r["set"], (r["wall_s"], max(r["error_2ms"], 1e-3)), fontsize=6,
                     xytext=(4, 3), textcoords="offset points")
     if rows:
@@ -894,12 +936,13 @@ def plot_speed_accuracy(rows, path):
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("wall time, 2 ms of the detachment on 2 cores [s]")
-    ax.set_ylabel("|x(2 ms) - converged| / converged")
+    ax.set_ylabel("|x(2 ms) - reference| / reference")
     ax.set_title("Detachment (attractive): error against cost\n"
                  "o TRT, s BGK, ^ TRT fixed permeability, D TRT widened-gap normal form, "
                  "v TRT superposition;\nblue corrected, red eq (23), orange resolvedDemFoam; "
-                 "bar: a one-phase run's grid-phase scatter;\nhollow: another lubrication law "
-                 "than the reference's (not advised)", fontsize=8)
+                 "bar: a one-phase run's grid-phase scatter;\nhollow: not advised (another "
+                 "law whose family does not reach the reference, or one fitted on this scene)",
+                 fontsize=8)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7)
     fig.tight_layout()
@@ -1070,12 +1113,21 @@ def finer_level_rows(stats):
     return out
 
 
-# The three finest levels of the reference family, fitted at first order: a
-# test of the Richardson reference, whose order (2.1) comes from the three
-# coarsest. First order is that of the resistance of the fines' creeping gap
-# from 8, 12 and 16 cells per diameter (liftOff.py: 1.06 at 30 nm), and that
-# resistance orders the grid phases' x at 2 ms at every level
+# The reference: the reference family's three finest levels (12, 16 and 20
+# cells per diameter) fitted at first order on 1/cells, grid phase by grid
+# phase, and averaged over the phases. First order is the order of what
+# sets x at 2 ms as the cell shrinks: the pocket's lift-off resistance
+# (liftOff.py: order 1.06 from 8, 12 and 16 cells per diameter), to whose
+# -3.6th power x at 2 ms answers (deficitModel.py). The Richardson value of
+# 8, 12 and 16 (richardson.csv, order 2.1) takes for the asymptote the
+# coarse levels' curvature, where the held drag's deficit (order 1.8, x as
+# its 3.9th power) still weighs as much as the resistance's; it lies above
+# every level estimate of the deficit model, which lie about the
+# first-order limit.
+# The reference's uncertainty is the phases' noise plus the largest
+# distance of those estimates from it (model_form)
 FINEST_BASES = CALIBRATED_BASES[1:] + (FINER_BASE,)
+REFERENCE_ORDER = 1.0
 
 
 def first_order_limit(values, cells):
@@ -1089,47 +1141,125 @@ def first_order_limit(values, cells):
     return limit, max(abs(limit + slope * x - y) for x, y in zip(xs, values))
 
 
-def first_order_rows(rows, detachRows, reference):
-    """Per converged quantity (CONVERGED) of the upstream fine: first_order_limit
-    of FINEST_BASES phase by phase, its mean over the phases all three
-    have and its noise (twice the standard error over the distinct phases: a
-    mirror image's run is not a second sample), the largest residual of the
-    phase means' line, and the Richardson reference (family_converged's row)
-    with the distance from it"""
+def phase_first_order(value, mirrored):
+    """first_order_limit over FINEST_BASES at each grid phase all three
+    have (value(name): the set's quantity, None where it has none): the mean
+    of the phases' limits, its noise (twice the standard error over the
+    distinct phases: a mirror image's run, mirrored(name), is not a second
+    sample), the largest residual of the phase means' line and the counts;
+    None without two distinct phases"""
     cells = [set_settings(b)["cells"] for b in FINEST_BASES]
+    limits, distinct, means = [], [], [[] for _ in cells]
+    for suffix in [""] + [f"-{p}" for p in ALL_PHASES]:
+        names = [b + suffix for b in FINEST_BASES]
+        values = [value(n) for n in names]
+        if None in values:
+            continue
+        limit, _ = first_order_limit(values, cells)
+        limits.append(limit)
+        if not any(mirrored(n) for n in names):
+            distinct.append(limit)
+        for k, v in enumerate(values):
+            means[k].append(v)
+    if len(distinct) < 2:
+        return None
+    _, std = mean_std(distinct)
+    _, residual = first_order_limit([sum(m) / len(m) for m in means], cells)
+    return {"limit": sum(limits) / len(limits),
+            "noise": 2.0 * std / math.sqrt(len(distinct)), "largestResidual": residual,
+            "phases": len(limits), "distinctPhases": len(distinct)}
+
+
+def first_order_rows(rows, detachRows, reference, fine="upstream"):
+    """Per converged quantity (CONVERGED) of a fine: phase_first_order of
+    its table values, and the Richardson value of 8, 12 and 16 (reference,
+    family_converged's row) with the distance from it"""
+    cells = [set_settings(b)["cells"] for b in FINEST_BASES]
+    mirrored = {r["set"] for r in rows if r.get("mirrorOf")}
     out = []
     for key, _, uncertaintyKey, label in CONVERGED:
         source = detachRows if key == "t_detach_ms" else rows
         value = {r["set"]: float(r[key]) for r in source if r["run"] == "attractive"
-                 and r["fine"] == "upstream" and r.get(key) not in (None, "")}
-        mirrored = {r["set"] for r in rows if r.get("mirrorOf")}
-        limits, distinct, means = [], [], [[] for _ in cells]
-        for suffix in [""] + [f"-{p}" for p in ALL_PHASES]:
-            names = [b + suffix for b in FINEST_BASES]
-            if any(n not in value for n in names):
-                continue
-            limit, _ = first_order_limit([value[n] for n in names], cells)
-            limits.append(limit)
-            if not any(n in mirrored for n in names):
-                distinct.append(limit)
-            for k, n in enumerate(names):
-                means[k].append(value[n])
-        if len(distinct) < 2:
+                 and r["fine"] == fine and r.get(key) not in (None, "")}
+        fit = phase_first_order(value.get, mirrored.__contains__)
+        if fit is None:
             continue
-        _, std = mean_std(distinct)
-        mean = sum(limits) / len(limits)
-        _, residual = first_order_limit([sum(m) / len(m) for m in means], cells)
-        row = {"quantity": label, "cells": "/".join(str(c) for c in cells),
-               "phases": len(limits), "distinctPhases": len(distinct),
-               "limit": round(mean, 5), "noise": round(2.0 * std / math.sqrt(len(distinct)), 5),
-               "largestResidual": round(residual, 5)}
+        row = {"quantity": label, "fine": fine, "cells": "/".join(str(c) for c in cells),
+               "phases": fit["phases"], "distinctPhases": fit["distinctPhases"],
+               "limit": round(fit["limit"], 5), "noise": round(fit["noise"], 5),
+               "largestResidual": round(fit["largestResidual"], 5)}
         if reference and reference.get(key) is not None:
             ref, unc = reference[key], reference[uncertaintyKey]
-            row.update({"reference": ref, "referenceUncertainty": unc,
-                        "distanceFromReference": round(relative(mean, ref), 4),
-                        "withinReference": abs(mean - ref) <= unc})
+            row.update({"richardson": ref, "richardsonUncertainty": unc,
+                        "distanceFromRichardson": round(relative(fit["limit"], ref), 4),
+                        "withinRichardson": abs(fit["limit"] - ref) <= unc})
         out.append(row)
     return out
+
+
+def model_form(firstOrder, deficits):
+    """The first-order limit's model uncertainty, relative to it: the
+    largest distance of the deficit model's level estimates (deficitModel's
+    rows of the levels with several grid phases, each an estimate of the
+    converged x at 2 ms from other measurements: the pocket's lift-off
+    resistance and its held drag) from the upstream fine's limit at 2 ms;
+    None without either"""
+    limit = next((r["limit"] for r in firstOrder
+                  if r["quantity"] == "2ms" and r["fine"] == "upstream"), None)
+    estimates = [float(r["converged_2ms_um"]) for r in deficits
+                 if r["family"] != "model" and int(r["phases"]) > 1]
+    if limit is None or not estimates:
+        return None
+    return max(abs(e - limit) for e in estimates) / limit
+
+
+def time_model_form(history, fine, modelForm):
+    """What modelForm's share of x moves the detachment time by, in s: half
+    the time between the crossings of the detachment level by the reference
+    history (reference_history's rows) scaled by 1 - modelForm and by
+    1 + modelForm; None where either does not cross"""
+    points = [(r["time_s"], r["dx_m"]) for r in history if r["fine"] == fine]
+    crossings = [crossing_time({"time": [t for t, _ in points],
+                                fine: [scale * x for _, x in points]}, fine)
+                 for scale in (1.0 - modelForm, 1.0 + modelForm)]
+    return None if None in crossings else 0.5 * (crossings[0] - crossings[1])
+
+
+def reference_rows(firstOrder, modelForm, rows, history):
+    """The study's reference, the first-order limits (first_order_rows, each
+    fine): x at 0.5, 1 and 2 ms shaped as richardson_rows' (extrapolated_um,
+    order, phaseNoise_um, uncertainty_um: the noise plus modelForm's share
+    of the value) with the paper's setting's error beside, and the
+    detachment time as detachment_time_rows' (set "reference"; the noise
+    plus what modelForm moves the reference history's crossing by,
+    time_model_form)"""
+    paper = {(r["fine"], key): float(r[key]) for r in rows if r["set"] == PAPER
+             and r["run"] == "attractive" for key, *_ in CONVERGED[:-1]
+             if r.get(key) not in (None, "")}
+    xRows, tRows = [], []
+    for r in firstOrder:
+        common = {"run": "attractive", "fine": r["fine"], "cells": r["cells"],
+                  "phases": r["phases"], "order": REFERENCE_ORDER}
+        band = r["noise"] + modelForm * r["limit"]
+        if r["quantity"] == "tDetach":
+            shift = time_model_form(history, r["fine"], modelForm)
+            tRows.append({"set": "reference", **common, "t_detach_ms": r["limit"],
+                          "phaseNoise_ms": r["noise"],
+                          "modelForm_ms": None if shift is None else round(shift * 1e3, 5),
+                          "uncertainty_ms": None if shift is None
+                          else round(r["noise"] + shift * 1e3, 5)})
+            continue
+        key = f"dx_{r['quantity']}_um"
+        row = {**common, "time_ms": float(r["quantity"][:-2]), "extrapolated_um": r["limit"],
+               "phaseNoise_um": r["noise"], "modelForm_um": round(modelForm * r["limit"], 5),
+               "uncertainty_um": round(band, 5), "largestResidual_um": r["largestResidual"],
+               "distinctPhases": r["distinctPhases"], "richardson_um": r.get("richardson"),
+               "richardsonUncertainty_um": r.get("richardsonUncertainty")}
+        if (r["fine"], key) in paper:
+            row["paperSetting_um"] = paper[(r["fine"], key)]
+            row["paperSettingError"] = round(relative(paper[(r["fine"], key)], r["limit"]), 4)
+        xRows.append(row)
+    return xRows, tRows
 
 
 def paired_step(rows, coarse, fine_base, run="attractive", fine="upstream"):
@@ -1226,7 +1356,7 @@ def plot_finer_level(stats, path):
                             yerr=[errors[k] for k in pick], fmt=marker, capsize=3, label=text)
         if converged.get(key) is not None:
             ax.errorbar([0.0], [converged[key]], yerr=[converged[uncertaintyKey]], fmt="*",
-                        color="k", capsize=3, label="the reference (8, 12, 16)")
+                        color="k", capsize=3, label="the Richardson value (8, 12, 16)")
         p, limit, _ = richardson(*values[:3])
         if p is not None:
             n = [8.0 + 0.25 * k for k in range(4 * 48 + 1)]
@@ -1336,12 +1466,12 @@ def carried_goals(pairedRows):
     return {**committed, **tau_goals(pairedRows)}
 
 
-def tangential_rows(rows, detachRows, richardsonRows, pairedRows):
+def tangential_rows(rows, detachRows, referenceRows, pairedRows):
     """The 0.5-cell family against the calibrated tangential cut-off's
     (CALIBRATED_BASES, the study's family) at each resolution, each with its
-    error at 2 ms from the study's converged reference (richardsonRows) and
+    error at 2 ms from the study's reference (referenceRows) and
     the calibrated sets' paired difference (pairedRows, paired_rows)"""
-    ref = next((r for r in richardsonRows if r["run"] == "attractive"
+    ref = next((r for r in referenceRows if r["run"] == "attractive"
                 and r["fine"] == "upstream" and float(r["time_ms"]) == TIMES[-1] * 1e3), None)
     out = []
     for bases in (HALF_CELL_BASES, CALIBRATED_BASES):
@@ -1481,7 +1611,7 @@ def plot_tangential(rows, path):
     if rows and "reference_2ms_um" in rows[0]:
         ref, err = rows[0]["reference_2ms_um"], rows[0]["referenceUncertainty_2ms_um"]
         axes[0].axhspan(ref - err, ref + err, color="0.85",
-                        label="converged reference (0.5 cells) and its uncertainty")
+                        label="the reference (first order over 12, 16 and 20 cells)")
     save_resolution_panels(fig, axes, "Detachment (TRT, corrected lubrication, tau 1): phase mean "
                            "+- standard deviation", path)
 
@@ -1494,6 +1624,23 @@ def read_histories(runs):
             if h is not None:
                 histories[(name, run)] = h
     return histories
+
+
+def reference(rows, detachRows, deficits, histories, run="attractive"):
+    """The study's reference (reference_rows: its x rows and its detachment
+    time rows), its history (reference_history) and its relative model
+    uncertainty (model_form, 0 without the deficit model's table)"""
+    firstOrder = []
+    for fine in FINES:
+        richardson = family_converged(family_stats(rows, detachRows, CALIBRATED_BASES, fine))
+        firstOrder += first_order_rows(rows, detachRows, richardson[0] if richardson else None,
+                                       fine)
+    modelForm = model_form(firstOrder, deficits)
+    if modelForm is None:
+        print("detachmentConvergence: no deficit model (deficitModel.csv); the reference's "
+              "uncertainty is its phases' noise alone")
+    history = reference_history(histories, modelForm or 0.0, run)
+    return reference_rows(firstOrder, modelForm or 0.0, rows, history), history
 
 
 def analyse(runs):
@@ -1514,23 +1661,28 @@ def analyse(runs):
     rRows = richardson_rows(histories, runs)
     rows = carried(displacement_rows(histories, runs), committed["convergence.csv"])
     write_csv(os.path.join(RESULTS, "convergence.csv"), rows)
-    detachRows = carried(detachment_time_rows(histories, runs), committed["detachmentTime.csv"],
-                         table_order)
-    write_csv(os.path.join(RESULTS, "detachmentTime.csv"), detachRows)
-    paired = paired_rows(rows, detachRows)
-    write_csv(os.path.join(RESULTS, "pairedDifference.csv"), paired)
-    tangential = tangential_rows(rows, detachRows, rRows or committed["richardson.csv"], paired)
-    write_csv(os.path.join(RESULTS, "tangentialCutoff.csv"), tangential)
-    plot_tangential(tangential, os.path.join(RESULTS, "tangentialCutoff.png"))
-    families = method_family_rows(rows, detachRows)
-    write_csv(os.path.join(RESULTS, "methodConvergence.csv"), families)
-    plot_method_families(families, os.path.join(RESULTS, "methodConvergence.png"))
+    detachRows = [r for r in carried(detachment_time_rows(histories, runs),
+                                     committed["detachmentTime.csv"], table_order)
+                  if r["set"] != "reference"]
     deficits = deficitModel.deficit_rows(
         rows, RESULTS, {set_settings(b)["cells"]: b for b in CALIBRATED_BASES + (FINER_BASE,)},
         {set_settings(b)["cells"]: b for b in POCKET_BASES},
         [""] + [f"-{p}" for p in ALL_PHASES])
     if deficits:
         write_csv(os.path.join(RESULTS, "deficitModel.csv"), deficits)
+    referenceRows, history = reference(rows, detachRows, deficits, histories)
+    write_csv(os.path.join(RESULTS, "reference.csv"), referenceRows[0])
+    detachRows += referenceRows[1]
+    write_csv(os.path.join(RESULTS, "detachmentTime.csv"), detachRows)
+    referenceRows = referenceRows[0]
+    paired = paired_rows(rows, detachRows)
+    write_csv(os.path.join(RESULTS, "pairedDifference.csv"), paired)
+    tangential = tangential_rows(rows, detachRows, referenceRows, paired)
+    write_csv(os.path.join(RESULTS, "tangentialCutoff.csv"), tangential)
+    plot_tangential(tangential, os.path.join(RESULTS, "tangentialCutoff.png"))
+    families = method_family_rows(rows, detachRows)
+    write_csv(os.path.join(RESULTS, "methodConvergence.csv"), families)
+    plot_method_families(families, os.path.join(RESULTS, "methodConvergence.png"))
     # Every level at the grid phases the fourth has (a phase mean over other
     # phases would differ by the phases' scatter, not by the resolution)
     finest = {r["set"][len(FINER_BASE):].lstrip("-") for r in rows
@@ -1540,10 +1692,6 @@ def analyse(runs):
     if finer:
         write_csv(os.path.join(RESULTS, "finerLevel.csv"), finer)
         plot_finer_level(finerStats, os.path.join(RESULTS, "finerLevel.png"))
-    converged = family_converged(family_stats(rows, detachRows, CALIBRATED_BASES))
-    firstOrder = first_order_rows(rows, detachRows, converged[0] if converged else None)
-    if firstOrder:
-        write_csv(os.path.join(RESULTS, "firstOrderFit.csv"), firstOrder)
     if not rRows:
         print("detachmentConvergence: the family's histories are not all here; its "
               "converged values (richardson.csv, reference_*.csv, goals.json but its "
@@ -1552,17 +1700,15 @@ def analyse(runs):
         print("Results: " + RESULTS)
         return
     write_csv(os.path.join(RESULTS, "richardson.csv"), rRows)
-    for run in runs:
-        reference = reference_history(histories, rRows, run)
-        if reference:
-            write_csv(os.path.join(RESULTS, f"reference_{run}.csv"), reference)
-    speed = speed_accuracy_rows(rows, rRows, "attractive")
+    if history:
+        write_csv(os.path.join(RESULTS, "reference_attractive.csv"), history)
+    speed = speed_accuracy_rows(rows, referenceRows, families, "attractive")
     if speed:
         write_csv(os.path.join(RESULTS, "speedAccuracy.csv"), speed)
         plot_speed_accuracy(speed, os.path.join(RESULTS, "speedAccuracy.png"))
-    write_goals(with_paired_steps({**goals(histories, rRows, detachRows, paired, runs),
-                                   **finer_goals(finer)}, rows))
-    plot(histories, rRows, runs, os.path.join(RESULTS, "convergence.png"))
+    write_goals(with_paired_steps({**goals(histories, rRows, referenceRows, detachRows, paired,
+                                           runs), **finer_goals(finer)}, rows))
+    plot(histories, history, os.path.join(RESULTS, "convergence.png"))
     print("Results: " + RESULTS)
 
 
