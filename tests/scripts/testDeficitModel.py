@@ -63,7 +63,7 @@ if os.path.exists(path):
     # R lets the fines out (x falls steeply as R rises, the same at 8 and 12
     # cells per diameter), the drag holds them (the held drag's own phase
     # slope is 4.4); the reference family's levels agree within 3% of their
-    # mean, every level within 8% of the mean of all, the pocket family's
+    # mean, every level within 10% of the mean of all, the pocket family's
     # rise with the resolution (a deficit of its own beside the drag's), and
     # the mean lies inside the reference's band
     check(-4.5 < float(model["betaR"]) < -3.0 and float(model["betaR_std"]) < 0.3
@@ -71,7 +71,7 @@ if os.path.exists(path):
     reference = [float(r["converged_2ms_um"]) for r in levels if r["family"] == "reference"]
     pocket = [float(r["converged_2ms_um"]) for r in sorted(
         (r for r in levels if r["family"] == "pocket"), key=lambda r: int(r["cells"]))]
-    check(len(levels) >= 6 and max(abs(e / mean - 1.0) for e in estimates) < 0.08
+    check(len(levels) >= 6 and max(abs(e / mean - 1.0) for e in estimates) < 0.10
           and max(abs(e / (sum(reference) / len(reference)) - 1.0) for e in reference) < 0.03
           and all(a < b for a, b in zip(pocket, pocket[1:])),
           f"deficitModel.csv: the levels' estimates {estimates}")

@@ -1523,14 +1523,27 @@ def method_family_rows(rows, detachRows):
     return out
 
 
-def plot_method_families(rows, path):
+def reference_bands(referenceRows, detachRows):
+    """The upstream fine's reference x at 2 ms and detachment time, each as
+    (value, uncertainty); None where the table has none"""
+    x = next(((r["extrapolated_um"], r["uncertainty_um"]) for r in referenceRows
+              if r["fine"] == "upstream" and float(r["time_ms"]) == TIMES[-1] * 1e3), None)
+    t = next(((float(r["t_detach_ms"]), float(r["uncertainty_ms"])) for r in detachRows
+              if r["set"] == "reference" and r["fine"] == "upstream"
+              and r.get("uncertainty_ms") not in (None, "")), None)
+    return x, t
+
+
+def plot_method_families(rows, reference, path):
     """x at 2 ms and the detachment time against resolution for each
-    method's own family, with each one's converged value and uncertainty"""
+    method's own family, with each one's converged value and uncertainty,
+    and the reference's (reference: (value, uncertainty) of each, None
+    where it has none)"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.3))
-    labels = {"lbm": "lbmDem, TRT, the case's law (the reference)",
+    labels = {"lbm": "lbmDem, TRT, the case's law (the reference family)",
               "foam": "resolvedDemFoam, its own calibration",
               "lbmSuperposition": "lbmDem superposition, its own calibration",
               "lbmPocket": "lbmDem with the pocket term, the case's law"}
@@ -1550,6 +1563,12 @@ def plot_method_families(rows, path):
                 ax.axhspan(value - err, value + err, color=colour, alpha=0.15,
                            label=f"{label.split(',')[0]}'s Richardson value "
                                  f"{value:.3g} +- {err:.2g}")
+    for ax, band in zip(axes, reference):
+        if band is not None:
+            for edge in (band[0] - band[1], band[0] + band[1]):
+                ax.axhline(edge, color="k", ls="--", lw=0.8)
+            ax.axhline(band[0], color="k", lw=1.2,
+                       label=f"the reference (first order, 12/16/20) {band[0]:.3g} +- {band[1]:.2g}")
     save_resolution_panels(fig, axes, "Detachment (attractive): each method's own convergence, "
                            "grid-phase mean +- standard deviation", path)
 
@@ -1682,7 +1701,8 @@ def analyse(runs):
     plot_tangential(tangential, os.path.join(RESULTS, "tangentialCutoff.png"))
     families = method_family_rows(rows, detachRows)
     write_csv(os.path.join(RESULTS, "methodConvergence.csv"), families)
-    plot_method_families(families, os.path.join(RESULTS, "methodConvergence.png"))
+    plot_method_families(families, reference_bands(referenceRows, detachRows),
+                         os.path.join(RESULTS, "methodConvergence.png"))
     # Every level at the grid phases the fourth has (a phase mean over other
     # phases would differ by the phases' scatter, not by the resolution)
     finest = {r["set"][len(FINER_BASE):].lstrip("-") for r in rows
