@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include <initializer_list>
 #include <optional>
 
 namespace fines::colloid
@@ -101,38 +102,57 @@ double lubricationForceSpherePlate(const LubricationParameters& p, double a, dou
 // other do not lack it (benchmarks/nearContact meets Brenner's series without it), so a scene
 // whose spheres meet in pairs leaves it off.
 
-struct CorrectedLubricationParameters
+//- The corrected law's lengths, all in one unit: metres in the law
+//  (CorrectedLubricationParameters), cells where a scene or a dictionary
+//  gives them (scaled converts)
+struct CorrectedLubricationLengths
 {
-    //- Dynamic viscosity mu [Pa s]
-    double viscosity = 0.0;
-    //- Inner cut-off h_min [m]: the law is evaluated at max(h, h_min)
-    double innerCutoff = 0.0;
-    //- Cut-off h_c of the normal part [m]; 0 switches it off
+    //- Cut-off h_c of the normal part; 0 switches it off
     double normalCutoff = 0.0;
-    //- Cut-off h_c of the tangential parts, translation and rotation [m];
-    //  0 switches them off
+    //- Cut-off h_c of the tangential parts, translation and rotation; 0
+    //  switches them off
     double tangentialCutoff = 0.0;
-    //- Widening g of the gap per sphere surface the resolved flow sees [m]
-    //  (the widened-gap form above); 0: the cut-off form
+    //- Widening g of the gap per sphere surface the resolved flow sees (the
+    //  widened-gap form above); 0: the cut-off form
     double normalGapOffset = 0.0;
-    //- Cut-off of the tangential parts between two spheres [m], unset:
+    //- Cut-off of the tangential parts between two spheres, unset:
     //  tangentialCutoff. A gap between two leaky sphere surfaces is resolved
     //  less far than a sphere's gap at a sharp wall, so it may want its own
     //  (benchmarks/nearContact: 0.30 cells for a towed sliding pair where
     //  the wall wants 0.15)
     std::optional<double> pairTangentialCutoff = std::nullopt;
-    //- Length l of the pocket term between two spheres [m] (above); 0 switches it off
+    //- Length l of the pocket term between two spheres (above); 0 switches it off
     double pocketDeficit = 0.0;
-    //- Range h_r of the pocket term [m]: zero at and beyond it
+    //- Range h_r of the pocket term: zero at and beyond it
     double pocketRange = 0.0;
 
+    //- Every length times scale (cells times the cell size: metres)
+    CorrectedLubricationLengths scaled(double scale) const
+    {
+        CorrectedLubricationLengths l = *this;
+        for (double* v : {&l.normalCutoff, &l.tangentialCutoff, &l.normalGapOffset,
+                          &l.pocketDeficit, &l.pocketRange})
+            *v *= scale;
+        if (l.pairTangentialCutoff) *l.pairTangentialCutoff *= scale;
+        return l;
+    }
+
     //- The tangential cut-off of a gap with leakySurfaces sphere surfaces
-    //  (2: two spheres, 1: a sphere at a wall) [m]
+    //  (2: two spheres, 1: a sphere at a wall)
     double tangentialCutoffOf(int leakySurfaces) const
     {
         return leakySurfaces == 2 ? pairTangentialCutoff.value_or(tangentialCutoff)
                                   : tangentialCutoff;
     }
+};
+
+//- The corrected law's parameters: its lengths in metres [m]
+struct CorrectedLubricationParameters : CorrectedLubricationLengths
+{
+    //- Dynamic viscosity mu [Pa s]
+    double viscosity = 0.0;
+    //- Inner cut-off h_min [m]: the law is evaluated at max(h, h_min)
+    double innerCutoff = 0.0;
 };
 
 //- Force [N] and torque [N m] on one sphere

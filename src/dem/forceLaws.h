@@ -61,19 +61,7 @@ struct LubricationLaw
     colloid::LubricationParameters parameters;
     Model model = Model::paper;
     //- The corrected model's lengths in cells (src/colloid/lubrication.h)
-    struct CorrectedCells
-    {
-        //- Cut-offs (0: that part off)
-        double normalCutoff = 0.0;
-        double tangentialCutoff = 0.0;
-        //- The widened-gap form's widening per sphere surface (0: the cut-off form)
-        double normalGapOffset = 0.0;
-        //- The tangential cut-off between two spheres; unset: tangentialCutoff
-        std::optional<double> pairTangentialCutoff = std::nullopt;
-        //- The pocket term's length (0: off) and range
-        double pocketDeficit = 0.0;
-        double pocketRange = 0.0;
-    };
+    using CorrectedCells = colloid::CorrectedLubricationLengths;
     //- The corrected model's lengths in cells of cellSize [m]; unused by eq (23)
     CorrectedCells cells = {};
     double cellSize = 0.0;
@@ -81,13 +69,10 @@ struct LubricationLaw
     //- The corrected model's parameters, lengths in metres
     colloid::CorrectedLubricationParameters corrected() const
     {
-        colloid::CorrectedLubricationParameters c{
-            parameters.viscosity, parameters.innerCutoff, cells.normalCutoff * cellSize,
-            cells.tangentialCutoff * cellSize, cells.normalGapOffset * cellSize};
-        if (cells.pairTangentialCutoff)
-            c.pairTangentialCutoff = *cells.pairTangentialCutoff * cellSize;
-        c.pocketDeficit = cells.pocketDeficit * cellSize;
-        c.pocketRange = cells.pocketRange * cellSize;
+        colloid::CorrectedLubricationParameters c;
+        static_cast<colloid::CorrectedLubricationLengths&>(c) = cells.scaled(cellSize);
+        c.viscosity = parameters.viscosity;
+        c.innerCutoff = parameters.innerCutoff;
         return c;
     }
     //- Makes it the corrected model, lengths in cells of cell [m], with

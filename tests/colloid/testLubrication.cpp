@@ -122,11 +122,21 @@ namespace
 {
 using Eigen::Vector3d;
 
-// h_min far below every gap used, cut-offs 0.2 a (normal) and 0.1 a (tangential)
-CorrectedLubricationParameters correctedLaw()
+// The corrected law in water with inner cut-off h_min and the cut-offs h_c
+// of its normal and tangential parts
+CorrectedLubricationParameters lawWith(double innerCutoff, double normalCutoff,
+                                       double tangentialCutoff)
 {
-    return {mu, 1e-6 * a, 0.2 * a, 0.1 * a};
+    CorrectedLubricationParameters p;
+    p.viscosity = mu;
+    p.innerCutoff = innerCutoff;
+    p.normalCutoff = normalCutoff;
+    p.tangentialCutoff = tangentialCutoff;
+    return p;
 }
+
+// h_min far below every gap used, cut-offs 0.2 a (normal) and 0.1 a (tangential)
+CorrectedLubricationParameters correctedLaw() { return lawWith(1e-6 * a, 0.2 * a, 0.1 * a); }
 
 // The wall below the sphere: n from the sphere to the wall is -z
 const Vector3d down(0.0, 0.0, -1.0);
@@ -544,7 +554,7 @@ namespace
 // The normal part off, so that the pocket term stands alone
 CorrectedLubricationParameters pocketLaw()
 {
-    CorrectedLubricationParameters p{mu, 1e-3 * a, 0.0, 0.0};
+    CorrectedLubricationParameters p = lawWith(1e-3 * a, 0.0, 0.0);
     p.pocketDeficit = 4.0 * a;
     p.pocketRange = 0.5 * a;
     return p;
