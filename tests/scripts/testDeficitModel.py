@@ -22,7 +22,10 @@ R = {n: Rinf * (1 - 2.0 / n) for n in cells}
 F = {n: Finf * (1 - 0.7 / n) for n in cells}
 reference = {n: f"ref-{n}" for n in cells}
 pocket = {8: "pocket-8", 12: "pocket-12"}
-phases = ["", "-phase1"]
+phases = ["", "-phase1", "-phase2"]
+# The pocket family's 12-cell level lacks a phase: its mean is carried to
+# the reference family's phases
+missing = "pocket-12-phase2"
 rows = []
 for n in cells:
     for k, suffix in enumerate(phases):
@@ -30,7 +33,7 @@ for n in cells:
         x = xInf * scatter * (R[n] / Rinf) ** betaR * (F[n] / Finf) ** betaF
         rows.append({"set": reference[n] + suffix, "run": "attractive", "fine": "upstream",
                      "dx_2ms_um": str(x)})
-        if n in pocket:
+        if n in pocket and pocket[n] + suffix != missing:
             rows.append({"set": pocket[n] + suffix, "run": "attractive", "fine": "upstream",
                          "dx_2ms_um": str(xInf * scatter * (F[n] / Finf) ** betaF)})
 with tempfile.TemporaryDirectory() as results:
@@ -45,9 +48,9 @@ with tempfile.TemporaryDirectory() as results:
           [f"upstream,fhx_N,{n},{F[n]!r}" for n in cells] + [f"upstream,fhx_N,extrapolated,{Finf!r}"])
     out = dm.deficit_rows(rows, results, reference, pocket, phases)
 model = out[-1]
-scale = xInf * 1.05  # the mean over the two phases
+scale = xInf * 1.1  # the mean over the three phases
 check(abs(model["betaR"] - betaR) < 1e-3 and abs(model["betaF"] - betaF) < 1e-3
-      and model["phases"] == 4, f"deficit model: {model}")
+      and model["phases"] == 5, f"deficit model: {model}")
 check(all(abs(r["converged_2ms_um"] - scale) < 1e-4 for r in out[:-1]) and len(out) == 7,
       f"deficit model: every level's estimate is x_inf: {out}")
 
@@ -64,8 +67,9 @@ if os.path.exists(path):
     # cells per diameter), the drag holds them (the held drag's own phase
     # slope is 4.4); the reference family's levels agree within 3% of their
     # mean, every level within 10% of the mean of all, the pocket family's
-    # rise with the resolution (a deficit of its own beside the drag's), and
-    # the mean lies inside the reference's band
+    # rise from 8 to 16 cells per diameter (a deficit of its own beside the
+    # drag's) and stop (16 and 20 within 5%), and the mean lies inside the
+    # reference's band
     check(-4.5 < float(model["betaR"]) < -3.0 and float(model["betaR_std"]) < 0.3
           and 3.0 < float(model["betaF"]) < 5.5, f"deficitModel.csv: {model}")
     reference = [float(r["converged_2ms_um"]) for r in levels if r["family"] == "reference"]
@@ -73,7 +77,8 @@ if os.path.exists(path):
         (r for r in levels if r["family"] == "pocket"), key=lambda r: int(r["cells"]))]
     check(len(levels) >= 6 and max(abs(e / mean - 1.0) for e in estimates) < 0.10
           and max(abs(e / (sum(reference) / len(reference)) - 1.0) for e in reference) < 0.03
-          and all(a < b for a, b in zip(pocket, pocket[1:])),
+          and all(a < b for a, b in zip(pocket[:3], pocket[1:3]))
+          and (len(pocket) < 4 or abs(pocket[3] / pocket[2] - 1.0) < 0.05),
           f"deficitModel.csv: the levels' estimates {estimates}")
     with open(os.path.join(STUDY, "results", "reference.csv")) as f:
         fit = next(r for r in csv.DictReader(f) if r["fine"] == "upstream"

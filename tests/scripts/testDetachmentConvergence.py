@@ -28,6 +28,33 @@ p, extrapolated, uncertainty = dc.richardson(1.0, 1.2, 1.1)
 check(p is None and extrapolated == 1.1 and abs(uncertainty - 0.2) < 1e-12,
       f"non-monotone: {p}, {extrapolated}, {uncertainty}")
 
+# The Richardson value of a family with four levels comes from its three
+# finest (12, 16 and 20 cells per diameter)
+levels = [{"cells": n, "phases": 2, "tangentialCutoff": 0.15, "dx_2ms_um": 2.0 - 7.0 / n,
+           "std_2ms_um": 0.0} for n in (8, 12, 16, 20)]
+levels[0]["dx_2ms_um"] = 5.0  # an 8-cell level off the first-order line
+converged = dc.family_converged(levels)[0]
+check(abs(converged["dx_2ms_um"] - 2.0) < 1e-4 and abs(converged["order_dx_2ms_um"] - 1.0) < 1e-3,
+      f"a family's Richardson value from its three finest levels: {converged}")
+
+# A level with fewer grid phases than the reference family's is carried to
+# them by the reference's ratio of its all-phase mean to its mean at the
+# same phases: a family at a fixed share of the reference at every phase
+# gets that share of the reference's all-phase mean
+reference = {"": 1.0, "-phase1": 1.2, "-phase6": 1.6, "-phase7": 1.4}
+carriedRows = ([{"set": "ref" + s, "run": "attractive", "fine": "upstream", "dx_2ms_um": str(x)}
+                for s, x in reference.items()]
+               + [{"set": "ref" + dc.MEAN, "run": "attractive", "fine": "upstream",
+                   "dx_2ms_um": "9.0"}]
+               + [{"set": "pocket" + s, "run": "attractive", "fine": "upstream",
+                   "dx_2ms_um": str(0.5 * reference[s])} for s in ("", "-phase6")])
+ran = [r for r in carriedRows if r["set"].startswith("pocket")]
+factor = dc.phase_carried(carriedRows, ran, "pocket", "ref", "dx_2ms_um")
+check(abs(0.5 * (1.0 + 1.6) / 2 * factor - 0.5 * sum(reference.values()) / 4) < 1e-12,
+      f"a level carried to the reference's phases: factor {factor}")
+check(dc.phase_carried(carriedRows, ran, "pocket", "pocket", "dx_2ms_um") == 1.0,
+      "a level that ran every phase is not carried")
+
 history = {"time": [0.0, 1.0, 2.0], "upstream": [0.0, 1.0, 2.0], "downstream": [0.0, 2.0, 4.0]}
 double = {"time": [0.0, 2.0], "upstream": [0.0, 4.0], "downstream": [0.0, 8.0]}
 check(abs(dc.relative_l2(double, history, "upstream") - 1.0) < 1e-12,

@@ -60,11 +60,25 @@ def x_2ms(rows, name):
     return None if r is None else float(r["dx_2ms_um"])
 
 
-def level_mean(rows, base, phases):
+def level_mean(rows, base, phases, reference_base=None):
     """The mean x at 2 ms over the grid phases of base that ran (the mirror
-    images' rows included), and their count"""
-    values = [x for x in (x_2ms(rows, base + s) for s in phases) if x is not None]
-    return (sum(values) / len(values) if values else None), len(values)
+    images' rows included), and their count. Where base ran fewer phases
+    than reference_base (the reference family at the same level), its mean
+    is carried to the reference's phases by the reference's ratio of its
+    all-phase mean to its mean over base's phases: the grid phase moves both
+    families alike (the pocket family's x stands in one ratio to the
+    reference family's at every phase of a level: within 3% at 8 cells per
+    diameter, 5% at 12 and 1% at 16)"""
+    ran = {s: x for s, x in ((s, x_2ms(rows, base + s)) for s in phases) if x is not None}
+    if not ran:
+        return None, 0
+    mean = sum(ran.values()) / len(ran)
+    if reference_base is not None:
+        everyPhase = [x for x in (x_2ms(rows, reference_base + s) for s in phases) if x]
+        same = [x_2ms(rows, reference_base + s) for s in ran]
+        if all(same) and len(everyPhase) > len(ran):
+            mean *= (sum(everyPhase) / len(everyPhase)) / (sum(same) / len(same))
+    return mean, len(ran)
 
 
 def sensitivities(rows, reference, pocket, phases, R, pocketR, F):
@@ -103,7 +117,8 @@ def deficit_rows(rows, results, reference, pocket, phases):
     out = []
     for family, bases, resistance in (("reference", reference, R), ("pocket", pocket, pocketR)):
         for cells, base in sorted(bases.items()):
-            x, count = level_mean(rows, base, phases)
+            x, count = level_mean(rows, base, phases,
+                                  None if family == "reference" else reference.get(cells))
             if x is None or cells not in F or cells not in resistance:
                 continue
             estimate = (x * (Rinf / resistance[cells]) ** betaR * (Finf / F[cells]) ** betaF)

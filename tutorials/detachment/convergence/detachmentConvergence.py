@@ -217,8 +217,9 @@ for _phase, _shift in ALL_PHASES.items():
 POCKET_LENGTH = 17.3
 POCKET_RANGE = 8.0
 POCKET_DEFICIT = {}
-POCKET_BASES = tuple(f"lbm-trt-corrected-{n}-pocket{POCKET_LENGTH:g}" for n in (8, 12, 16))
-for _cells, _base in zip((8, 12, 16), POCKET_BASES):
+POCKET_CELLS = (8, 12, 16, 20)
+POCKET_BASES = tuple(f"lbm-trt-corrected-{n}-pocket{POCKET_LENGTH:g}" for n in POCKET_CELLS)
+for _cells, _base in zip(POCKET_CELLS, POCKET_BASES):
     for _suffix in [""] + [f"-{p}" for p in ALL_PHASES]:
         SETS[_base + _suffix] = SETS[f"lbm-trt-corrected-{_cells}-tangential0.15{_suffix}"]
         TANGENTIAL_CUTOFF[_base + _suffix] = 0.15
@@ -1012,11 +1013,14 @@ def complete_phases(histories, committed, base, run):
     return all((n, run) in histories for n in members)
 
 
-def family_stats(rows, detachRows, bases, fine="upstream", phases=None):
+def family_stats(rows, detachRows, bases, fine="upstream", phases=None, phaseReference=None):
     """Per resolution of a family (bases, coarse to fine): the grid phases
     run (those named in phases only, "" the unshifted one, where given), the
     mean and sample standard deviation of the fine's x at 0.5, 1 and 2 ms and
-    of its detachment time, from each set's own row (committed or fresh)"""
+    of its detachment time, from each set's own row (committed or fresh).
+    phaseReference ({cells: base}): a family whose level ran fewer phases
+    than the reference's has its x means carried to the reference's phases
+    (phase_carried)"""
     out = []
     for base in bases:
         members = [base + suffix for suffix in [""] + [f"-{p}" for p in ALL_PHASES]
@@ -1027,12 +1031,15 @@ def family_stats(rows, detachRows, bases, fine="upstream", phases=None):
                  and r["run"] == "attractive" and r["fine"] == fine and r.get("t_detach_ms")]
         if not points:
             continue
-        row = {"set": base, "cells": set_settings(base)["cells"],
+        cells = set_settings(base)["cells"]
+        row = {"set": base, "cells": cells,
                "tangentialCutoff": set_settings(base)["tangentialCutoff"],
                "phases": len(points)}
         for time in TIMES:
             key = f"dx_{time * 1e3:g}ms_um"
             m, std = mean_std([float(r[key]) for r in points])
+            if phaseReference and cells in phaseReference:
+                m *= phase_carried(rows, points, base, phaseReference[cells], key, fine)
             row[key], row[key.replace("dx_", "std_")] = round(m, 5), std and round(std, 5)
         if len(times) == len(points):
             m, std = mean_std(times)
@@ -1041,19 +1048,39 @@ def family_stats(rows, detachRows, bases, fine="upstream", phases=None):
     return out
 
 
+def phase_carried(rows, points, base, referenceBase, key, fine="upstream"):
+    """The factor that carries a mean over points (base's grid phases that
+    ran) to every phase referenceBase ran: referenceBase's all-phase mean
+    over its mean at the same phases; 1 where base ran them all. The grid
+    phase moves the pocket family as it moves the reference family (x at 2 ms
+    of the one stands in one ratio to the other's at every phase of a level,
+    within 3% at 8 cells per diameter, 5% at 12 and 1% at 16)"""
+    x = {r["set"]: float(r[key]) for r in rows if r["run"] == "attractive"
+         and r["fine"] == fine and r.get(key) not in ("", None)}
+    every = [v for name, v in x.items() if name == referenceBase or (
+        name.startswith(referenceBase + "-phase") and not name.endswith(MEAN))]
+    same = [x.get(referenceBase + r["set"][len(base):]) for r in points]
+    if None in same or len(every) <= len(same):
+        return 1.0
+    return (sum(every) / len(every)) / (sum(same) / len(same))
+
+
 def family_converged(stats):
-    """The Richardson value of a family's phase means at 8, 12 and 16 cells
-    per diameter (family_stats), x at 0.5, 1 and 2 ms and the detachment
-    time, each with its uncertainty: the GCI plus the finest's grid-phase
-    noise (finest_noise); [] without the three"""
-    if [r["cells"] for r in stats] != [8, 12, 16]:
+    """The Richardson value of a family's phase means at its three finest
+    resolutions (family_stats; 8, 12 and 16 cells per diameter but for a
+    family with a fourth), x at 0.5, 1 and 2 ms and the detachment time,
+    each with its uncertainty: the GCI plus the finest's grid-phase noise
+    (finest_noise); [] without three"""
+    if len(stats) < 3:
         return []
+    stats = stats[-3:]
+    cells = tuple(r["cells"] for r in stats)
     row = {"set": "converged", "cells": None, "tangentialCutoff": stats[0]["tangentialCutoff"],
            "phases": "/".join(str(r["phases"]) for r in stats)}
     for key, std, uncertaintyKey, _ in CONVERGED:
         if any(r.get(key) is None for r in stats):
             continue
-        p, value, uncertainty = richardson(*[r[key] for r in stats])
+        p, value, uncertainty = richardson(*[r[key] for r in stats], cells=cells)
         noise = finest_noise([r.get(std) for r in stats], [r["phases"] for r in stats])
         row[key] = round(value, 5)
         row[uncertaintyKey] = round(uncertainty + noise, 5)
@@ -1509,8 +1536,10 @@ def method_family_rows(rows, detachRows):
     uncertainties' sum: two discretisations converging to one answer (or
     not); so does the superposition operator's"""
     out = []
+    referenceLevels = {set_settings(b)["cells"]: b for b in CALIBRATED_BASES + (FINER_BASE,)}
     for method, bases in METHOD_FAMILIES.items():
-        stats = family_stats(rows, detachRows, bases)
+        stats = family_stats(rows, detachRows, bases, phaseReference=(
+            referenceLevels if method in SCENE_FITTED else None))
         out += [{"method": method, **r} for r in stats + family_converged(stats)]
     converged = {r["method"]: r for r in out if r["set"] == "converged"}
     lbm = converged.get("lbm")
