@@ -60,24 +60,33 @@ def x_2ms(rows, name):
     return None if r is None else float(r["dx_2ms_um"])
 
 
+def phase_carried(x, ran, referenceBase, phases):
+    """The factor that carries a level's mean over the grid phases it ran
+    (ran: their suffixes) to every phase of the reference family's level
+    (referenceBase, its phases among phases): the reference's all-phase
+    mean over its mean at the same phases; 1 where the level ran them all.
+    x: {set: value}. The grid phase moves both families alike (the pocket
+    family's x stands in one ratio to the reference family's at every phase
+    of a level: within 3% at 8 cells per diameter, 5% at 12 and 1% at 16
+    and 20)"""
+    every = [x[referenceBase + s] for s in phases if referenceBase + s in x]
+    same = [x.get(referenceBase + s) for s in ran]
+    if None in same or len(every) <= len(same):
+        return 1.0
+    return (sum(every) / len(every)) / (sum(same) / len(same))
+
+
 def level_mean(rows, base, phases, reference_base=None):
     """The mean x at 2 ms over the grid phases of base that ran (the mirror
-    images' rows included), and their count. Where base ran fewer phases
-    than reference_base (the reference family at the same level), its mean
-    is carried to the reference's phases by the reference's ratio of its
-    all-phase mean to its mean over base's phases: the grid phase moves both
-    families alike (the pocket family's x stands in one ratio to the
-    reference family's at every phase of a level: within 3% at 8 cells per
-    diameter, 5% at 12 and 1% at 16)"""
+    images' rows included), and their count; carried to reference_base's
+    phases (phase_carried) where given"""
     ran = {s: x for s, x in ((s, x_2ms(rows, base + s)) for s in phases) if x is not None}
     if not ran:
         return None, 0
     mean = sum(ran.values()) / len(ran)
     if reference_base is not None:
-        everyPhase = [x for x in (x_2ms(rows, reference_base + s) for s in phases) if x]
-        same = [x_2ms(rows, reference_base + s) for s in ran]
-        if all(same) and len(everyPhase) > len(ran):
-            mean *= (sum(everyPhase) / len(everyPhase)) / (sum(same) / len(same))
+        x = {reference_base + s: x_2ms(rows, reference_base + s) for s in phases}
+        mean *= phase_carried({k: v for k, v in x.items() if v}, ran, reference_base, phases)
     return mean, len(ran)
 
 

@@ -1049,20 +1049,12 @@ def family_stats(rows, detachRows, bases, fine="upstream", phases=None, phaseRef
 
 
 def phase_carried(rows, points, base, referenceBase, key, fine="upstream"):
-    """The factor that carries a mean over points (base's grid phases that
-    ran) to every phase referenceBase ran: referenceBase's all-phase mean
-    over its mean at the same phases; 1 where base ran them all. The grid
-    phase moves the pocket family as it moves the reference family (x at 2 ms
-    of the one stands in one ratio to the other's at every phase of a level,
-    within 3% at 8 cells per diameter, 5% at 12 and 1% at 16)"""
+    """deficitModel.phase_carried of key's mean over points (the rows of
+    base's grid phases that ran)"""
     x = {r["set"]: float(r[key]) for r in rows if r["run"] == "attractive"
          and r["fine"] == fine and r.get(key) not in ("", None)}
-    every = [v for name, v in x.items() if name == referenceBase or (
-        name.startswith(referenceBase + "-phase") and not name.endswith(MEAN))]
-    same = [x.get(referenceBase + r["set"][len(base):]) for r in points]
-    if None in same or len(every) <= len(same):
-        return 1.0
-    return (sum(every) / len(every)) / (sum(same) / len(same))
+    return deficitModel.phase_carried(x, [r["set"][len(base):] for r in points], referenceBase,
+                                      [""] + [f"-{p}" for p in ALL_PHASES])
 
 
 def family_converged(stats):
