@@ -4,6 +4,7 @@
 #include "lbm/fluidLattice.h"
 
 #include <cmath>
+#include <cstring>
 
 namespace fines::lbm::test
 {
@@ -35,6 +36,20 @@ inline void initialiseWavy(FluidLattice& fluid)
 {
     const Domain d = fluid.domain();
     fluid.initialise([d](int ix, int iy, int iz) { return wavyState(d, ix, iy, iz); });
+}
+
+//- Whether two lattices hold the same populations, bit for bit
+inline bool samePopulations(const FluidLattice& a, const FluidLattice& b)
+{
+    const Domain& d = a.domain();
+    for (int iz = 0; iz < d.nz; ++iz)
+        for (int iy = 0; iy < d.ny; ++iy)
+            for (int ix = 0; ix < d.nx; ++ix)
+            {
+                const auto fa = a.populations(ix, iy, iz), fb = b.populations(ix, iy, iz);
+                if (std::memcmp(fa.data(), fb.data(), sizeof(fa)) != 0) return false;
+            }
+    return true;
 }
 
 } // namespace fines::lbm::test

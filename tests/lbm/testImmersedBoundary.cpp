@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -43,7 +44,120 @@ const char* name(SolidCollision s)
                                                          : "superposition";
 }
 
+// A policy that hides the batched path of another: the sweep hands it every
+// marked cell one by one
+template<class Policy>
+struct CellByCell
+{
+    const Policy& policy;
+    void operator()(const MarkedCell& cell, double (&fPost)[d3q15::q]) const
+    {
+        policy(cell, fPost);
+    }
+};
+
+template<SolidCollision S>
+void stepCellByCell(FluidLattice& lattice, ImmersedBoundary& ib)
+{
+    const auto policy = ib.template policy<S>();
+    CellByCell<decltype(policy)> cells{policy};
+    lattice.step(cells);
+    ib.reduce();
+}
+
+bool sameVectors(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b)
+{
+    if (a.size() != b.size()) return false;
+    for (std::size_t p = 0; p < a.size(); ++p)
+        if (std::memcmp(a[p].data(), b[p].data(), sizeof(double)*3) != 0) return false;
+    return true;
+}
+
+// Three moving, spinning spheres in a channel (walls across y): one across
+// the periodic x faces (marked cells at both ends of rows), one overlapping it
+// (cells with two spheres' shares, which the batch leaves to operator()), one
+// by the upper wall
+std::vector<ImmersedSphere> batchTestSpheres(const LatticeUnits& units, int step)
+{
+    std::vector<ImmersedSphere> s(3);
+    const double centres[3][3] = {{1.5, 6.2, 10.1}, {7.4, 7.1, 9.6}, {14.2, 16.3, 8.3}};
+    const double radii[3] = {3.6, 3.0, 3.2};
+    for (int p = 0; p < 3; ++p)
+    {
+        s[std::size_t(p)].radius = radii[p]*units.dx;
+        s[std::size_t(p)].velocity =
+            Eigen::Vector3d(0.02, -0.01*p, 0.005)*(units.dx/units.dt);
+        s[std::size_t(p)].angularVelocity = Eigen::Vector3d(0.0, 0.01, -0.02*p)/units.dt;
+        s[std::size_t(p)].centre =
+            (Eigen::Vector3d(centres[p][0], centres[p][1], centres[p][2])
+             + 0.3*step*Eigen::Vector3d(1.0, 0.1, 0.2))*units.dx;
+    }
+    return s;
+}
+
 } // namespace
+
+// The batched marked cells (ImmersedBoundary::Policy::batch, vectorised across
+// cells) must give the bits of the same policy called cell by cell: every
+// population and every force and torque, for both collisions, with and
+// without a body force, and with the cells that collide with rates of their
+// own (Noble and Torczynski's tau-1 cells at tau 0.7). The bounce-back
+// operator is batched; the superposition operator stays cell by cell (its
+// vectorised lanes differed in the last bit). The lattice is below
+// detail::parallelCells, so one thread sums the forces in the same order
+// either way.
+static_assert(isBatchedPolicy<ImmersedBoundary::Policy<SolidCollision::bounceBackNonEquilibrium>>);
+static_assert(!isBatchedPolicy<ImmersedBoundary::Policy<SolidCollision::superposition>>);
+TEST(ImmersedBoundary, BatchedMarkedCellsGiveTheCellByCellBits)
+{
+    Domain d;
+    d.nx = 24;
+    d.ny = 20;
+    d.nz = 20;
+    d.boundary = {Boundary::periodic, Boundary::wall, Boundary::periodic};
+    const LatticeUnits units = testUnits(0.7);
+    struct Setting
+    {
+        CollisionKind collision;
+        PartialWeighting weighting;
+    };
+    const Setting settings[] = {{CollisionKind::bgk, PartialWeighting::nobleTorczynski},
+                                {CollisionKind::trt, PartialWeighting::nobleTorczynski},
+                                {CollisionKind::trt, PartialWeighting::nobleTorczynskiTau1}};
+    const SolidCollision op = SolidCollision::bounceBackNonEquilibrium;
+    for (const Setting& setting : settings)
+        for (const bool forced : {false, true})
+            {
+                FluidLattice batched(d, units.tau), oneByOne(d, units.tau);
+                ImmersedBoundary ibBatched(batched, units, op), ibOneByOne(oneByOne, units, op);
+                for (FluidLattice* lattice : {&batched, &oneByOne})
+                {
+                    lattice->setCollision(setting.collision);
+                    if (forced) lattice->setForceDensity({2e-5, 0.0, -1e-5});
+                    test::initialiseWavy(*lattice);
+                }
+                ibBatched.setWeighting(setting.weighting);
+                ibOneByOne.setWeighting(setting.weighting);
+                const std::string what = std::string(setting.collision == CollisionKind::trt ? "trt" : "bgk")
+                                         + (forced ? " forced" : "") + " weighting "
+                                         + std::to_string(int(setting.weighting));
+                for (int step = 0; step < 5; ++step)
+                {
+                    const auto spheres = batchTestSpheres(units, step);
+                    ibBatched.update(spheres);
+                    ibOneByOne.update(spheres);
+                    ibBatched.step();
+                    stepCellByCell<SolidCollision::bounceBackNonEquilibrium>(oneByOne, ibOneByOne);
+                    ASSERT_TRUE(sameVectors(ibBatched.latticeForces(), ibOneByOne.latticeForces()))
+                        << what << ", step " << step;
+                    ASSERT_TRUE(
+                        sameVectors(ibBatched.latticeTorques(), ibOneByOne.latticeTorques()))
+                        << what << ", step " << step;
+                }
+                EXPECT_GT(std::abs(ibBatched.forces()[0].x()), 0.0) << what;
+                EXPECT_TRUE(test::samePopulations(batched, oneByOne)) << what;
+            }
+}
 
 // Expected value: the sphere's volume 4/3 pi a^3. The overlap is exact
 // (src/geometry), so the sum is the volume up to round-off wherever the sphere

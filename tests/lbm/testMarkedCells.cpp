@@ -58,19 +58,6 @@ void setUp(FluidLattice& fluid)
     markCells(fluid);
 }
 
-bool sameBits(const FluidLattice& a, const FluidLattice& b)
-{
-    const Domain& d = a.domain();
-    for (int iz = 0; iz < d.nz; ++iz)
-        for (int iy = 0; iy < d.ny; ++iy)
-            for (int ix = 0; ix < d.nx; ++ix)
-            {
-                const auto fa = a.populations(ix, iy, iz), fb = b.populations(ix, iy, iz);
-                if (std::memcmp(fa.data(), fb.data(), sizeof(double)*q) != 0) return false;
-            }
-    return true;
-}
-
 // Records every call; thread-safe
 struct RecordingCells
 {
@@ -111,7 +98,7 @@ TEST(MarkedCells, PlainBgkPolicyGivesTheBitsOfThePlainSweep)
             plain.step();
             hooked.step(bgk);
         }
-        EXPECT_TRUE(sameBits(plain, hooked));
+        EXPECT_TRUE(test::samePopulations(plain, hooked));
     }
 }
 
@@ -161,7 +148,7 @@ TEST(MarkedCells, PolicyOutputIsWhatStreamsOn)
     BounceBackCells bounce;
     plain.step();
     hooked.step(bounce);
-    EXPECT_FALSE(sameBits(plain, hooked));
+    EXPECT_FALSE(test::samePopulations(plain, hooked));
     // Mass is still conserved: bounce-back only reorders populations
     const double m0 = plain.totalMass();
     for (int s = 0; s < 20; ++s) hooked.step(bounce);
@@ -181,5 +168,5 @@ TEST(MarkedCells, PolicyOutputIsWhatStreamsOn)
     PlainBgkCells bgk;
     hooked.step(bgk);
     copy.step();
-    EXPECT_TRUE(sameBits(copy, hooked));
+    EXPECT_TRUE(test::samePopulations(copy, hooked));
 }

@@ -199,6 +199,8 @@ FINES_LBM_KERNEL void equilibrium(double rho, const double (&u)[3], double (&feq
 {
     using namespace d3q15;
     const double usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    // Unrolled, so that a loop over cells that calls it can vectorise
+#pragma GCC unroll 15
     for (int i = 0; i < q; ++i)
     {
         const double cu = c[i][0] * u[0] + c[i][1] * u[1] + c[i][2] * u[2];

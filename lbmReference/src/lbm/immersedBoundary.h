@@ -101,6 +101,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -268,13 +269,12 @@ class ImmersedBoundary::Policy
         // Superposition: the fluid's non-equilibrium part after its collision
         double neqPost[q];
         if constexpr (S == SolidCollision::superposition)
-            relaxedNonEquilibrium(cell, feqU, neqPost);
-#ifdef _OPENMP
-        const int thread = omp_get_thread_num();
-#else
-        const int thread = 0;
-#endif
-        double* acc = ib_.accumulators_.data() + std::size_t(thread) * ib_.threadStride_;
+        {
+            const RelaxationRates rates{cell.omega, cell.omegaMinus};
+            if (cell.trt) relaxedNonEquilibrium<Trt>(cell.f, feqU, rates, neqPost);
+            else relaxedNonEquilibrium<Bgk>(cell.f, feqU, rates, neqPost);
+        }
+        double* acc = threadAccumulators();
         for (int k = 0; k < sc.count; ++k)
         {
             const detail::SolidShare& s = solid.share(sc.first + k);
@@ -283,38 +283,179 @@ class ImmersedBoundary::Policy
             double d[q];
             for (int i = 0; i < q; ++i)
             {
-                double omegaS;
-                if constexpr (S == SolidCollision::bounceBackNonEquilibrium)
-                {
-                    const int o = opposite[i];
-                    omegaS = cell.f[o] - cell.f[i] + feqS[i] - feqU[o];
-                }
-                else
-                {
-                    omegaS = feqS[i] - cell.f[i] + neqPost[i];
-                }
-                d[i] = s.weight * omegaS;
+                d[i] = s.weight * solidOperator(cell.f, feqU, feqS, neqPost, i);
                 fPost[i] += d[i];
             }
             const double m[3] = {momentum<0>(d), momentum<1>(d), momentum<2>(d)};
-            // The particle receives the opposite of the fluid's gain
-            double* a = acc + 6 * std::size_t(s.particle);
-            a[0] -= m[0];
-            a[1] -= m[1];
-            a[2] -= m[2];
-            a[3] -= s.lever[1] * m[2] - s.lever[2] * m[1];
-            a[4] -= s.lever[2] * m[0] - s.lever[0] * m[2];
-            a[5] -= s.lever[0] * m[1] - s.lever[1] * m[0];
+            accumulate(acc, s, m);
+        }
+    }
+
+    //- The bounce-back operator's cells in batches. The superposition
+    //  operator's stay cell by cell: GCC 12 vectorising its lanes changes the
+    //  last bit of some populations (measured:
+    //  BatchedMarkedCellsGiveTheCellByCellBits), and it is not the
+    //  operator a moving contact wants
+    static constexpr bool batched = S == SolidCollision::bounceBackNonEquilibrium;
+
+    //- A batch of marked cells (markedCells.h). The cells with one sphere's
+    //  share and the bulk's rates, the most, run vectorised across the
+    //  lanes, the others one by one through operator(). A lane's numbers are
+    //  those of operator(): the same operations in the same order. The
+    //  forces are summed in the order of the lanes.
+    template<class Collision, bool withForce>
+    void batch(const MarkedBatch& b, MarkedBatchPost& post) const
+    {
+        constexpr int width = MarkedBatch::width;
+        LaneShares lanes;
+        lanes.gather(ib_.solid_, b);
+        alignas(64) double m[3][width];
+        const RelaxationRates rates{b.omega, b.omegaMinus};
+#pragma omp simd
+        for (int k = 0; k < width; ++k)
+            batchLane<Collision, withForce>(b, lanes, rates, k, post, m);
+        double* acc = threadAccumulators();
+        for (int k = 0; k < b.count; ++k)
+        {
+            if (lanes.share[k] >= 0)
+            {
+                const double mk[3] = {m[0][k], m[1][k], m[2][k]};
+                accumulate(acc, ib_.solid_.share(lanes.share[k]), mk);
+                continue;
+            }
+            double one[d3q15::q];
+            (*this)(b.cell(k), one);
+            for (int i = 0; i < d3q15::q; ++i) post.f[i][k] = one[i];
         }
     }
 
   private:
+    //- Per lane of a batch: the share it runs vectorised with (-1: one by
+    //  one), its fluid part 1 - B, the share's weight and rigid-body velocity
+    struct LaneShares
+    {
+        static constexpr int width = MarkedBatch::width;
+        int share[width];
+        alignas(64) double fluid[width];
+        alignas(64) double weight[width];
+        alignas(64) double us[3][width];
+
+        void gather(const SolidCells& solid, const MarkedBatch& b)
+        {
+            for (int k = 0; k < width; ++k)
+            {
+                share[k] = -1;
+                fluid[k] = 1.0;
+                weight[k] = 0.0;
+                us[0][k] = us[1][k] = us[2][k] = 0.0;
+                if (k >= b.count) continue;
+                const std::int32_t slot = solid.slotOf(b.index[k]);
+                if (slot < 0) continue;
+                const detail::SolidCell& sc = solid.cell(slot);
+                const bool ownRates = sc.ownRates && S == SolidCollision::bounceBackNonEquilibrium;
+                if (sc.count != 1 || ownRates) continue;
+                const detail::SolidShare& sh = solid.share(sc.first);
+                share[k] = sc.first;
+                fluid[k] = 1.0 - sc.B;
+                weight[k] = sh.weight;
+                for (int a = 0; a < 3; ++a) us[a][k] = sh.us[a];
+            }
+        }
+    };
+
+    //- Lane k of a batch, as operator() works a cell with one share: its
+    //  post-collision populations into post, the momentum its share gives
+    //  the fluid into m (the bounce-back operator, see batched)
+    template<class Collision, bool withForce>
+    FINES_LBM_KERNEL static void
+    batchLane(const MarkedBatch& b, const LaneShares& lanes, const RelaxationRates& rates, int k,
+              MarkedBatchPost& post, double (&m)[3][MarkedBatch::width])
+    {
+        using namespace d3q15;
+        double f[q];
+#pragma GCC unroll 15
+        for (int i = 0; i < q; ++i) f[i] = b.f[i][k];
+        const double rho = b.rho[k];
+        const double j[3] = {b.j[0][k], b.j[1][k], b.j[2][k]};
+        const double F[3] = {b.F[0][k], b.F[1][k], b.F[2][k]};
+        const double u[3] = {b.u[0][k], b.u[1][k], b.u[2][k]};
+        const double fluid = lanes.fluid[k];
+        double fluidPost[q];
+        collide<Collision, withForce>(f, rho, j, F, rates, fluidPost);
+        // A fully covered cell (fluid 0) gets f + 0 (f* - f), which is f bit
+        // for bit, as operator() gives it; no branch, so the lanes vectorise
+        double out[q];
+#pragma GCC unroll 15
+        for (int i = 0; i < q; ++i) out[i] = f[i] + fluid * (fluidPost[i] - f[i]);
+        double feqU[q];
+        equilibrium(rho, u, feqU);
+        const double us[3] = {lanes.us[0][k], lanes.us[1][k], lanes.us[2][k]};
+        double feqS[q];
+        equilibrium(rho, us, feqS);
+        double d[q];
+#pragma GCC unroll 15
+        for (int i = 0; i < q; ++i)
+        {
+            d[i] = lanes.weight[k] * bounceBackOperator(f, feqU, feqS, i);
+            out[i] += d[i];
+        }
+        m[0][k] = momentum<0>(d);
+        m[1][k] = momentum<1>(d);
+        m[2][k] = momentum<2>(d);
+#pragma GCC unroll 15
+        for (int i = 0; i < q; ++i) post.f[i][k] = out[i];
+    }
+
+    //- Omega^s_i of eq (20) for the operator S (the top of this file)
+    FINES_LBM_KERNEL static double solidOperator(const double (&f)[d3q15::q],
+                                                 const double (&feqU)[d3q15::q],
+                                                 const double (&feqS)[d3q15::q],
+                                                 const double (&neqPost)[d3q15::q], int i)
+    {
+        if constexpr (S == SolidCollision::bounceBackNonEquilibrium)
+            return bounceBackOperator(f, feqU, feqS, i);
+        else return feqS[i] - f[i] + neqPost[i];
+    }
+
+    //- Noble and Torczynski's Omega^s_i: the non-equilibrium part bounced back
+    FINES_LBM_KERNEL static double bounceBackOperator(const double (&f)[d3q15::q],
+                                                      const double (&feqU)[d3q15::q],
+                                                      const double (&feqS)[d3q15::q], int i)
+    {
+        const int o = d3q15::opposite[i];
+        return f[o] - f[i] + feqS[i] - feqU[o];
+    }
+
+    //- This thread's force and torque accumulators
+    double* threadAccumulators() const
+    {
+#ifdef _OPENMP
+        const int thread = omp_get_thread_num();
+#else
+        const int thread = 0;
+#endif
+        return ib_.accumulators_.data() + std::size_t(thread) * ib_.threadStride_;
+    }
+
+    //- The particle of share s receives the opposite of the momentum m its
+    //  share gave the fluid, and its torque about the centre
+    static void accumulate(double* acc, const detail::SolidShare& s, const double (&m)[3])
+    {
+        double* a = acc + 6 * std::size_t(s.particle);
+        a[0] -= m[0];
+        a[1] -= m[1];
+        a[2] -= m[2];
+        a[3] -= s.lever[1] * m[2] - s.lever[2] * m[1];
+        a[4] -= s.lever[2] * m[0] - s.lever[0] * m[2];
+        a[5] -= s.lever[0] * m[1] - s.lever[1] * m[0];
+    }
+
     //- sum_i d_i c_ia, added in the order of i as d_i c_ia would be, its
     //  zero terms left out and its unit ones added or subtracted: the same
     //  bits (x + 0 is x, m + d (-1) is m - d) without the conversions and
     //  multiplications, and a shorter chain of dependent additions
     template<int a>
-    static double momentum(const double (&d)[d3q15::q])
+    FINES_LBM_KERNEL static double momentum(const double (&d)[d3q15::q])
     {
         double m = 0.0;
 #pragma GCC unroll 15
@@ -366,23 +507,27 @@ class ImmersedBoundary::Policy
     //  collision, without the force: (1 - omega)(f_i - f_i^eq) by BGK, each
     //  pair's symmetric part by (1 - omega+) and antisymmetric part by
     //  (1 - omega-) by TRT
-    static void relaxedNonEquilibrium(const MarkedCell& cell, const double (&feqU)[d3q15::q],
-                                      double (&neqPost)[d3q15::q])
+    template<class Collision>
+    FINES_LBM_KERNEL static void
+    relaxedNonEquilibrium(const double (&f)[d3q15::q], const double (&feqU)[d3q15::q],
+                          const RelaxationRates& rates, double (&neqPost)[d3q15::q])
     {
         using namespace d3q15;
-        if (!cell.trt)
+        if constexpr (!std::is_same_v<Collision, Trt>)
         {
-            for (int i = 0; i < q; ++i) neqPost[i] = (1.0 - cell.omega) * (cell.f[i] - feqU[i]);
-            return;
+            for (int i = 0; i < q; ++i) neqPost[i] = (1.0 - rates.omega) * (f[i] - feqU[i]);
         }
-        const double keepPlus = 1.0 - cell.omega, keepMinus = 1.0 - cell.omegaMinus;
-        neqPost[0] = keepPlus * (cell.f[0] - feqU[0]);
-        for (int i = 1; i < q; i += 2)
+        else
         {
-            const double a = cell.f[i] - feqU[i], b = cell.f[i + 1] - feqU[i + 1];
-            const double plus = keepPlus * 0.5 * (a + b), minus = keepMinus * 0.5 * (a - b);
-            neqPost[i] = plus + minus;
-            neqPost[i + 1] = plus - minus;
+            const double keepPlus = 1.0 - rates.omega, keepMinus = 1.0 - rates.omegaMinus;
+            neqPost[0] = keepPlus * (f[0] - feqU[0]);
+            for (int i = 1; i < q; i += 2)
+            {
+                const double a = f[i] - feqU[i], b = f[i + 1] - feqU[i + 1];
+                const double plus = keepPlus * 0.5 * (a + b), minus = keepMinus * 0.5 * (a - b);
+                neqPost[i] = plus + minus;
+                neqPost[i + 1] = plus - minus;
+            }
         }
     }
 

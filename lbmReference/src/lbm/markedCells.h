@@ -23,6 +23,19 @@
 // populations f_i*(x, t) for every i. The sweep streams them on (stores them
 // where the storage scheme wants them); the policy never sees the storage.
 //
+// A policy may also take its cells in batches (markedBatchWidth cells at
+// once, vectorised across them): a type with
+//
+//     static constexpr bool batched = true;
+//     template<class Collision, bool withForce>
+//     void batch(const MarkedBatch& cells, MarkedBatchPost& fPost);
+//
+// gets the marked cells of a sweep gathered, markedBatchWidth at a time
+// (fewer in the last batch of a thread), each with its moments as above;
+// it writes each cell's post-collision populations into fPost. The sweep
+// hands a thread's cells in the order it meets them, so a policy that sums
+// per cell in that order gives the bits of the cell-by-cell call.
+//
 // Rules: the policy is called from several OpenMP threads at once, for
 // different cells, in no particular order; it must only write its own fPost
 // and state that is safe to update concurrently (per-thread accumulators,
@@ -34,6 +47,7 @@
 #include "lbm/d3q15.h"
 
 #include <cstdint>
+#include <type_traits>
 
 namespace fines::lbm
 {
@@ -64,6 +78,66 @@ struct MarkedCell
     bool trt = false;
     double omegaMinus = 1.0;
 };
+
+//- Cells per batch of a batched policy: two AVX2 vectors of doubles
+inline constexpr int markedBatchWidth = 8;
+
+//- Up to markedBatchWidth marked cells, structure of arrays (lattice units):
+//  what MarkedCell holds for one cell, lane k for the k-th cell
+struct MarkedBatch
+{
+    static constexpr int width = markedBatchWidth;
+    //- Cells in the batch (lanes count ... width - 1 hold a resting cell
+    //  of unit density, so that a whole-width loop computes finite numbers)
+    int count = 0;
+    std::int64_t index[width] = {};
+    int ix[width] = {}, iy[width] = {}, iz[width] = {};
+    alignas(64) double f[d3q15::q][width] = {};
+    alignas(64) double rho[width] = {};
+    alignas(64) double u[3][width] = {};
+    alignas(64) double j[3][width] = {};
+    alignas(64) double F[3][width] = {};
+    bool forced = false;
+    double omega = 1.0;
+    bool trt = false;
+    double omegaMinus = 1.0;
+
+    //- Lane k as one MarkedCell
+    MarkedCell cell(int k) const
+    {
+        MarkedCell c;
+        c.index = index[k];
+        c.ix = ix[k];
+        c.iy = iy[k];
+        c.iz = iz[k];
+        for (int i = 0; i < d3q15::q; ++i) c.f[i] = f[i][k];
+        c.rho = rho[k];
+        for (int a = 0; a < 3; ++a)
+        {
+            c.u[a] = u[a][k];
+            c.j[a] = j[a][k];
+            c.F[a] = F[a][k];
+        }
+        c.forced = forced;
+        c.omega = omega;
+        c.trt = trt;
+        c.omegaMinus = omegaMinus;
+        return c;
+    }
+};
+
+//- The post-collision populations of a batch, lane k for its k-th cell
+struct MarkedBatchPost
+{
+    alignas(64) double f[d3q15::q][markedBatchWidth];
+};
+
+//- Whether a policy takes batches (see above)
+template<class Cells, class = void>
+inline constexpr bool isBatchedPolicy = false;
+template<class Cells>
+inline constexpr bool isBatchedPolicy<Cells, std::void_t<decltype(Cells::batched)>> =
+    Cells::batched;
 
 //- The bulk's collision of a marked cell (BGK or TRT, with Guo's term when
 //  forced): exactly what the bulk would have done with the cell

@@ -222,12 +222,81 @@ inline void updateMarkedCell(const SweepData& s, const CellOffsets& o, std::int6
     for (int i = 0; i < q; ++i) s.dst[n + o.write[i]] = post[i];
 }
 
+//- A thread's marked cells gathered for a batched policy, with where each
+//  cell's populations go
+struct PendingBatch
+{
+    MarkedBatch cells;
+    const CellOffsets* offsets[markedBatchWidth] = {};
+};
+
+//- The marked cells of a batch through the policy, their moments first
+//  (vectorised over the lanes; the idle lanes hold a resting cell), then
+//  stored where the storage scheme wants them. Any order of the cells is
+//  safe: a population slot is read and written by one cell update per step.
+template<class Collision, class Force, class Cells>
+inline void flushBatch(const SweepData& s, const Force& force, Cells& cells, PendingBatch& pending)
+{
+    MarkedBatch& b = pending.cells;
+    if (b.count == 0) return;
+    constexpr int width = MarkedBatch::width;
+    for (int k = b.count; k < width; ++k)
+        for (int i = 0; i < q; ++i) b.f[i][k] = d3q15::w[i];
+#pragma omp simd
+    for (int k = 0; k < width; ++k)
+    {
+        double f[q];
+        for (int i = 0; i < q; ++i) f[i] = b.f[i][k];
+        double rho, j[3], F[3];
+        moments(f, force, rho, j, F);
+        const double invRho = 1.0 / rho;
+        b.rho[k] = rho;
+        for (int a = 0; a < 3; ++a)
+        {
+            b.j[a][k] = j[a];
+            b.u[a][k] = j[a] * invRho;
+            b.F[a][k] = F[a];
+        }
+    }
+    b.forced = hasForce<Force>;
+    b.omega = s.rates.omega;
+    b.omegaMinus = s.rates.omegaMinus;
+    b.trt = std::is_same_v<Collision, Trt>;
+    MarkedBatchPost post;
+    cells.template batch<Collision, hasForce<Force>>(static_cast<const MarkedBatch&>(b), post);
+    for (int k = 0; k < b.count; ++k)
+    {
+        const CellOffsets& o = *pending.offsets[k];
+        const std::int64_t n = b.index[k];
+        for (int i = 0; i < q; ++i) s.dst[n + o.write[i]] = post.f[i][k];
+    }
+    b.count = 0;
+}
+
+//- One marked cell into the thread's batch, the batch through the policy
+//  when full
+template<class Collision, class Force, class Cells>
+inline void batchMarkedCell(const SweepData& s, const CellOffsets& o, std::int64_t n, int ix,
+                            int iy, int iz, const Force& force, Cells& cells, PendingBatch& pending)
+{
+    MarkedBatch& b = pending.cells;
+    const int k = b.count++;
+    b.index[k] = n;
+    b.ix[k] = ix;
+    b.iy[k] = iy;
+    b.iz[k] = iz;
+    pending.offsets[k] = &o;
+    for (int i = 0; i < q; ++i) b.f[i][k] = s.src[n + o.read[i]];
+    if (b.count == MarkedBatch::width) flushBatch<Collision>(s, force, cells, pending);
+}
+
 //- Cells begin <= ix < end of a row that has marks: runs of unmarked cells
-//  by the bulk code, marked cells by the policy
+//  by the bulk code, marked cells by the policy (into the thread's batch,
+//  pending, for a batched policy)
 template<bool inPlace, class Collision, class Force, class Cells>
 inline void updateMarkedSegment(const SweepData& s, const CellOffsets& o, std::int64_t rowBase,
                                 int begin, int end, int iy, int iz, bool inner, const Force& force,
-                                Cells& cells)
+                                Cells& cells, PendingBatch* pending)
 {
     int ix = begin;
     while (ix < end)
@@ -238,7 +307,12 @@ inline void updateMarkedSegment(const SweepData& s, const CellOffsets& o, std::i
         else
             for (int j = ix; j < m; ++j)
                 updateCell<Collision>(s.src, s.dst, o, rowBase + j, s.rates, force);
-        if (m < end) updateMarkedCell<Collision>(s, o, rowBase + m, m, iy, iz, force, cells);
+        if (m < end)
+        {
+            if constexpr (isBatchedPolicy<Cells>)
+                batchMarkedCell<Collision>(s, o, rowBase + m, m, iy, iz, force, cells, *pending);
+            else updateMarkedCell<Collision>(s, o, rowBase + m, m, iy, iz, force, cells);
+        }
         ix = m + 1;
     }
 }
@@ -246,7 +320,7 @@ inline void updateMarkedSegment(const SweepData& s, const CellOffsets& o, std::i
 //- One row of the sweep
 template<bool inPlace, class Collision, class Force, class Cells>
 void sweepRow(const SweepData& s, const Force& force, Cells* cells, std::int64_t row, int nx,
-              int ny, int nz)
+              int ny, int nz, PendingBatch* pending = nullptr)
 {
     constexpr bool withMarks = !std::is_same_v<Cells, NoMarkedCells>;
     {
@@ -258,12 +332,12 @@ void sweepRow(const SweepData& s, const Force& force, Cells* cells, std::int64_t
             if (s.rowMarks[row] != 0)
             {
                 updateMarkedSegment<inPlace, Collision>(s, r.x[0], base, 0, 1, iy, iz, false, force,
-                                                        *cells);
+                                                        *cells, pending);
                 updateMarkedSegment<inPlace, Collision>(s, r.x[1], base, 1, nx - 1, iy, iz, true,
-                                                        force, *cells);
+                                                        force, *cells, pending);
                 if (nx > 1)
                     updateMarkedSegment<inPlace, Collision>(s, r.x[2], base, nx - 1, nx, iy, iz,
-                                                            false, force, *cells);
+                                                            false, force, *cells, pending);
                 return;
             }
         }
@@ -293,9 +367,24 @@ void sweep(const SweepData& s, const Force& force, Cells* cells)
     {
         const std::int64_t chunk =
             std::max<std::int64_t>(1, rows / (16 * std::int64_t(maxThreads())));
+        if constexpr (isBatchedPolicy<Cells>)
+        {
+            // Each thread's marked cells in batches, the last one after its rows
+#pragma omp parallel if (parallel)
+            {
+                PendingBatch pending;
+#pragma omp for schedule(dynamic, chunk) nowait
+                for (std::int64_t row = 0; row < rows; ++row)
+                    sweepRow<inPlace, Collision>(s, force, cells, row, nx, ny, nz, &pending);
+                flushBatch<Collision>(s, force, *cells, pending);
+            }
+        }
+        else
+        {
 #pragma omp parallel for schedule(dynamic, chunk) if (parallel)
-        for (std::int64_t row = 0; row < rows; ++row)
-            sweepRow<inPlace, Collision>(s, force, cells, row, nx, ny, nz);
+            for (std::int64_t row = 0; row < rows; ++row)
+                sweepRow<inPlace, Collision>(s, force, cells, row, nx, ny, nz);
+        }
     }
     else
     {
