@@ -520,4 +520,26 @@ if os.path.exists(methods):
               and float(r["dx_2ms_um"]) > 2 * float(reference["dx_2ms_um"]),
               f"methodConvergence.csv: the superposition family against the reference: {r}")
 
+# The main job's resolvedDemFoam step (Allrun.compare's default) is one the
+# study measured: its set against the case's 1e-6 s moves x at 2 ms by under
+# 3% and the detachment time by under 1%, and each set runs the step its
+# name says
+with open(os.path.join(os.path.dirname(STUDY), "Allrun.compare")) as f:
+    mainStep = float(re.search(r"^foamStep=(\S+)", f.read(), re.M).group(1))
+for name, (step, correctors) in dc.FOAM_STEP_SETS.items():
+    args = dc.allrun_args(name, "attractive", 2e-3, "/tmp/out")
+    check(args[args.index("-foam-step") + 1] == f"{step:g}"
+          and args[args.index("-piso-correctors") + 1] == str(correctors),
+          f"{name}: ../Allrun arguments {args}")
+mainSet = next((n for n, (step, _) in dc.FOAM_STEP_SETS.items() if step == mainStep), None)
+check(mainSet is not None, f"Allrun.compare's foam step {mainStep} is none of the study's "
+      f"{dc.FOAM_STEP_SETS}")
+pairedPath = os.path.join(STUDY, "results", "pairedDifference.csv")
+if mainSet and os.path.exists(pairedPath):
+    with open(pairedPath) as f:
+        row = next((r for r in csv.DictReader(f) if r["set"] == mainSet), None)
+    check(row is not None and abs(float(row["difference_2ms"])) < 0.03
+          and abs(float(row["difference_tDetach"])) < 0.01,
+          f"pairedDifference.csv: the main job's foam step {mainSet} against 1e-6 s: {row}")
+
 finish("detachment convergence analysis: all checks passed")
