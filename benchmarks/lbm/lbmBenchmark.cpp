@@ -233,6 +233,9 @@ struct CoupledSceneResult
     //- The same with a full immersed-boundary update every step (the update
     //  before it became incremental), timed in the same rounds
     double coupledFullUpdate = 0.0;
+    //- The same with the marked cells one by one (ImmersedBoundary::
+    //  setBatchedCells(false), as before the batches), timed in the same rounds
+    double coupledCellByCell = 0.0;
     double fluidOnly = 0.0;
     //- Where the incremental coupled step's time went, over all its steps
     CouplingCost cost;
@@ -280,34 +283,38 @@ CoupledSceneResult coupledScene(int cellsPerDiameter, int steps, int rounds)
     CoupledSceneResult out;
     out.domain = d;
     {
-        // Incremental (k = 0) and full (k = 1) immersed-boundary updates,
-        // alternating round by round on their own copies of the scene
-        fines::dem::DemSystem demFull = dem;
-        FluidLattice fluid(d, units.tau), fluidFull(d, units.tau);
-        for (FluidLattice* f : {&fluid, &fluidFull})
+        // The default, a full immersed-boundary update every step and the
+        // marked cells one by one, alternating round by round on their own
+        // copies of the scene
+        fines::dem::DemSystem demFull = dem, demOneByOne = dem;
+        FluidLattice fluid(d, units.tau), fluidFull(d, units.tau), fluidOneByOne(d, units.tau);
+        for (FluidLattice* f : {&fluid, &fluidFull, &fluidOneByOne})
         {
             f->setAcceleration({units.accelerationToLattice(g), 0.0, 0.0});
             f->initialiseUniform(1.0, {0.0, 0.0, 0.0});
         }
-        ImmersedBoundary ib(fluid, units, SolidCollision::bounceBackNonEquilibrium, box.lo);
-        ImmersedBoundary ibFull(fluidFull, units, SolidCollision::bounceBackNonEquilibrium, box.lo);
+        const SolidCollision op = SolidCollision::bounceBackNonEquilibrium;
+        ImmersedBoundary ib(fluid, units, op, box.lo), ibFull(fluidFull, units, op, box.lo),
+            ibOneByOne(fluidOneByOne, units, op, box.lo);
         ibFull.setIncremental(false);
+        ibOneByOne.setBatchedCells(false);
         CouplingOptions options;
         options.drivingForceDensity = Eigen::Vector3d(1000.0*g, 0.0, 0.0);
         CoupledSystem coupled(fluid, ib, dem, units, options);
         CoupledSystem coupledFull(fluidFull, ibFull, demFull, units, options);
-        coupled.run(2);
-        coupledFull.run(2);
+        CoupledSystem coupledOneByOne(fluidOneByOne, ibOneByOne, demOneByOne, units, options);
+        for (CoupledSystem* c : {&coupled, &coupledFull, &coupledOneByOne}) c->run(2);
         out.markedCells = std::int64_t(ib.cellCount());
+        auto timed = [&](CoupledSystem& c, double& best) {
+            const auto t0 = std::chrono::steady_clock::now();
+            c.run(steps);
+            best = std::max(best, double(d.cells())*steps/seconds(t0)/1e6);
+        };
         for (int k = 0; k < rounds; ++k)
         {
-            auto t0 = std::chrono::steady_clock::now();
-            coupled.run(steps);
-            out.coupled = std::max(out.coupled, double(d.cells())*steps/seconds(t0)/1e6);
-            t0 = std::chrono::steady_clock::now();
-            coupledFull.run(steps);
-            out.coupledFullUpdate =
-                std::max(out.coupledFullUpdate, double(d.cells())*steps/seconds(t0)/1e6);
+            timed(coupled, out.coupled);
+            timed(coupledFull, out.coupledFullUpdate);
+            timed(coupledOneByOne, out.coupledCellByCell);
         }
         out.cost = coupled.cost();
         out.costSteps = coupled.stepCount();
@@ -347,8 +354,8 @@ void coupledSection(bool quick)
     omp_set_num_threads(2);
     std::printf("\nCoupled dislodgement scene (tutorials/dislodgement: walls, body force, 6 fixed "
                 "+ 1 free particle, tau = 0.6), 2 threads:\n");
-    std::printf("  %-22s %10s %14s %16s %18s %10s\n", "lattice", "cells", "marked cells",
-                "coupled MLUPS", "full IB update", "fluid only");
+    std::printf("  %-22s %10s %14s %16s %18s %14s %10s\n", "lattice", "cells", "marked cells",
+                "coupled MLUPS", "full IB update", "cell by cell", "fluid only");
     std::vector<CoupledSceneResult> results;
     for (const int cpd : {8, 16})
     {
@@ -357,14 +364,15 @@ void coupledSection(bool quick)
         char lattice[40];
         std::snprintf(lattice, sizeof lattice, "%dx%dx%d (%d/diameter)", c.domain.nx,
                       c.domain.ny, c.domain.nz, cpd);
-        std::printf("  %-22s %10lld %14lld %16.1f %18.1f %10.1f\n", lattice,
+        std::printf("  %-22s %10lld %14lld %16.1f %18.1f %14.1f %10.1f\n", lattice,
                     static_cast<long long>(c.domain.cells()),
                     static_cast<long long>(c.markedCells), c.coupled, c.coupledFullUpdate,
-                    c.fluidOnly);
+                    c.coupledCellByCell, c.fluidOnly);
     }
-    std::printf("  (coupled: the incremental immersed-boundary update, the default; full IB "
-                "update: every step from scratch, as before it; the two alternate round by "
-                "round, best of 9 short rounds, so that load falls on both)\n");
+    std::printf("  (coupled: the incremental immersed-boundary update and the marked cells in "
+                "batches, the default; full IB update: every step from scratch, as before it; "
+                "cell by cell: the marked cells one by one, as before the batches; the three "
+                "alternate round by round, best of 9 short rounds, so that load falls on all)\n");
     std::printf("  (lattices below 32768 cells run on one thread: too small to share)\n");
     std::printf("  Where the coupled step's time goes (all its steps; the marked cells: the "
                 "sweep's time less the bare sweep's at the fluid-only rate):\n");

@@ -44,27 +44,6 @@ const char* name(SolidCollision s)
                                                          : "superposition";
 }
 
-// A policy that hides the batched path of another: the sweep hands it every
-// marked cell one by one
-template<class Policy>
-struct CellByCell
-{
-    const Policy& policy;
-    void operator()(const MarkedCell& cell, double (&fPost)[d3q15::q]) const
-    {
-        policy(cell, fPost);
-    }
-};
-
-template<SolidCollision S>
-void stepCellByCell(FluidLattice& lattice, ImmersedBoundary& ib)
-{
-    const auto policy = ib.template policy<S>();
-    CellByCell<decltype(policy)> cells{policy};
-    lattice.step(cells);
-    ib.reduce();
-}
-
 bool sameVectors(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b)
 {
     if (a.size() != b.size()) return false;
@@ -138,6 +117,7 @@ TEST(ImmersedBoundary, BatchedMarkedCellsGiveTheCellByCellBits)
                 }
                 ibBatched.setWeighting(setting.weighting);
                 ibOneByOne.setWeighting(setting.weighting);
+                ibOneByOne.setBatchedCells(false);
                 const std::string what = std::string(setting.collision == CollisionKind::trt ? "trt" : "bgk")
                                          + (forced ? " forced" : "") + " weighting "
                                          + std::to_string(int(setting.weighting));
@@ -147,7 +127,7 @@ TEST(ImmersedBoundary, BatchedMarkedCellsGiveTheCellByCellBits)
                     ibBatched.update(spheres);
                     ibOneByOne.update(spheres);
                     ibBatched.step();
-                    stepCellByCell<SolidCollision::bounceBackNonEquilibrium>(oneByOne, ibOneByOne);
+                    ibOneByOne.step();
                     ASSERT_TRUE(sameVectors(ibBatched.latticeForces(), ibOneByOne.latticeForces()))
                         << what << ", step " << step;
                     ASSERT_TRUE(

@@ -526,12 +526,13 @@ if os.path.exists(methods):
 # name says
 with open(os.path.join(os.path.dirname(STUDY), "Allrun.compare")) as f:
     mainStep = float(re.search(r"^foamStep=(\S+)", f.read(), re.M).group(1))
-for name, (step, correctors) in dc.FOAM_STEP_SETS.items():
+for name, (_, step, correctors) in dc.FOAM_STEP_SETS.items():
     args = dc.allrun_args(name, "attractive", 2e-3, "/tmp/out")
     check(args[args.index("-foam-step") + 1] == f"{step:g}"
           and args[args.index("-piso-correctors") + 1] == str(correctors),
           f"{name}: ../Allrun arguments {args}")
-mainSet = next((n for n, (step, _) in dc.FOAM_STEP_SETS.items() if step == mainStep), None)
+mainSet = next((n for n, (base, step, _) in dc.FOAM_STEP_SETS.items()
+                if step == mainStep and base == dc.FOAM_WIDENED_BASES[0]), None)
 check(mainSet is not None, f"Allrun.compare's foam step {mainStep} is none of the study's "
       f"{dc.FOAM_STEP_SETS}")
 pairedPath = os.path.join(STUDY, "results", "pairedDifference.csv")

@@ -91,15 +91,21 @@ void ImmersedBoundary::step()
 void ImmersedBoundary::sweep()
 {
     if (collision_ == SolidCollision::bounceBackNonEquilibrium)
+        sweepWith<SolidCollision::bounceBackNonEquilibrium>();
+    else sweepWith<SolidCollision::superposition>();
+}
+
+template<SolidCollision S>
+void ImmersedBoundary::sweepWith()
+{
+    auto p = policy<S>();
+    if (batchedCells_)
     {
-        auto p = policy<SolidCollision::bounceBackNonEquilibrium>();
         lattice_.step(p);
+        return;
     }
-    else
-    {
-        auto p = policy<SolidCollision::superposition>();
-        lattice_.step(p);
-    }
+    CellByCell<Policy<S>> oneByOne{p};
+    lattice_.step(oneByOne);
 }
 
 void ImmersedBoundary::reduce()

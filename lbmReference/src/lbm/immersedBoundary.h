@@ -156,6 +156,11 @@ class ImmersedBoundary
     PartialWeighting weighting() const { return solid_.weighting(); }
     void setIncremental(bool on) { solid_.setIncremental(on); }
     bool incremental() const { return solid_.incremental(); }
+    //- The marked cells in batches where the solid operator allows it
+    //  (Policy::batched; the default) or all one by one (for comparison: the
+    //  benchmark and the bit-for-bit test); the same numbers either way
+    void setBatchedCells(bool on) { batchedCells_ = on; }
+    bool batchedCells() const { return batchedCells_; }
     //- Updates since construction that were full ones, and the cells the
     //  last update worked out (all marked cells for a full one)
     std::size_t fullUpdates() const { return solid_.fullUpdates(); }
@@ -204,10 +209,14 @@ class ImmersedBoundary
     void clearAccumulators();
     //- Forces zeroed and the accumulators sized after an update
     void finishUpdate(std::size_t nSpheres);
+    //- The lattice step with the policy of S, batched or cell by cell
+    template<SolidCollision S>
+    void sweepWith();
 
     FluidLattice& lattice_;
     LatticeUnits units_;
     SolidCollision collision_;
+    bool batchedCells_ = true;
 
     std::size_t nParticles_ = 0;
     SolidCells solid_;

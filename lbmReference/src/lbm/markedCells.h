@@ -132,6 +132,16 @@ struct MarkedBatchPost
     alignas(64) double f[d3q15::q][markedBatchWidth];
 };
 
+//- A policy's cells one by one, batched or not: the sweep hands every
+//  marked cell to cells' operator() (for comparison, the benchmark and the
+//  bit-for-bit test)
+template<class Cells>
+struct CellByCell
+{
+    const Cells& cells;
+    void operator()(const MarkedCell& cell, double (&fPost)[d3q15::q]) const { cells(cell, fPost); }
+};
+
 //- Whether a policy takes batches (see above)
 template<class Cells, class = void>
 inline constexpr bool isBatchedPolicy = false;

@@ -188,18 +188,21 @@ for _names, _tangential, _widened in ((PAIR_TANGENTIAL, 0.3, (8.0, 0.4)),
         SETS[_name] = SETS[_source] + ((PHASES[_phase.group(1)],) if _phase else ())
         TANGENTIAL_CUTOFF[_name] = _tangential
         WIDENED_GAP[_name] = _widened
-# resolvedDemFoam's step, its own calibration at 8 cells per diameter: the
-# case's 1 us (nu dt/dx^2 = 4) against 2 and 4 us with the case's 4 PISO
-# correctors (4 us is the solver's diffusion bound, min(n^2, 5 n) = 16) and
-# 10 us with 8 correctors (bound 40): ../Allrun -foam-step, -piso-correctors
+# resolvedDemFoam's step, its own calibration at 8 cells per diameter,
+# unshifted: the case's 1 us (nu dt/dx^2 = 4) against 2 and 4 us with the
+# case's 4 PISO correctors (4 us is the solver's diffusion bound, min(n^2,
+# 5 n) = 16) and 10 us with 8 correctors (bound 40): ../Allrun -foam-step,
+# -piso-correctors. name: (base set, step, correctors)
 FOAM_STEP = {}
-FOAM_STEP_SETS = {f"{FOAM_WIDENED_BASES[0]}-step{step:g}" + (f"-piso{n}" if n != 4 else ""):
-                  (step, n) for step, n in ((2e-6, 4), (4e-6, 4), (1e-5, 8))}
-for _name, _step in FOAM_STEP_SETS.items():
-    SETS[_name] = SETS[FOAM_WIDENED_BASES[0]]
-    TANGENTIAL_CUTOFF[_name] = TANGENTIAL_CUTOFF[FOAM_WIDENED_BASES[0]]
-    WIDENED_GAP[_name] = WIDENED_GAP[FOAM_WIDENED_BASES[0]]
-    FOAM_STEP[_name] = _step
+FOAM_STEP_SETS = {f"{base}-step{step:g}" + (f"-piso{n}" if n != 4 else ""): (base, step, n)
+                  for base, step, n in ((FOAM_WIDENED_BASES[0], 2e-6, 4),
+                                        (FOAM_WIDENED_BASES[0], 4e-6, 4),
+                                        (FOAM_WIDENED_BASES[0], 1e-5, 8))}
+for _name, (_base, _step, _n) in FOAM_STEP_SETS.items():
+    SETS[_name] = SETS[_base]
+    TANGENTIAL_CUTOFF[_name] = TANGENTIAL_CUTOFF[_base]
+    WIDENED_GAP[_name] = WIDENED_GAP[_base]
+    FOAM_STEP[_name] = (_step, _n)
 # The partial cells' superposition operator (trtSP: ../Allrun
 # -solid-collision superposition, in place of the bounce-back of the
 # non-equilibrium part) with the reference family's law at the pocket study's
@@ -1445,7 +1448,7 @@ PAIRS = ([(c, c.replace("-tangential0.15", "")) for c in CALIBRATED_BASES]
             ("lbm-trt-corrected-12-widened0.4", "lbm-trt-corrected-12-tangential0.15")]
          + [(c, c.replace("-tangential0.15", "")) for c in FOAM_CALIBRATED]
          + [(FOAM_WIDENED[0], "foam-corrected-8-tangential0.15")]
-         + [(c, FOAM_WIDENED_BASES[0]) for c in FOAM_STEP_SETS]
+         + [(c, base) for c, (base, _, _) in FOAM_STEP_SETS.items()]
          + [(c, c.replace("-tangential0.3", "")) for c in PAIR_TANGENTIAL_BASES])
 
 
