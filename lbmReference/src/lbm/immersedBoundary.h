@@ -301,10 +301,9 @@ class ImmersedBoundary::Policy
     }
 
     //- The bounce-back operator's cells in batches. The superposition
-    //  operator's stay cell by cell: GCC 12 vectorising its lanes changes the
-    //  last bit of some populations (measured:
-    //  BatchedMarkedCellsGiveTheCellByCellBits), and it is not the
-    //  operator a moving contact wants
+    //  operator's stay cell by cell: batched, GCC 12 at -O3 gave some of its
+    //  populations another last bit than operator() (not at -O2), and it is
+    //  not the operator a moving contact wants
     static constexpr bool batched = S == SolidCollision::bounceBackNonEquilibrium;
 
     //- A batch of marked cells (markedCells.h). The cells with one sphere's
