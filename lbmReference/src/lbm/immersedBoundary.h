@@ -314,6 +314,7 @@ class ImmersedBoundary::Policy
     template<class Collision, bool withForce>
     void batch(const MarkedBatch& b, MarkedBatchPost& post) const
     {
+        static_assert(batched, "the sweep batches the bounce-back operator only");
         constexpr int width = MarkedBatch::width;
         LaneShares lanes;
         lanes.gather(ib_.solid_, b);
@@ -360,8 +361,7 @@ class ImmersedBoundary::Policy
                 const std::int32_t slot = solid.slotOf(b.index[k]);
                 if (slot < 0) continue;
                 const detail::SolidCell& sc = solid.cell(slot);
-                const bool ownRates = sc.ownRates && S == SolidCollision::bounceBackNonEquilibrium;
-                if (sc.count != 1 || ownRates) continue;
+                if (sc.count != 1 || sc.ownRates) continue;
                 const detail::SolidShare& sh = solid.share(sc.first);
                 share[k] = sc.first;
                 fluid[k] = 1.0 - sc.B;

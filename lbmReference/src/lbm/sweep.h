@@ -367,23 +367,15 @@ void sweep(const SweepData& s, const Force& force, Cells* cells)
     {
         const std::int64_t chunk =
             std::max<std::int64_t>(1, rows / (16 * std::int64_t(maxThreads())));
-        if constexpr (isBatchedPolicy<Cells>)
-        {
-            // Each thread's marked cells in batches, the last one after its rows
+        // A batched policy gets each thread's marked cells in batches, the
+        // last one after the thread's rows
 #pragma omp parallel if (parallel)
-            {
-                PendingBatch pending;
-#pragma omp for schedule(dynamic, chunk) nowait
-                for (std::int64_t row = 0; row < rows; ++row)
-                    sweepRow<inPlace, Collision>(s, force, cells, row, nx, ny, nz, &pending);
-                flushBatch<Collision>(s, force, *cells, pending);
-            }
-        }
-        else
         {
-#pragma omp parallel for schedule(dynamic, chunk) if (parallel)
+            PendingBatch pending;
+#pragma omp for schedule(dynamic, chunk) nowait
             for (std::int64_t row = 0; row < rows; ++row)
-                sweepRow<inPlace, Collision>(s, force, cells, row, nx, ny, nz);
+                sweepRow<inPlace, Collision>(s, force, cells, row, nx, ny, nz, &pending);
+            if constexpr (isBatchedPolicy<Cells>) flushBatch<Collision>(s, force, *cells, pending);
         }
     }
     else

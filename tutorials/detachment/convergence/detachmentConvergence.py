@@ -193,7 +193,6 @@ for _names, _tangential, _widened in ((PAIR_TANGENTIAL, 0.3, (8.0, 0.4)),
 # case's 4 PISO correctors (4 us is the solver's diffusion bound, min(n^2,
 # 5 n) = 16) and 10 us with 8 correctors (bound 40): ../Allrun -foam-step,
 # -piso-correctors. name: (base set, step, correctors)
-FOAM_STEP = {}
 FOAM_STEP_SETS = {f"{base}-step{step:g}" + (f"-piso{n}" if n != 4 else ""): (base, step, n)
                   for base, step, n in ((FOAM_WIDENED_BASES[0], 2e-6, 4),
                                         (FOAM_WIDENED_BASES[0], 4e-6, 4),
@@ -202,7 +201,6 @@ for _name, (_base, _step, _n) in FOAM_STEP_SETS.items():
     SETS[_name] = SETS[_base]
     TANGENTIAL_CUTOFF[_name] = TANGENTIAL_CUTOFF[_base]
     WIDENED_GAP[_name] = WIDENED_GAP[_base]
-    FOAM_STEP[_name] = (_step, _n)
 # The partial cells' superposition operator (trtSP: ../Allrun
 # -solid-collision superposition, in place of the bounce-back of the
 # non-equilibrium part) with the reference family's law at the pocket study's
@@ -292,8 +290,8 @@ def set_settings(name):
                 name, HALF_CELL if lubrication == "corrected" else None),
             "normalGapOffset": WIDENED_GAP.get(name, (None, None))[1],
             "pocketDeficit": POCKET_DEFICIT.get(name),
-            "foamStep": FOAM_STEP.get(name, (None, None))[0],
-            "pisoCorrectors": FOAM_STEP.get(name, (None, None))[1]}
+            "foamStep": FOAM_STEP_SETS.get(name, (None, None, None))[1],
+            "pisoCorrectors": FOAM_STEP_SETS.get(name, (None, None, None))[2]}
 
 
 def dem_substeps(name, run):
