@@ -17,6 +17,11 @@ double heleShawLift(double chi, double rho, double mu, double rs, double v, doub
     return chi * rs * rs * rs * std::sqrt(rho * mu * v * v * v / (H * H * H));
 }
 
+double wallShearLift(double rho, double shearRate, double rs)
+{
+    return 0.576 * rho * shearRate * shearRate * rs * rs * rs * rs;
+}
+
 double stokesDragCoefficient(double mu, double rs)
 {
     return 6.0 * constants::pi * mu * rs;

@@ -16,6 +16,13 @@ double heleShawDrag(double omega, double mu, double rs, double v, double H);
 //  density rho [kg/m^3]
 double heleShawLift(double chi, double rho, double mu, double rs, double v, double H);
 
+//- Inertial lift [N] on a sphere of radius r_s [m] touching a plane wall in
+//  a linear shear flow of rate gammaDot [1/s], away from the wall: 0.576 rho
+//  gammaDot^2 r_s^4 (Leighton and Acrivos 1985, Z. angew. Math. Phys. 36,
+//  174; at small shear Reynolds number gammaDot r_s^2 / nu). It grows with
+//  the fluid density, so an inertia scale k multiplies it by k.
+double wallShearLift(double rho, double shearRate, double rs);
+
 //- Stokes drag coefficient of a sphere [kg/s]: 6 pi mu r_s, the drag per unit
 //  slip velocity in unbounded creeping flow; a particle's relaxation time is
 //  its mass over it

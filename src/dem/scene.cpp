@@ -400,6 +400,16 @@ Scene readScene(const std::string& file)
     return scene;
 }
 
+void scaleInertia(Scene& scene, double k)
+{
+    for (ParticleSpec& p : scene.particles) p.density *= k;
+    if (scene.laws.gravity)
+    {
+        scene.laws.gravity->fluidDensity *= k;
+        scene.laws.gravity->acceleration /= k;
+    }
+}
+
 DemSystem buildSystem(const Scene& scene)
 {
     const Box& box = scene.box;

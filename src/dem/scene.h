@@ -107,6 +107,14 @@ void readCorrectedLubrication(const SectionLookup& section, double cell, Lubrica
 //- Read and check a scene file; throws SceneError naming the key or particle
 Scene readScene(const std::string& file);
 
+//- Every inertia of the scene times k (a fluid's inertiaScale): the
+//  particles' densities, so their masses and moments of inertia, and gravity's
+//  fluid density; gravity's acceleration divided by k, so that the buoyant
+//  weight (rho_p - rho_f) V g of eq (10) keeps its value. The other forces do
+//  not depend on the masses. A Stokes flow's answer is the same for any k
+//  while k times its Reynolds and Stokes numbers stays small.
+void scaleInertia(Scene& scene, double k);
+
 //- The DEM system of a scene. Throws SceneError when particles overlap by more
 //  than 1% of the smaller radius or lie outside the box, or when the time step
 //  (if given) exceeds the bound of eq (14) and the scene does not allow it.

@@ -22,7 +22,7 @@ namespace Foam
 Foam::demCloud::demCloud(const fvMesh& mesh)
 :
     mesh_(mesh),
-    scene_(demCloudScene(mesh)),
+    scene_(demCloudScaledScene(mesh)),
     system_
     (
         // The DEM engine's neighbour list needs particles: an empty cloud

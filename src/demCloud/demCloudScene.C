@@ -540,3 +540,26 @@ fines::dem::Scene Foam::demCloudScene(const fvMesh& mesh)
 
     return scene;
 }
+
+
+Foam::scalar Foam::demCloudInertiaScale(const fvMesh& mesh)
+{
+    const IOdictionary transport(readConstantDict(mesh, "transportProperties"));
+    const scalar k = transport.getOrDefault<scalar>("inertiaScale", 1);
+    if (!(k >= 1) || !std::isfinite(k))
+    {
+        FatalIOErrorInFunction(transport)
+            << "entry 'inertiaScale' in " << transport.name() << " must be a "
+            << "finite number >= 1 (every density times it, nu divided by "
+            << "it), got " << k << exit(FatalIOError);
+    }
+    return k;
+}
+
+
+fines::dem::Scene Foam::demCloudScaledScene(const fvMesh& mesh)
+{
+    fines::dem::Scene scene(demCloudScene(mesh));
+    fines::dem::scaleInertia(scene, demCloudInertiaScale(mesh));
+    return scene;
+}

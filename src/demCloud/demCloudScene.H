@@ -11,7 +11,9 @@ Description
       the walls' velocities from the U boundary field of the start time
       (demCloudWallVelocities), so that the DEM contact sees a moving wall;
     - constant/transportProperties: nu [m^2/s] and rho [kg/m^3] (the
-      lubrication viscosity rho nu, the buoyancy of gravity);
+      lubrication viscosity rho nu, the buoyancy of gravity), the scene as
+      given; the optional inertiaScale k is the solver's
+      (demCloudScaledScene);
     - constant/demCloudProperties: solution, material (the particles'
       default density), the submodels contactModel, colloidModel,
       lubricationModel (run-time selected, each reading its <model>Coeffs
@@ -44,6 +46,16 @@ namespace Foam
 
 //- The DEM scene of the case of mesh
 fines::dem::Scene demCloudScene(const fvMesh& mesh);
+
+//- k of constant/transportProperties' optional inertiaScale (1 without it;
+//  FatalIOError unless a finite number >= 1): every density times k and nu
+//  divided by k, the forces kept (fines::dem::scaleInertia, the lattice
+//  reference's fluid.inertiaScale of src/dem/sceneFormat.md)
+scalar demCloudInertiaScale(const fvMesh& mesh);
+
+//- The scene resolvedDemFoam's cloud runs: demCloudScene with the inertia
+//  scale applied to the particles and gravity
+fines::dem::Scene demCloudScaledScene(const fvMesh& mesh);
 
 //- The smallest cell edge [m] over all processors: the diffusion bound of
 //  resolvedDemFoam's step, the cell of the corrected lubrication's cut-offs

@@ -49,6 +49,20 @@ TEST(Detachment, HeleShawDragAndLift)
                 8.0, 1e-12);
 }
 
+TEST(Detachment, WallShearLiftOfLeightonAndAcrivos)
+{
+    // 0.576 rho gammaDot^2 r^4 = 0.576 1000 (5000)^2 (2e-6)^4 = 2.304e-13 N
+    EXPECT_NEAR(wallShearLift(1000.0, 5000.0, 2e-6), 2.304e-13, 1e-9 * 2.304e-13);
+    // linear in the density (an inertia scale k multiplies it by k), as the
+    // square of the shear rate and the fourth power of the radius
+    EXPECT_NEAR(wallShearLift(4000.0, 5000.0, 2e-6) / wallShearLift(1000.0, 5000.0, 2e-6), 4.0,
+                1e-12);
+    EXPECT_NEAR(wallShearLift(1000.0, 1e4, 2e-6) / wallShearLift(1000.0, 5000.0, 2e-6), 4.0,
+                1e-12);
+    EXPECT_NEAR(wallShearLift(1000.0, 5000.0, 4e-6) / wallShearLift(1000.0, 5000.0, 2e-6), 16.0,
+                1e-12);
+}
+
 TEST(Detachment, BuoyantWeight)
 {
     // 4/3 pi (2 um)^3 1650 kg/m^3 9.81 m/s^2 = 5.424e-13 N

@@ -3,6 +3,7 @@ add_executable(lbmTests
     testConservation.cpp
     testCouette.cpp
     testImmersedBoundary.cpp
+    testInertiaScale.cpp
     testMarkedCells.cpp
     testPoiseuille.cpp
     testRestart.cpp
@@ -27,6 +28,11 @@ add_test(NAME lbm.lbmDemEndToEnd
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testLbmDem.sh $<TARGET_FILE:lbmDem>
             ${CMAKE_CURRENT_BINARY_DIR}/lbmDemEndToEnd)
 set_tests_properties(lbm.lbmDemEndToEnd PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
+add_test(NAME lbm.lbmDemInertiaScale
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testLbmDemInertiaScale.sh $<TARGET_FILE:lbmDem>
+            ${CMAKE_CURRENT_BINARY_DIR}/lbmDemInertiaScale)
+set_tests_properties(lbm.lbmDemInertiaScale PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 
 add_test(NAME lbm.lbmDemDetectors
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testLbmDemDetectors.sh $<TARGET_FILE:lbmDem>

@@ -57,6 +57,8 @@ struct Tiny
     double fineY = 5e-6;         // the fine's centre across the channel [m]
     double step = 0.0;           // time.step (dry scenes) [s]
     bool allowAbove = false;
+    double end = 1e-6;           // time.end [s]
+    double inertiaScale = 1.0;   // fluid.inertiaScale (1: left out)
 };
 
 json tinyScene(const Tiny& t)
@@ -77,11 +79,12 @@ json tinyScene(const Tiny& t)
         {"particles",
          {{{"id", 1}, {"radius", 2e-6}, {"position", {5e-6, 2e-6, 5e-6}}, {"fixed", true}},
           {{"id", 2}, {"radius", 1e-6}, {"position", {15e-6, t.fineY, 5e-6}}}}},
-        {"time", {{"end", 1e-6}}},
+        {"time", {{"end", t.end}}},
     };
     if (t.fluid)
         s["fluid"] = {{"density", 1000}, {"viscosity", 1e-6}, {"spacing", 5e-7}, {"tau", 0.8},
                       {"bodyForce", {t.g, 0.0, 0.0}}};
+    if (t.fluid && t.inertiaScale != 1.0) s["fluid"]["inertiaScale"] = t.inertiaScale;
     if (t.step > 0.0) s["time"]["step"] = t.step;
     if (t.allowAbove) s["time"]["allowStepAboveBound"] = true;
     return s;
@@ -185,6 +188,59 @@ TEST(SceneCheck, LatticeAndStepNumbersMatchHandValues)
     EXPECT_DOUBLE_EQ(n.subSteps, 2.0);
     EXPECT_NEAR(n.demStep, dt/2.0, 1e-12*dt);
     EXPECT_FALSE(hasWarning(rep, "exceeds"));
+}
+
+// The largest inertia scale of each limit (sceneCheck.h) at 5%, by hand:
+// Oseen's (3/16) Re_p k, St k, k Ma against 0.1, the start-up (k - 1) H^2 /
+// (pi^2 nu) against the end time of 1 ms, the Leighton-Acrivos wall lift
+// (k - 1) 0.576 rho (4u/H)^2 r^4 against the larger of the DLVO hold on a
+// plate plus the weight and the drag at the wall (the drag here). The scene
+// run with k = 4 has four times the Reynolds, Stokes and Mach numbers and
+// step, and the same limits
+TEST(SceneCheck, InertiaScaleLimitsMatchHandValues)
+{
+    Tiny t;
+    t.end = 1e-3;
+    const sceneCheck::Report one = check(t, "inertia1");
+    const sceneCheck::InertiaAdvice& a = one.inertia;
+    ASSERT_TRUE(a.applies);
+    const double eps = 0.05, reynolds = u*2.0*r/nu, stokes = mass/(6.0*pi*mu*r)*shear;
+    const double dt = 0.3*0.5e-6*0.5e-6/(3.0*nu), mach = u*dt/0.5e-6*std::sqrt(3.0);
+    const double startUp = H*H/(pi*pi*nu);
+    const double lift = 0.576*rhoF*std::pow(4.0*u/H, 2)*std::pow(r, 4);
+    const double hold = 2.02e-21*r/(6.0*1e-8*1e-8) + weight;
+    const double wallDrag = 1.7005*6.0*pi*mu*r*r*4.0*u/H;
+    ASSERT_GT(wallDrag, hold);
+    EXPECT_NEAR(a.byReynolds, eps/(3.0/16.0*reynolds), 1e-9*a.byReynolds);
+    EXPECT_NEAR(a.byReynolds, 106.7, 0.1);
+    EXPECT_NEAR(a.byStokes, eps/stokes, 1e-9*a.byStokes);
+    EXPECT_NEAR(a.byMach, 0.1/mach, 1e-9*a.byMach);
+    EXPECT_NEAR(a.flowStartUp, startUp, 1e-9*startUp);
+    EXPECT_NEAR(a.byStartUp, 1.0 + eps*1e-3/startUp, 1e-9*a.byStartUp);
+    EXPECT_NEAR(a.wallLift, lift, 1e-9*lift);
+    EXPECT_NEAR(a.byWallLift, 1.0 + eps*wallDrag/lift, 1e-9*a.byWallLift);
+    EXPECT_NEAR(a.largest, 1.0 + eps*1e-3/startUp, 1e-9*a.largest);
+    EXPECT_EQ(a.limit, "start-up");
+    EXPECT_FALSE(hasWarning(one, "fluid.inertiaScale"));
+
+    t.inertiaScale = 4.0;
+    const sceneCheck::Report four = check(t, "inertia4");
+    const sceneCheck::InertiaAdvice& b = four.inertia;
+    EXPECT_EQ(b.scale, 4.0);
+    EXPECT_NEAR(four.numbers.reynolds, 4.0*reynolds, 1e-9*four.numbers.reynolds);
+    EXPECT_NEAR(four.numbers.stokes, 4.0*stokes, 1e-9*four.numbers.stokes);
+    EXPECT_NEAR(four.numbers.mach, 4.0*mach, 1e-9*four.numbers.mach);
+    EXPECT_NEAR(four.numbers.latticeTimeStep, 4.0*dt, 1e-9*dt);
+    EXPECT_NEAR(four.numbers.weight, weight, 1e-9*weight);
+    for (const auto& [x, y] : {std::pair{a.byReynolds, b.byReynolds}, {a.byStokes, b.byStokes},
+                               {a.byMach, b.byMach}, {a.byStartUp, b.byStartUp},
+                               {a.byWallLift, b.byWallLift}})
+        EXPECT_NEAR(y, x, 1e-9*x);
+
+    t.inertiaScale = 8.0;
+    EXPECT_TRUE(hasWarning(check(t, "inertia8"),
+                           "fluid.inertiaScale 8 is above the largest 5.93 for the accuracy "
+                           "(the start-up limit)"));
 }
 
 TEST(SceneCheck, MachAboveTheLimitIsReportedNotRefused)

@@ -520,27 +520,38 @@ if os.path.exists(methods):
               and float(r["dx_2ms_um"]) > 2 * float(reference["dx_2ms_um"]),
               f"methodConvergence.csv: the superposition family against the reference: {r}")
 
-# The main job's resolvedDemFoam step (Allrun.compare's default) is one the
-# study measured: its set against the case's 1e-6 s moves x at 2 ms by under
-# 3% and the detachment time by under 1%, and each set runs the step its
-# name says
+# The main job's resolvedDemFoam step and inertia scale (Allrun.compare's
+# defaults, the step 4e-6 s times the scale) are ones the study measured:
+# each change against the one before it (1e-6 s to 4e-6 s, then the inertia
+# scale with its step, in both methods) moves x at 2 ms by under 3% and the
+# detachment time by under 1%, and each set runs the step and scale its name
+# says
 with open(os.path.join(os.path.dirname(STUDY), "Allrun.compare")) as f:
-    mainStep = float(re.search(r"^foamStep=(\S+)", f.read(), re.M).group(1))
+    compareScript = f.read()
+mainScale = float(re.search(r"^inertiaScale=(\S+)", compareScript, re.M).group(1))
+mainStep = 4e-6 * mainScale
 for name, (_, step, correctors) in dc.FOAM_STEP_SETS.items():
     args = dc.allrun_args(name, "attractive", 2e-3, "/tmp/out")
     check(args[args.index("-foam-step") + 1] == f"{step:g}"
           and args[args.index("-piso-correctors") + 1] == str(correctors),
           f"{name}: ../Allrun arguments {args}")
-mainSet = next((n for n, (base, step, _) in dc.FOAM_STEP_SETS.items()
-                if step == mainStep and base == dc.FOAM_WIDENED_BASES[0]), None)
-check(mainSet is not None, f"Allrun.compare's foam step {mainStep} is none of the study's "
-      f"{dc.FOAM_STEP_SETS}")
+for name, (_, k, _) in dc.INERTIA_SETS.items():
+    args = dc.allrun_args(name, "attractive", 2e-3, "/tmp/out")
+    check(args[args.index("-inertia-scale") + 1] == f"{k:g}", f"{name}: ../Allrun arguments {args}")
+stepSet = dc.FOAM_WIDENED_BASES[0] + "-step4e-06"
+mainSets = [stepSet] + ([n for n, (_, k, step) in dc.INERTIA_SETS.items()
+                         if k == mainScale and step in (None, mainStep)] if mainScale != 1 else [])
+check(stepSet in dc.FOAM_STEP_SETS and len(mainSets) == (1 if mainScale == 1 else 3),
+      f"Allrun.compare's inertia scale {mainScale} and foam step {mainStep}: the study's sets "
+      f"{mainSets}")
 pairedPath = os.path.join(STUDY, "results", "pairedDifference.csv")
-if mainSet and os.path.exists(pairedPath):
+if os.path.exists(pairedPath):
     with open(pairedPath) as f:
-        row = next((r for r in csv.DictReader(f) if r["set"] == mainSet), None)
-    check(row is not None and abs(float(row["difference_2ms"])) < 0.03
-          and abs(float(row["difference_tDetach"])) < 0.01,
-          f"pairedDifference.csv: the main job's foam step {mainSet} against 1e-6 s: {row}")
+        paired = {r["set"]: r for r in csv.DictReader(f)}
+    for name in mainSets:
+        row = paired.get(name)
+        check(row is not None and abs(float(row["difference_2ms"])) < 0.03
+              and abs(float(row["difference_tDetach"])) < 0.01,
+              f"pairedDifference.csv: the main job's {name} against its base: {row}")
 
 finish("detachment convergence analysis: all checks passed")

@@ -134,6 +134,7 @@ void Run::readScene()
         if (lbm::hasFluid(*scene_))
         {
             settings_ = lbm::readFluid(*scene_);
+            dem::scaleInertia(*scene_, settings_->inertiaScale);
             // The step is the lattice's; eq (14) applies to the DEM sub-step
             // (checked below), not to the coupled step
             scene_->run.timeStep = 0.0;
@@ -175,9 +176,10 @@ void Run::buildFluid()
     const Eigen::Vector3d& d = settings_->driveValue;
     if (settings_->drive == FluidSettings::Drive::bodyForce)
     {
-        lattice_->setAcceleration({units.accelerationToLattice(d[0]),
-                                   units.accelerationToLattice(d[1]),
-                                   units.accelerationToLattice(d[2])});
+        const Eigen::Vector3d g = settings_->fluidAcceleration();
+        lattice_->setAcceleration({units.accelerationToLattice(g[0]),
+                                   units.accelerationToLattice(g[1]),
+                                   units.accelerationToLattice(g[2])});
     }
     else if (settings_->drive == FluidSettings::Drive::pressureGradient)
     {
@@ -298,6 +300,13 @@ void Run::printStart() const
         std::printf("lbmDem: %d x %d x %d cells, %s\n", settings_->domain.nx, settings_->domain.ny,
                     settings_->domain.nz, units.summary().c_str());
         for (const std::string& note : units.warnings()) std::printf("lbmDem: %s\n", note.c_str());
+        if (settings_->inertiaScale != 1.0)
+        {
+            std::printf("lbmDem: inertia scale k = %g (fluid.inertiaScale): the fluid's and the "
+                        "particles' densities times k, nu = %.4g m^2/s divided by k; the forces "
+                        "keep their values\n",
+                        settings_->inertiaScale, units.nu * settings_->inertiaScale);
+        }
         std::printf("lbmDem: %zu particles, %ld steps of %.4g s, %d DEM sub-steps per step "
                     "(%s), output every %ld steps to %s\n",
                     system.particles().size(), steps_, dt_, coupled_->subStepsFor(),
@@ -468,6 +477,7 @@ nlohmann::json Run::summary(double wall) const
         s["lattice"] = {settings_->domain.nx, settings_->domain.ny, settings_->domain.nz};
         s["demSubSteps"] = coupled_->lastSubSteps();
         s["tau"] = settings_->units.tau;
+        s["inertiaScale"] = settings_->inertiaScale;
         s["MLUPS"] = rate(wall);
         s["maxMachNumber"] = machSeen_;
         // Fastest cell of the last state: the flow's maximum velocity

@@ -7,7 +7,7 @@ tmp<fvVectorMatrix> tUEqn
   - fvm::laplacian(nu, U)
   + coupling.penalty(U)
  ==
-    fvOptions(U)
+    drivingScale*fvOptions(U)
 );
 fvVectorMatrix& UEqn = tUEqn.ref();
 

@@ -12,10 +12,23 @@ IOdictionary transportProperties
     )
 );
 
+// The inertia scale k (inertiaScale, default 1): every density times k and
+// nu divided by k, mu kept; the fluid solved is the scaled one and the
+// particles' densities are scaled by the cloud (demCloudScaledScene)
+const scalar inertiaScale = demCloudInertiaScale(mesh);
 // Kinematic viscosity [m^2/s]; density [kg/m^3] for the SI particle forces
-// (p is kinematic, p/rho)
-const dimensionedScalar nu("nu", dimViscosity, transportProperties);
-const dimensionedScalar rho("rho", dimDensity, transportProperties);
+// (p is kinematic, p/rho): both as solved, scaled by k
+const dimensionedScalar nu
+(
+    dimensionedScalar("nu", dimViscosity, transportProperties)/inertiaScale
+);
+const dimensionedScalar rho
+(
+    dimensionedScalar("rho", dimDensity, transportProperties)*inertiaScale
+);
+// The fvOptions give the driving acceleration of the unscaled fluid: the
+// scaled one gets it divided by k, so that its force density rho g stays
+const dimensionedScalar drivingScale("drivingScale", dimless, 1/inertiaScale);
 
 Info<< "Reading field p\n" << endl;
 volScalarField p

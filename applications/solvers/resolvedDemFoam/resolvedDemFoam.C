@@ -128,7 +128,8 @@ void writeCost
     const SolverCost& cost,
     const scalar wall,
     const label steps,
-    const scalar nCells
+    const scalar nCells,
+    const scalar inertiaScale
 )
 {
     if (!Pstream::master()) return;
@@ -139,6 +140,7 @@ void writeCost
         << ",\n  \"simulatedTime_s\": " << runTime.value()
         << ",\n  \"wallTime_s\": " << wall
         << ",\n  \"cellStepsPerSecond\": " << (wall > 0 ? nCells*steps/wall : 0)
+        << ",\n  \"inertiaScale\": " << inertiaScale
         << ",\n  \"cost_s\": {";
     for (const auto& [name, seconds] : parts)
     {
@@ -180,6 +182,13 @@ int main(int argc, char *argv[])
 
         demCloud cloud(mesh);
         resolvedCoupling coupling(mesh, cloud, rho.value(), nu.value());
+        if (inertiaScale != 1)
+        {
+            Info<< "Inertia scale " << inertiaScale << " (transportProperties "
+                << "inertiaScale): the fluid's and the particles' densities "
+                << "times it, nu = " << nu.value() << " m^2/s solved; the forces "
+                << "keep their values" << nl << endl;
+        }
 
         Info<< "Solid volume " << coupling.solidVolume() << " m^3, "
             << coupling.solidVolume()/gSum(mesh.V()) << " of the box" << nl << endl;
@@ -245,7 +254,7 @@ int main(int argc, char *argv[])
                 fines::dem::chargeSince(cost.pressure, since);
             }
 
-            detectors.checkFluidEnergy(fvOptions(U) & U);
+            detectors.checkFluidEnergy(drivingScale*fvOptions(U) & U);
             fines::dem::chargeSince(cost.outputAndChecks, since);
 
             // --- The particles: forces from the flow, DEM sub-steps, new cover
@@ -273,7 +282,11 @@ int main(int argc, char *argv[])
             runTime.printExecutionTime(Info);
         }
         fines::dem::chargeSince(cost.outputAndChecks, since);
-        writeCost(runTime, cost, fines::dem::secondsSince(start), steps, nCells);
+        writeCost
+        (
+            runTime, cost, fines::dem::secondsSince(start), steps, nCells,
+            inertiaScale
+        );
 
         Info<< "End\n" << endl;
 

@@ -255,6 +255,9 @@ nlohmann::json fluidSection
     );
     const scalar nu = dimensionedScalar("nu", dimViscosity, transport).value();
     const scalar rho = dimensionedScalar("rho", dimDensity, transport).value();
+    // Every density times k, nu divided by k (src/dem/sceneFormat.md,
+    // fluid.inertiaScale)
+    const scalar inertiaScale = demCloudInertiaScale(mesh);
 
     const IOdictionary lbmDict
     (
@@ -280,6 +283,10 @@ nlohmann::json fluidSection
         {"tau", above(lbmDict, "tau", "BGK relaxation time tau [-]", 0.5, 1.0)},
         {"bodyForce", toJson(bodyForce(mesh, endTime))}
     };
+    if (transport.found("inertiaScale"))
+    {
+        fluid["inertiaScale"] = inertiaScale;
+    }
     if (lbmDict.found("vtkInterval"))
     {
         fluid["vtkInterval"] =

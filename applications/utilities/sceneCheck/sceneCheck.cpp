@@ -47,6 +47,11 @@ constexpr double minOrder = 0.5, maxOrder = 2.0;
 constexpr double assumedFluidDensity = 1000.0;
 //- Separations sampled (log-spaced) between the DLVO cut-off and its range
 constexpr int dlvoSamples = 400;
+//- Oseen's (1910) first inertial correction of the Stokes drag: F = 6 pi mu a
+//  U (1 + (3/16) Re), Re = 2 a U / nu
+constexpr double oseenCoefficient = 3.0 / 16.0;
+//- The scene's inertia matters when the largest inertia scale is below this
+constexpr double inertiaScaleWorthIt = 2.0;
 
 std::string num(double x, int digits = 3)
 {
@@ -718,6 +723,61 @@ void dislodgementNumber(const dem::ForceLaws& laws, double attractionOnPlate, Nu
     else n.heleShawLift = n.retainingForce = n.dislodgement = nan;
 }
 
+//- The largest inertia scale k each limit of sceneCheck.h allows for the
+//  accuracy, from the scene's numbers (those of its own k) taken back to k = 1
+InertiaAdvice inertiaAdvice(const dem::Scene& scene, const Options& options, double k,
+                            double attractionOnPlate, const Numbers& n)
+{
+    InertiaAdvice a;
+    a.scale = k;
+    a.applies = n.hasFluid && n.hasFlow && n.dynamicViscosity > 0.0;
+    if (!a.applies) return a;
+    const double eps = options.accuracy;
+    const double nu = n.kinematicViscosity * k, rho = n.fluidDensity / k;
+    a.flowStartUp = n.channelHeight * n.channelHeight / (pi * pi * nu);
+    a.wallLift = colloid::wallShearLift(rho, 4.0 * n.velocity / n.channelHeight, n.fineRadius);
+    const double hold = attractionOnPlate + (scene.laws.gravity ? n.weight : 0.0);
+    a.byReynolds = eps / (oseenCoefficient * n.reynolds / k);
+    a.byStokes = eps / (n.stokes / k);
+    a.byMach = n.maxMach / (n.mach / k);
+    a.byStartUp = 1.0 + eps * scene.run.endTime / a.flowStartUp;
+    a.byWallLift = 1.0 + eps * std::max(hold, n.wallDrag) / a.wallLift;
+    const std::pair<double, const char*> limits[] = {{a.byReynolds, "Reynolds"},
+                                                     {a.byStokes, "Stokes"},
+                                                     {a.byMach, "Mach"},
+                                                     {a.byStartUp, "start-up"},
+                                                     {a.byWallLift, "wall lift"}};
+    a.largest = inf;
+    for (const auto& [bound, name] : limits)
+    {
+        if (bound < a.largest)
+        {
+            a.largest = bound;
+            a.limit = name;
+        }
+    }
+    a.largest = std::max(1.0, a.largest);
+    std::ostringstream t;
+    t << "k up to " << num(a.largest) << " (set by the " << a.limit << " limit) keeps the error "
+      << "of the scaled inertia within " << num(100.0 * eps) << "%";
+    if (a.largest < inertiaScaleWorthIt) t << ": the scene's inertia matters, keep k = 1";
+    t << "; the scene runs k = " << num(k) << ".";
+    a.text = t.str();
+    return a;
+}
+
+//- The inertia scale of the scene's fluid section as given (1 without one;
+//  lbm::readFluid checks it)
+double sceneInertiaScale(const dem::Scene& scene)
+{
+    if (!lbm::hasFluid(scene)) return 1.0;
+    const nlohmann::json& fluid = scene.document["fluid"];
+    if (!fluid.is_object() || !fluid.contains("inertiaScale") || !fluid["inertiaScale"].is_number())
+        return 1.0;
+    const double k = fluid["inertiaScale"].get<double>();
+    return k >= 1.0 && std::isfinite(k) ? k : 1.0;
+}
+
 //- The DEM step bounds of the system as the solvers build it, and the step
 //  and sub-steps they take
 void demStepBounds(const dem::Scene& scene, const Lattice& lattice, Numbers& n)
@@ -992,8 +1052,13 @@ std::vector<Resolution> resolutions(const Options& options, const Lattice& latti
 
 } // namespace
 
-Report checkScene(const dem::Scene& scene, const Options& options)
+Report checkScene(const dem::Scene& given, const Options& options)
 {
+    // The scene as it runs: its inertia scale applied to the particles and
+    // gravity (the fluid's part is lbm::readFluid's)
+    const double k = sceneInertiaScale(given);
+    dem::Scene scene = given;
+    dem::scaleInertia(scene, k);
     Report report;
     report.scene = scene.file;
     report.options = options;
@@ -1010,6 +1075,13 @@ Report checkScene(const dem::Scene& scene, const Options& options)
     dislodgementNumber(laws, attractionOnPlate, n);
     demStepBounds(scene, lattice, n);
     report.warnings = runWarnings(scene, lattice, n);
+    report.inertia = inertiaAdvice(scene, options, k, attractionOnPlate, n);
+    if (report.inertia.applies && k > report.inertia.largest)
+    {
+        report.warnings.push_back("fluid.inertiaScale " + num(k) + " is above the largest "
+                                  + num(report.inertia.largest) + " for the accuracy (the "
+                                  + report.inertia.limit + " limit)");
+    }
 
     report.verdicts.push_back(brownianVerdict(laws, options, n));
     report.verdicts.push_back(gravityVerdict(laws, n));
@@ -1158,6 +1230,23 @@ std::string markdown(const Report& report)
         s << "\n## Moving contact for " << 100.0 * report.options.accuracy << "% accuracy\n\n"
           << report.movingContact.text << " Source: " << report.movingContact.source << ".\n";
     }
+    if (report.inertia.applies)
+    {
+        const InertiaAdvice& a = report.inertia;
+        s << "\n## Inertia scale for " << 100.0 * report.options.accuracy << "% accuracy\n\n"
+          << a.text << " Each limit at k = 1 (sceneCheck.h):\n\n"
+          << "| limit | largest k | from |\n| --- | --- | --- |\n"
+          << "| Reynolds | " << num(a.byReynolds) << " | (3/16) Re_p k (Oseen) |\n"
+          << "| Stokes | " << num(a.byStokes) << " | St k |\n"
+          << "| Mach | " << num(a.byMach) << " | k Ma against fluid.maxMach |\n"
+          << "| start-up | " << num(a.byStartUp)
+          << " | (k - 1) H^2/(pi^2 nu), H^2/(pi^2 nu) = " << num(a.flowStartUp)
+          << " s, against the end time (a steady answer: the run k "
+          << "times longer instead) |\n"
+          << "| wall lift | " << num(a.byWallLift)
+          << " | (k - 1) 0.576 rho (4u/H)^2 r_s^4 (Leighton and Acrivos 1985) = (k - 1) "
+          << num(a.wallLift) << " N, against the larger of the hold and the drag at the wall |\n";
+    }
     if (!report.warnings.empty())
     {
         s << "\n## Warnings\n\n";
@@ -1197,6 +1286,21 @@ nlohmann::json toJson(const Report& report)
                                    {"note", r.note}});
     }
     j["warnings"] = report.warnings;
+    if (report.inertia.applies)
+    {
+        const InertiaAdvice& a = report.inertia;
+        j["inertia"] = {{"scale", a.scale},
+                        {"largest", jsonNumber(a.largest)},
+                        {"limit", a.limit},
+                        {"byReynolds", jsonNumber(a.byReynolds)},
+                        {"byStokes", jsonNumber(a.byStokes)},
+                        {"byMach", jsonNumber(a.byMach)},
+                        {"byStartUp", jsonNumber(a.byStartUp)},
+                        {"byWallLift", jsonNumber(a.byWallLift)},
+                        {"flowStartUp_s", jsonNumber(a.flowStartUp)},
+                        {"wallLift_N", jsonNumber(a.wallLift)},
+                        {"advice", a.text}};
+    }
     if (report.movingContact.applies)
         j["movingContact"] = {{"advice", report.movingContact.text},
                               {"source", report.movingContact.source}};

@@ -56,6 +56,29 @@
 //                      above one cell and h_N: at the start the smallest gap
 //                      of a free particle; attraction (DLVO, gravity) that can
 //                      close the gaps keeps it on
+//
+// The inertia scale (fluid.inertiaScale, k): every density times k, nu divided
+// by k. The numbers above are those of the scene as it runs (its k
+// applied); the largest k for the requested accuracy eps is the smallest of
+//   Reynolds           (3/16) Re_p k <= eps: Oseen's (1910) first inertial
+//                      correction of the Stokes drag, Re_p at the peak
+//                      velocity (an upper bound)
+//   Stokes             St k <= eps: the particle's lag behind the flow
+//   Mach               the lattice Mach number k Ma <= fluid.maxMach
+//   start-up           (k - 1) t_f <= eps t_end, t_f = H^2 / (pi^2 nu): a flow
+//                      started from rest develops k times slower, and the
+//                      fines' history lags by a multiple of (k - 1) t_f
+//                      (measured on the detachment: 12 us (k - 1), 0.3 t_f);
+//                      a steady answer read at the end needs the run k
+//                      times longer instead
+//   wall lift          (k - 1) F_L <= eps max(F_hold, F_wall drag), F_L the
+//                      inertial lift of Leighton and Acrivos (1985) on the
+//                      fine at the wall in the wall shear 4 u / H, F_hold the
+//                      DLVO attraction on a plate plus the buoyant weight:
+//                      the lift grows with k against the forces that hold
+//                      and drive the fine
+// each at k = 1 (the scene's numbers divided by its k). The scene's inertia
+// matters when the largest k is below 2.
 #pragma once
 
 #include "dem/scene.h"
@@ -160,6 +183,26 @@ struct Numbers
     double subSteps = 0.0;
 };
 
+//- How far the scene's inertia can be scaled (fluid.inertiaScale)
+struct InertiaAdvice
+{
+    //- A fluid with a flow: the limits below apply
+    bool applies = false;
+    //- The scene's k
+    double scale = 1.0;
+    //- H^2 / (pi^2 nu) at k = 1 [s]
+    double flowStartUp = 0.0;
+    //- Leighton and Acrivos's lift on the fine at the wall at k = 1 [N]
+    double wallLift = 0.0;
+    //- The largest k each limit allows for the accuracy
+    double byReynolds = 0.0, byStokes = 0.0, byMach = 0.0, byStartUp = 0.0, byWallLift = 0.0;
+    //- The smallest of them, at least 1, and the limit that sets it
+    double largest = 1.0;
+    std::string limit;
+    //- The advice in words
+    std::string text;
+};
+
 struct Report
 {
     std::string scene;
@@ -173,6 +216,7 @@ struct Report
     std::vector<std::string> warnings;
     //- For a free particle that starts within a cell of a surface
     MovingContactAdvice movingContact;
+    InertiaAdvice inertia;
     Options options;
 };
 

@@ -4,8 +4,9 @@
 Usage: sceneCheckTable.py NAME=path/to/sceneCheck.json [NAME=...]
 
 Columns: the main numbers (Pe eq (25), Bo eq (24), dislodgement eq (27),
-Re_p, St, lattice Mach, cells per diameter, the DEM step bounds and sub-steps)
-and the advice for each physics (keep / can be switched off / missing / off),
+Re_p, St, lattice Mach, cells per diameter, the DEM step bounds and sub-steps),
+the advice for each physics (keep / can be switched off / missing / off), the
+cells per diameter and the largest inertia scale for the accuracy,
 so that a tutorial's runs can be compared at a glance; the full report of one
 run says what each number means.
 """
@@ -33,7 +34,8 @@ def main(args):
             ("eq (14) [s]", "contactBound_s"), ("lub. bound [s]", "lubricationBound_s"),
             ("DEM sub-steps", "subSteps")]
     physics = ["Brownian motion", "gravity", "DLVO", "lubrication"]
-    head = ["run"] + [c[0] for c in cols] + physics + ["cpd for the accuracy"]
+    head = ["run"] + [c[0] for c in cols] + physics + ["cpd for the accuracy",
+                                                       "inertia scale up to"]
     print("| " + " | ".join(head) + " |")
     print("|" + " --- |" * len(head))
     for arg in args:
@@ -46,6 +48,8 @@ def main(args):
         res = "; ".join(f"{r['method']} {fmt(r['cellsPerDiameterNeeded'])}"
                         for r in j.get("resolution", []))
         row.append(res or "n/a")
+        inertia = j.get("inertia")
+        row.append(f"{fmt(inertia['largest'])} ({inertia['limit']})" if inertia else "n/a")
         print("| " + " | ".join(row) + " |")
     return 0
 

@@ -32,7 +32,7 @@ Eigen::Vector3d FluidSettings::drivingForceDensity() const
     switch (drive)
     {
     case Drive::bodyForce:
-        return units.rho * driveValue;
+        return physicalDensity() * driveValue;
     case Drive::pressureGradient:
         return -driveValue;
     case Drive::none:
@@ -50,9 +50,7 @@ PeakVelocityEstimate poiseuilleEstimate(const dem::Scene& scene, const FluidSett
 {
     PeakVelocityEstimate e;
     if (s.drive == FluidSettings::Drive::none) return e;
-    const Eigen::Vector3d g = s.drive == FluidSettings::Drive::bodyForce
-                                  ? s.driveValue
-                                  : Eigen::Vector3d(-s.driveValue / s.units.rho);
+    const Eigen::Vector3d g = s.fluidAcceleration();
     const Eigen::Vector3d length = scene.box.length();
     double gAlong = 0.0, H = 0.0;
     bool wall = false, periodic = false;
@@ -129,6 +127,19 @@ void readCollision(const SceneSection& f, FluidSettings& s)
     }
 }
 
+//- fluid.inertiaScale, k >= 1 (1 without the key)
+double readInertiaScale(const SceneSection& f)
+{
+    const double k = f.number("inertiaScale", "inertia scale k [-]", 1.0);
+    if (!(k >= 1.0) || !std::isfinite(k))
+    {
+        f.fail("inertiaScale", "must be a finite number >= 1 (every density times k, the "
+                               "viscosity nu divided by k), got "
+                                   + format(k));
+    }
+    return k;
+}
+
 } // namespace
 
 FluidSettings readFluid(const dem::Scene& scene)
@@ -142,10 +153,11 @@ FluidSettings readFluid(const dem::Scene& scene)
     const SceneSection f = root.section("fluid");
     f.allowOnly({"density", "viscosity", "spacing", "tau", "bodyForce", "pressureGradient",
                  "solidCollision", "solidWeighting", "collision", "magic", "maxMach", "vtkInterval",
-                 "demSubSteps", "driveOnParticles"});
+                 "demSubSteps", "driveOnParticles", "inertiaScale"});
     FluidSettings s;
     const double rho = f.positive("density", "fluid density [kg/m^3]");
     const double nu = f.positive("viscosity", "kinematic viscosity nu [m^2/s]");
+    s.inertiaScale = readInertiaScale(f);
     const double dx = f.positive("spacing", "lattice spacing dx [m]");
     const double tau = f.number("tau", "relaxation time tau (BGK; TRT's tau+) [-]");
     if (!(tau > 0.5) || !std::isfinite(tau))
@@ -156,7 +168,8 @@ FluidSettings readFluid(const dem::Scene& scene)
     }
     try
     {
-        s.units = LatticeUnits::fromRelaxationTime(dx, nu, tau, rho);
+        s.units =
+            LatticeUnits::fromRelaxationTime(dx, nu / s.inertiaScale, tau, rho * s.inertiaScale);
     }
     catch (const std::invalid_argument& e)
     {
@@ -250,7 +263,8 @@ FluidSettings readFluid(const dem::Scene& scene)
                         + format(peak.velocity) + " m/s (g = " + format(peak.acceleration)
                         + " m/s^2, H = " + format(peak.gap) + " m), has the lattice Mach number "
                         + format(peak.mach) + ", above fluid.maxMach = " + format(s.maxMach)
-                        + ": lower the force, or lower tau or the spacing");
+                        + ": lower the force, or lower tau or the spacing"
+                        + (s.inertiaScale > 1.0 ? ", or fluid.inertiaScale" : ""));
     }
 
     if (scene.run.timeStep > 0.0 && std::abs(scene.run.timeStep - s.units.dt) > 1e-9 * s.units.dt)

@@ -42,11 +42,22 @@ struct FluidSettings
     int demSubSteps = 0;
     //- The driving pressure gradient acts on the particles' volume too
     bool driveOnParticles = true;
+    //- k of fluid.inertiaScale: every density times k, so units carry rho k
+    //  and nu / k (mu kept) and the lattice step is k times longer; the forces
+    //  keep their values (dem::scaleInertia does the particles' part)
+    double inertiaScale = 1.0;
 
-    //- -grad p standing behind the drive [N/m^3]: rho g for a body force,
-    //  -dp/dx for a pressure gradient, zero without a drive. The force density
-    //  on the fluid, and (with driveOnParticles) the force per particle volume.
+    //- The fluid's density as the scene gives it, before the inertia scale
+    //  [kg/m^3]
+    double physicalDensity() const { return units.rho / inertiaScale; }
+    //- -grad p standing behind the drive [N/m^3]: rho g for a body force
+    //  (rho unscaled), -dp/dx for a pressure gradient, zero without a drive.
+    //  The force density on the fluid, and (with driveOnParticles) the force
+    //  per particle volume.
     Eigen::Vector3d drivingForceDensity() const;
+    //- The acceleration the drive gives the (scaled) fluid [m/s^2]:
+    //  drivingForceDensity / (rho k), g / k for a body force
+    Eigen::Vector3d fluidAcceleration() const { return drivingForceDensity() / units.rho; }
 };
 
 //- Whether the scene has a "fluid" section (lbmDem runs DEM only without one)

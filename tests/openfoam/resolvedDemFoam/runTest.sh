@@ -14,7 +14,8 @@
 #                   phi = 0.027, 0.064, 0.125, 0.216: K within 8% of Zick & Homsy
 #   settlingSphere  free sphere in a periodic box: terminal velocity within 5%
 #                   of the array prediction, at steps below and far above the
-#                   particle relaxation time
+#                   particle relaxation time, and with every density times 4
+#                   (transportProperties inertiaScale)
 #   spinningSphere  free sphere spinning in fluid at rest: spin-down rate within
 #                   10% of Kirchhoff's torque -8 pi mu a^3 omega
 #   parallel        serial against decomposePar + mpirun -np 2 + reconstructPar:
@@ -75,6 +76,10 @@ settlingSphere)
     # (the implicit drag)
     "$python" "$here/settlingSphere.py" "$work" --maxDeltaT 5e-7 --tolerance 0.05
     "$python" "$here/settlingSphere.py" "$work" --maxDeltaT 2e-5 --tolerance 0.05
+    # every density times 4 and nu divided by 4, at the step of 5e-7 s's
+    # diffusion number: the same terminal velocity (the forces kept)
+    "$python" "$here/settlingSphere.py" "$work" --maxDeltaT 2e-6 --inertiaScale 4 \
+        --tolerance 0.05
     ;;
 spinningSphere)
     "$python" "$here/spinningSphere.py" "$work" --tolerance 0.1

@@ -201,6 +201,25 @@ for _name, (_base, _step, _n) in FOAM_STEP_SETS.items():
     SETS[_name] = SETS[_base]
     TANGENTIAL_CUTOFF[_name] = TANGENTIAL_CUTOFF[_base]
     WIDENED_GAP[_name] = WIDENED_GAP[_base]
+# No more inertia than the scene needs: the reference family's 8-cell level,
+# unshifted, with every density times k and nu divided by k (../Allrun
+# -inertia-scale; the lattice step k times longer, the forces kept), and
+# resolvedDemFoam's own calibration (paired with its 4 us step) with k = 2
+# and 4 at a step k times longer (its diffusion bound moves with nu; maxCo
+# 0.5 holds 16 us to about 1e-5 s) and at 4 us. name: (base, k,
+# resolvedDemFoam's step or None)
+INERTIA_SETS = {f"{CALIBRATED_BASES[0]}-inertia{k:g}": (CALIBRATED_BASES[0], k, None)
+                for k in (2, 4, 8, 16, 25)}
+INERTIA_SETS.update({f"{FOAM_WIDENED_BASES[0]}-inertia{k:g}-step{step:g}":
+                     (f"{FOAM_WIDENED_BASES[0]}-step4e-06", k, step)
+                     for k, step in ((2, 8e-6), (4, 1.6e-5), (2, 4e-6), (4, 4e-6))})
+for _name, (_base, _k, _step) in INERTIA_SETS.items():
+    SETS[_name] = SETS[_base]
+    TANGENTIAL_CUTOFF[_name] = TANGENTIAL_CUTOFF[_base]
+    if _base in WIDENED_GAP:
+        WIDENED_GAP[_name] = WIDENED_GAP[_base]
+    if _step is not None:
+        FOAM_STEP_SETS[_name] = (_base, _step, 4)
 # The partial cells' superposition operator (trtSP: ../Allrun
 # -solid-collision superposition, in place of the bounce-back of the
 # non-equilibrium part) with the reference family's law at the pocket study's
@@ -291,7 +310,8 @@ def set_settings(name):
             "normalGapOffset": WIDENED_GAP.get(name, (None, None))[1],
             "pocketDeficit": POCKET_DEFICIT.get(name),
             "foamStep": FOAM_STEP_SETS.get(name, (None, None, None))[1],
-            "pisoCorrectors": FOAM_STEP_SETS.get(name, (None, None, None))[2]}
+            "pisoCorrectors": FOAM_STEP_SETS.get(name, (None, None, None))[2],
+            "inertiaScale": INERTIA_SETS.get(name, (None, 1, None))[1]}
 
 
 def dem_substeps(name, run):
@@ -329,6 +349,8 @@ def allrun_args(name, run, end, output):
     if s["foamStep"] is not None:
         args += ["-foam-step", f"{s['foamStep']:g}", "-piso-correctors",
                  str(s["pisoCorrectors"])]
+    if s["inertiaScale"] != 1:
+        args += ["-inertia-scale", f"{s['inertiaScale']:g}"]
     return args
 
 
@@ -911,9 +933,11 @@ def speed_accuracy_rows(rows, referenceRows, methodRows, run):
             scatter[r["method"]][int(r["cells"])] = \
                 2.0 * float(r["phaseStd_2ms_um"]) / float(r["dx_2ms_um"])
     # The reference's own law (or a model without the cut-off), or a family
-    # whose own convergence reaches the reference: another setting is
-    # charted, but sceneCheck does not advise it, since its error may be one
-    # bias cancelling another
+    # whose own convergence reaches the reference, at the scene's own
+    # inertia: another setting is charted, but sceneCheck does not advise
+    # it, since its error may be one bias cancelling another (a scaled
+    # inertia's delayed start shortens x at 2 ms, which the 8-cell lattice
+    # overestimates)
     law = set_settings(BASES[0])["tangentialCutoff"]
     reaching = reaching_families(methodRows, converged[FINES[0]],
                                  float(refs[FINES[0]]["uncertainty_um"]))
@@ -921,9 +945,10 @@ def speed_accuracy_rows(rows, referenceRows, methodRows, run):
     for base, runs_ in settings.items():
         s = {k: v for k, v in set_settings(base).items() if not k.startswith("shift")}
         out.append({"set": base, "run": run, **s, "phases": len(runs_),
-                    "advised": int(base in reaching or (s["tangentialCutoff"] in (None, law)
-                                                        and s["normalGapOffset"] is None
-                                                        and s["pocketDeficit"] is None)),
+                    "advised": int(s["inertiaScale"] == 1 and (
+                        base in reaching or (s["tangentialCutoff"] in (None, law)
+                                             and s["normalGapOffset"] is None
+                                             and s["pocketDeficit"] is None))),
                     "wall_s": round(sum(w for _, w in runs_) / len(runs_), 1),
                     "error_2ms": round(max(e for e, _ in runs_), 4),
                     "phaseNoise": round(phase_scatter(scatter[s["method"]], s["cells"])
@@ -940,10 +965,12 @@ def plot_speed_accuracy(rows, path):
     marker = {"trt": "o", "bgk": "s", "trtFP": "^", "trtSP": "v"}
     for r in rows:
         widened = r.get("normalGapOffset") not in (None, "") and r["collision"] == "trt"
+        scaled = float(r.get("inertiaScale") or 1) != 1
         colour = "C1" if r["method"] == "foam" else ("C0" if r["lubrication"] == "corrected"
                                                      else "C3")
         ax.errorbar(r["wall_s"], max(r["error_2ms"], 1e-3), yerr=[[0.0], [r["phaseNoise"]]],
-                    fmt="D" if widened else marker.get(r["collision"], "o"), color=colour,
+                    fmt="*" if scaled else "D" if widened else marker.get(r["collision"], "o"),
+                    color=colour,
                     ms=7, capsize=2, lw=0.8, mfc=colour if r["advised"] else "none")
         ax.annotate(r["set"], (r["wall_s"], max(r["error_2ms"], 1e-3)), fontsize=6,
                     xytext=(4, 3), textcoords="offset points")
@@ -958,7 +985,7 @@ def plot_speed_accuracy(rows, path):
     ax.set_ylabel("|x(2 ms) - reference| / reference")
     ax.set_title("Detachment (attractive): error against cost\n"
                  "o TRT, s BGK, ^ TRT fixed permeability, D TRT widened-gap normal form, "
-                 "v TRT superposition;\nblue corrected, red eq (23), orange resolvedDemFoam; "
+                 "v TRT superposition, * inertia scale k > 1;\nblue corrected, red eq (23), orange resolvedDemFoam; "
                  "bar: a one-phase run's grid-phase scatter;\nhollow: not advised (another "
                  "law whose family does not reach the reference, or one fitted on this scene)",
                  fontsize=8)
@@ -1447,6 +1474,7 @@ PAIRS = ([(c, c.replace("-tangential0.15", "")) for c in CALIBRATED_BASES]
          + [(c, c.replace("-tangential0.15", "")) for c in FOAM_CALIBRATED]
          + [(FOAM_WIDENED[0], "foam-corrected-8-tangential0.15")]
          + [(c, base) for c, (base, _, _) in FOAM_STEP_SETS.items()]
+         + [(c, base) for c, (base, _, step) in INERTIA_SETS.items() if step is None]
          + [(c, c.replace("-tangential0.3", "")) for c in PAIR_TANGENTIAL_BASES])
 
 
