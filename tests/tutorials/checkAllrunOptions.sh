@@ -42,14 +42,16 @@ case "$tutorial" in
         refuse "-solid-weighting takes nobleTorczynski, fixedPermeability or nobleTorczynskiTau1, not 'x'" \
             -solid-weighting x
         refuse "-solid-collision takes bounceBackNonEquilibrium or superposition, not 'x'" \
-            -solid-collision x ;;
+            -solid-collision x
+        refuse "-inertia-scale takes a number >= 1, not '0.5'" -inertia-scale 0.5 ;;
     liberation)
         refuse "-collision takes bgk or trt, not 'mrt'" -collision mrt
         refuse "-solid-weighting takes nobleTorczynski, fixedPermeability or nobleTorczynskiTau1, not 'x'" \
             -solid-weighting x
         refuse "-solid-collision takes bounceBackNonEquilibrium or superposition, not 'x'" \
             -solid-collision x
-        refuse "-lubrication takes paper or corrected, not 'none'" -lubrication none ;;
+        refuse "-lubrication takes paper or corrected, not 'none'" -lubrication none
+        refuse "-inertia-scale takes a number >= 1, not 'x'" -inertia-scale x ;;
     dislodgement)
         refuse "-lattice takes paper or recommended, not 'bgk'" -lattice bgk
         refuse "Usage" -tau 1 ;;

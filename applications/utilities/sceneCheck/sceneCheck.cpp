@@ -766,16 +766,15 @@ InertiaAdvice inertiaAdvice(const dem::Scene& scene, const Options& options, dou
     return a;
 }
 
-//- The inertia scale of the scene's fluid section as given (1 without one;
-//  lbm::readFluid checks it)
+//- The inertia scale of the scene's fluid section as given (1 without one);
+//  lbm::readFluid (describeFluid) refuses one that is not a number >= 1
 double sceneInertiaScale(const dem::Scene& scene)
 {
     if (!lbm::hasFluid(scene)) return 1.0;
     const nlohmann::json& fluid = scene.document["fluid"];
-    if (!fluid.is_object() || !fluid.contains("inertiaScale") || !fluid["inertiaScale"].is_number())
-        return 1.0;
-    const double k = fluid["inertiaScale"].get<double>();
-    return k >= 1.0 && std::isfinite(k) ? k : 1.0;
+    const bool given =
+        fluid.is_object() && fluid.contains("inertiaScale") && fluid["inertiaScale"].is_number();
+    return given ? fluid["inertiaScale"].get<double>() : 1.0;
 }
 
 //- The DEM step bounds of the system as the solvers build it, and the step
