@@ -11,6 +11,7 @@ add_library(finesDem SHARED
     scene.cpp
     sceneFile.cpp
     sceneWriter.cpp
+    implicitLubrication.cpp
     subSteps.cpp
 )
 target_include_directories(finesDem PUBLIC

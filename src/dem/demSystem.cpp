@@ -191,7 +191,7 @@ double DemSystem::contactStepBound(double lambda) const
 double DemSystem::lubricationStepBound() const
 {
     double bound = std::numeric_limits<double>::infinity();
-    if (!laws_.lubrication) return bound;
+    if (!laws_.lubrication || laws_.lubrication->implicit) return bound;
     const colloid::LubricationParameters& lp = laws_.lubrication->parameters;
     if (!(lp.innerCutoff < lp.outerRange)) return bound;
     double rMax = 0.0;
@@ -239,6 +239,14 @@ std::string DemSystem::stepBoundText(double lambda) const
     return s.str();
 }
 
+Vector3 DemSystem::separation(const NeighbourPair& pair, const Vector3& length) const
+{
+    const Particles& P = particles_;
+    return pair.shifted ? Vector3(P.position[pair.j] + NeighbourList::shift(pair, length)
+                                  - P.position[pair.i])
+                        : Vector3(P.position[pair.j] - P.position[pair.i]);
+}
+
 Vector3 DemSystem::wrappedPosition(std::size_t p) const
 {
     Vector3 x = particles_.position[p];
@@ -263,7 +271,10 @@ Vector3 DemSystem::unwrappedPosition(std::size_t p) const
 
 Vector3 DemSystem::totalForce(std::size_t p) const
 {
-    return internalForce_[p] + particles_.externalForce[p];
+    // The implicit lubrication is solved in the kicks, not summed with the
+    // other forces: its record is the force at the current velocities
+    const Vector3 sum = internalForce_[p] + particles_.externalForce[p];
+    return implicitLubrication() ? Vector3(sum + particles_.lubricationForce[p]) : sum;
 }
 
 double DemSystem::kineticEnergy() const
@@ -291,6 +302,11 @@ void DemSystem::prepare()
     if (forcesReady_) return;
     rebuildNeighbours();
     computeForces(0.0, false);
+    if (implicitLubrication())
+    {
+        listLubricatedGaps();
+        recordImplicitLubrication();
+    }
     forcesReady_ = true;
     // The ledger starts here, and again after particles were added
     resetEnergyLedger();
@@ -300,16 +316,18 @@ void DemSystem::step(double dt)
 {
     prepare();
 
-    // First half kick and drift in one pass, which also finds how far the
-    // particles have moved since the neighbour list was built
+    // A restored state lists its gaps anew (they are not saved)
+    if (implicitLubrication() && !gapsListed_) listLubricatedGaps();
+
+    // First half kick and drift, which also finds how far the particles have
+    // moved since the neighbour list was built
     stepWork_ = stepGrossWork_ = 0.0;
-    // The kicks without the ledger's terms of absent laws (no loads of
+    // The drift without the ledger's terms of absent laws (no loads of
     // arrays that stay zero)
     const bool gravity = laws_.gravity.has_value(), dlvo = laws_.dlvo.has_value();
-    const double moved2 =
-        gravity
-            ? (dlvo ? firstKick<true, true>(0.5 * dt, dt) : firstKick<true, false>(0.5 * dt, dt))
-            : (dlvo ? firstKick<false, true>(0.5 * dt, dt) : firstKick<false, false>(0.5 * dt, dt));
+    kick(0.5 * dt);
+    const double moved2 = gravity ? (dlvo ? drift<true, true>(dt) : drift<true, false>(dt))
+                                  : (dlvo ? drift<false, true>(dt) : drift<false, false>(dt));
     if (anyApplied_) stepWork_ += appliedWork(dt, stepGrossWork_);
     if (moved2 > 0.25 * neighbours_.skin() * neighbours_.skin())
     {
@@ -317,6 +335,7 @@ void DemSystem::step(double dt)
     }
     const double wallPowerBefore = wallPower_;
     computeForces(dt, true);
+    if (implicitLubrication()) listLubricatedGaps();
     // Moving walls are sources: their work over the step by the trapezoidal
     // rule on their power (zero with walls at rest)
     const double wallWork = 0.5 * dt * (wallPowerBefore + wallPower_);
@@ -325,8 +344,16 @@ void DemSystem::step(double dt)
         stepWork_ += wallWork;
         stepGrossWork_ += std::abs(wallWork);
     }
-    if (dlvo) secondKick<true>(0.5 * dt, dt);
-    else secondKick<false>(0.5 * dt, dt);
+    if (dlvo) secondHalfDlvoWork(dt);
+    kick(0.5 * dt);
+    if (implicitLubrication())
+    {
+        // The implicit lubrication's wall power at the step's end, over the
+        // step
+        const double lubricationWallWork = dt * recordImplicitLubrication();
+        stepWork_ += lubricationWallWork;
+        stepGrossWork_ += std::abs(lubricationWallWork);
+    }
 
     ledger_.sourceWork += stepWork_;
     ledger_.grossWork += stepGrossWork_;
@@ -355,10 +382,7 @@ void DemSystem::measureContacts()
     for (const NeighbourPair& pair : neighbours_.pairs())
     {
         const double ri = P.radius[pair.i], rj = P.radius[pair.j];
-        const Vector3 d = pair.shifted
-                              ? Vector3(P.position[pair.j] + NeighbourList::shift(pair, length)
-                                        - P.position[pair.i])
-                              : Vector3(P.position[pair.j] - P.position[pair.i]);
+        const Vector3 d = separation(pair, length);
         const double sum = ri + rj;
         if (d.squaredNorm() >= sum * sum) continue;
         const double overlap = sum - d.norm();
@@ -422,41 +446,65 @@ void DemSystem::rebuildNeighbours()
     }
 }
 
-template<bool Gravity, bool Dlvo>
-double DemSystem::firstKick(double dt, double drift)
+void DemSystem::kick(double dt)
 {
     // eqs (11)-(12): m a + c_t v = sum F, I alpha + c_r omega = sum T. Fixed
     // particles never move, whatever the force (a non-finite fluid force on
     // one must not turn its state into NaN).
-    //
+    const double ct = laws_.translationalDamping;
+    const double cr = laws_.rotationalDamping;
+    Particles& P = particles_;
+    for (std::size_t p = 0; p < P.size(); ++p)
+    {
+        if (inverseMass_[p] == 0.0) continue; // fixed or translation-locked
+        Vector3& v = P.velocity[p];
+        v += dt * inverseMass_[p] * (internalForce_[p] + P.externalForce[p] - ct * v);
+    }
+    if (!lockRotation_)
+    {
+        for (std::size_t p = 0; p < P.size(); ++p)
+        {
+            if (inverseInertia_[p] == 0.0) continue; // fixed or rotation-locked
+            Vector3& w = P.angularVelocity[p];
+            w += dt * inverseInertia_[p] * (internalTorque_[p] + P.externalTorque[p] - cr * w);
+        }
+    }
+    if (!implicitLubrication()) return;
+    const ImplicitLubrication::Result solve =
+        implicitLubrication_.kick(*laws_.lubrication, lubricatedGaps_, inverseMass_,
+                                  inverseInertia_, !lockRotation_, box_.wallVelocity, dt, P);
+    if (!solve.converged)
+    {
+        std::ostringstream msg;
+        msg << "the implicit lubrication did not converge in " << solve.iterations
+            << " conjugate-gradient iterations at t = " << time_ << " s (step " << steps_ << ", "
+            << lubricatedGaps_.size() << " gaps, half kick " << dt << " s)";
+        throw SimulationError(msg.str());
+    }
+}
+
+template<bool Gravity, bool Dlvo>
+double DemSystem::drift(double drift)
+{
     // The ledger's work in the step of the forces that are sources, with the
     // mid-step velocity v(n+1/2) = the drift: external (coupling) and gravity
     // are constant over the step, so F . v dt is their exact work; DLVO is
     // integrated by the trapezoidal rule, half of it with the force at the
-    // start (here) and half with the force at the end (secondKick)
-    const double ct = laws_.translationalDamping;
-    const double cr = laws_.rotationalDamping;
+    // start (here) and half with the force at the end (secondHalfDlvoWork)
     Particles& P = particles_;
     const std::vector<Vector3>& built = neighbours_.positionsAtBuild();
     double moved2 = 0.0, work = 0.0, gross = 0.0;
     for (std::size_t p = 0; p < P.size(); ++p)
     {
-        if (inverseMass_[p] == 0.0)
-        {
-            if (P.fixed[p]) continue;
-            // a locked translation: towed at its start velocity
-            P.position[p] += drift * P.velocity[p];
-            moved2 = std::max(moved2, (P.position[p] - built[p]).squaredNorm());
-            continue;
-        }
-        Vector3& v = P.velocity[p];
-        v += dt * inverseMass_[p] * (internalForce_[p] + P.externalForce[p] - ct * v);
-        P.position[p] += drift * v;
+        if (P.fixed[p]) continue;
+        // A locked translation is towed at its start velocity
+        P.position[p] += drift * P.velocity[p];
         moved2 = std::max(moved2, (P.position[p] - built[p]).squaredNorm());
+        if (inverseMass_[p] == 0.0) continue;
         Vector3 source = P.externalForce[p];
         if constexpr (Gravity) source += buoyantWeight_[p];
         if constexpr (Dlvo) source += 0.5 * P.dlvoForce[p];
-        const double w = drift * source.dot(v);
+        const double w = drift * source.dot(P.velocity[p]);
         work += w;
         gross += std::abs(w);
     }
@@ -464,10 +512,8 @@ double DemSystem::firstKick(double dt, double drift)
     {
         for (std::size_t p = 0; p < P.size(); ++p)
         {
-            if (inverseInertia_[p] == 0.0) continue; // fixed
-            Vector3& w = P.angularVelocity[p];
-            w += dt * inverseInertia_[p] * (internalTorque_[p] + P.externalTorque[p] - cr * w);
-            const double torqueWork = drift * P.externalTorque[p].dot(w);
+            if (inverseInertia_[p] == 0.0) continue;
+            const double torqueWork = drift * P.externalTorque[p].dot(P.angularVelocity[p]);
             work += torqueWork;
             gross += std::abs(torqueWork);
         }
@@ -477,38 +523,60 @@ double DemSystem::firstKick(double dt, double drift)
     return moved2;
 }
 
-template<bool Dlvo>
-void DemSystem::secondKick(double dt, double fullStep)
+void DemSystem::secondHalfDlvoWork(double fullStep)
 {
-    // The second half of the DLVO work with the new force and v(n+1/2),
-    // then the kick
-    const double ct = laws_.translationalDamping;
-    const double cr = laws_.rotationalDamping;
-    Particles& P = particles_;
+    const Particles& P = particles_;
     double work = 0.0, gross = 0.0;
     for (std::size_t p = 0; p < P.size(); ++p)
     {
-        if (inverseMass_[p] == 0.0) continue; // fixed
-        Vector3& v = P.velocity[p];
-        if constexpr (Dlvo)
-        {
-            const double w = 0.5 * fullStep * P.dlvoForce[p].dot(v);
-            work += w;
-            gross += std::abs(w);
-        }
-        v += dt * inverseMass_[p] * (internalForce_[p] + P.externalForce[p] - ct * v);
-    }
-    if (!lockRotation_)
-    {
-        for (std::size_t p = 0; p < P.size(); ++p)
-        {
-            if (inverseInertia_[p] == 0.0) continue; // fixed
-            Vector3& w = P.angularVelocity[p];
-            w += dt * inverseInertia_[p] * (internalTorque_[p] + P.externalTorque[p] - cr * w);
-        }
+        if (inverseMass_[p] == 0.0) continue;
+        const double w = 0.5 * fullStep * P.dlvoForce[p].dot(P.velocity[p]);
+        work += w;
+        gross += std::abs(w);
     }
     stepWork_ += work;
     stepGrossWork_ += gross;
+}
+
+void DemSystem::listLubricatedGaps()
+{
+    lubricatedGaps_.clear();
+    const double range = laws_.lubrication->parameters.outerRange;
+    const Vector3 length = box_.length();
+    const Particles& P = particles_;
+    for (const NeighbourPair& pair : neighbours_.pairs())
+    {
+        const double ri = P.radius[pair.i], rj = P.radius[pair.j];
+        const Vector3 d = separation(pair, length);
+        const double reach = ri + rj + range;
+        if (d.squaredNorm() >= reach * reach) continue;
+        const double distance = d.norm();
+        lubricatedGaps_.push_back({pair.i, pair.j, -1, distance - ri - rj, d * (1.0 / distance)});
+    }
+    for (const WallCandidate& candidate : wallCandidates_)
+    {
+        const std::size_t p = candidate.particle;
+        const int a = candidate.wall / 2;
+        const bool lower = candidate.wall % 2 == 0;
+        const double r = P.radius[p];
+        const double h =
+            lower ? P.position[p][a] - box_.lo[a] - r : box_.hi[a] - P.position[p][a] - r;
+        if (h >= range) continue;
+        Vector3 n = Vector3::Zero();
+        n[a] = lower ? -1.0 : 1.0;
+        lubricatedGaps_.push_back({int(p), -1, candidate.wall, h, n});
+    }
+    gapsListed_ = true;
+}
+
+double DemSystem::recordImplicitLubrication()
+{
+    Particles& P = particles_;
+    std::fill(P.lubricationForce.begin(), P.lubricationForce.end(), Vector3::Zero());
+    lubricationTorque_.assign(P.size(), Vector3::Zero());
+    return addLubrication(*laws_.lubrication, P.radius, lubricatedGaps_, P.velocity,
+                          P.angularVelocity, box_.wallVelocity, P.lubricationForce,
+                          lubricationTorque_);
 }
 
 void DemSystem::computeForces(double dt, bool advanceHistory)
@@ -522,17 +590,20 @@ void DemSystem::computeForces(double dt, bool advanceHistory)
     }
     if (laws_.dlvo) std::fill(P.dlvoForce.begin(), P.dlvoForce.end(), Vector3::Zero());
     worstOverlap_ = OverlapRecord{};
-    if (laws_.lubrication)
+    // The implicit lubrication is not a force of the explicit kicks: the
+    // kicks solve for it (kick)
+    const bool explicitLubrication = laws_.lubrication && !laws_.lubrication->implicit;
+    if (explicitLubrication)
     {
         std::fill(P.lubricationForce.begin(), P.lubricationForce.end(), Vector3::Zero());
     }
     const bool lubricationTorques =
-        laws_.lubrication && laws_.lubrication->model == LubricationLaw::Model::corrected;
+        explicitLubrication && laws_.lubrication->model == LubricationLaw::Model::corrected;
     if (lubricationTorques) lubricationTorque_.assign(P.size(), Vector3::Zero());
 
     // Choose the pair-loop variant once: a law that is off costs nothing
     const int variant =
-        (laws_.contact ? 4 : 0) | (laws_.dlvo ? 2 : 0) | (laws_.lubrication ? 1 : 0);
+        (laws_.contact ? 4 : 0) | (laws_.dlvo ? 2 : 0) | (explicitLubrication ? 1 : 0);
     switch (variant)
     {
     case 0:
@@ -576,7 +647,7 @@ void DemSystem::computeForces(double dt, bool advanceHistory)
     };
     if (laws_.contact) add(P.contactForce);
     if (laws_.dlvo) add(P.dlvoForce);
-    if (laws_.lubrication) add(P.lubricationForce);
+    if (explicitLubrication) add(P.lubricationForce);
     if (laws_.contact) internalTorque_ = P.contactTorque;
     // Without contacts nothing else resets the torque sum
     else if (lubricationTorques || anyApplied_) internalTorque_.assign(P.size(), Vector3::Zero());

@@ -9,6 +9,7 @@
 
 #include "dem/box.h"
 #include "dem/forceLaws.h"
+#include "dem/implicitLubrication.h"
 #include "dem/neighbourList.h"
 #include "dem/particles.h"
 
@@ -108,7 +109,7 @@ class DemSystem
     //  wall axis [s]; infinite without a lubrication law. The corrected law
     //  takes the larger of its normal and tangential coefficients at h_min for
     //  c, and bounds the spin the same way, I / sum c_rot, unless rotation is
-    //  locked
+    //  locked. Infinite with the implicit integration (LubricationLaw::implicit)
     double lubricationStepBound() const;
     //- What timeStepBound is, for messages: "the bound of eq (14), ... = x s"
     //  or "the lubrication bound, ... = y s (eq (14): x s)"
@@ -146,6 +147,7 @@ class DemSystem
     Vector3 unwrappedPosition(std::size_t p) const;
 
     //- Total force on particle p [N] at the last evaluation, external included
+    //  (the implicit lubrication at the current velocities)
     Vector3 totalForce(std::size_t p) const;
 
     //- Translational plus rotational kinetic energy of the free particles [J]
@@ -191,6 +193,9 @@ class DemSystem
 
     //- Reach beyond contact of the pair forces [m]
     double pairRange() const;
+    //- Centre of the pair's j less that of i [m], across a periodic face
+    //  where the list says so (length: the box's)
+    Vector3 separation(const NeighbourPair& pair, const Vector3& length) const;
 
     void computeForces(double dt, bool advanceHistory);
     //- The applied forces and torques into the force and torque sums
@@ -213,16 +218,25 @@ class DemSystem
     //- Rebuild the neighbour list and set the pairs' dashpots
     void rebuildNeighbours();
 
-    //- Velocities of the free particles advance by dt [s] of acceleration,
-    //  then positions by drift [s]; adds the work of the source forces to
-    //  the step's ledger; returns the largest squared displacement since the
-    //  last list build
+    //- Velocities of the free particles advance by dt [s] of acceleration
+    //  (eqs (11)-(12)), with the implicit lubrication where it is on
+    void kick(double dt);
+    //- Positions advance by drift [s] at the current velocities; adds the
+    //  work of the source forces to the step's ledger; returns the largest
+    //  squared displacement since the last list build
     template<bool Gravity, bool Dlvo>
-    double firstKick(double dt, double drift);
-    //- Velocities advance by dt [s], after the second half of the step's
-    //  DLVO work (step fullStep [s])
-    template<bool Dlvo>
-    void secondKick(double dt, double fullStep);
+    double drift(double drift);
+    //- The second half of the step's DLVO work (step fullStep [s]) with the
+    //  mid-step velocities, into the step's ledger
+    void secondHalfDlvoWork(double fullStep);
+
+    bool implicitLubrication() const { return laws_.lubrication && laws_.lubrication->implicit; }
+    //- The gaps within the lubrication's range at the current positions
+    //  (lubricatedGaps_), for the implicit lubrication
+    void listLubricatedGaps();
+    //- The implicit lubrication's forces and torques at the current
+    //  velocities into the particles' record; returns the walls' power [W]
+    double recordImplicitLubrication();
 
     //- NaN/Inf, leaving through a wall and the overlap bound after a step
     //  of dt [s]; the energy where the step measured it
@@ -286,6 +300,11 @@ class DemSystem
     //- The corrected lubrication's torques of the last evaluation [N m],
     //  summed into internalTorque_ (scratch: empty with eq (23))
     std::vector<Vector3> lubricationTorque_;
+    //- The implicit lubrication: its gaps at the last listing, whether they
+    //  are those of the current positions, and its solver
+    std::vector<LubricatedGap> lubricatedGaps_;
+    bool gapsListed_ = false;
+    ImplicitLubrication implicitLubrication_;
     //- 1/m and 1/I, zero for fixed particles and for the locked motion of
     //  a locked one
     std::vector<double> inverseMass_, inverseInertia_;

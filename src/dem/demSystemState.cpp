@@ -118,6 +118,8 @@ Configuration configurationOf(const Box& box, const ForceLaws& laws, bool lockRo
         c.emplace_back("laws.lubrication.viscosity", p.viscosity);
         c.emplace_back("laws.lubrication.innerCutoff", p.innerCutoff);
         c.emplace_back("laws.lubrication.outerRange", p.outerRange);
+        // Only when set: a state of the explicit step reads as before
+        if (laws.lubrication->implicit) c.emplace_back("laws.lubrication.implicit", 1.0);
         if (laws.lubrication->model == LubricationLaw::Model::corrected)
         {
             const colloid::CorrectedLubricationParameters q = laws.lubrication->corrected();
@@ -469,6 +471,7 @@ struct DemStateCodec
         system.time_ = s.time;
         system.steps_ = long(s.steps);
         system.forcesReady_ = s.forcesReady;
+        system.gapsListed_ = false;
         system.worstOverlap_ = DemSystem::OverlapRecord{};
         system.stepWork_ = system.stepGrossWork_ = 0.0;
     }

@@ -60,6 +60,11 @@ struct LubricationLaw
     //  corrected model outerRange is its reach, the larger cut-off [m]
     colloid::LubricationParameters parameters;
     Model model = Model::paper;
+    //- Integrated implicitly (backward Euler in each half kick,
+    //  dem/implicitLubrication.h: no step bound of its own) or explicitly at
+    //  the mid-step velocity (the paper's velocity Verlet, bounded by
+    //  DemSystem::lubricationStepBound)
+    bool implicit = false;
     //- The corrected model's lengths in cells (src/colloid/lubrication.h)
     using CorrectedCells = colloid::CorrectedLubricationLengths;
     //- The corrected model's lengths in cells of cellSize [m]; unused by eq (23)

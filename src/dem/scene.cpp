@@ -154,7 +154,7 @@ LubricationLaw readLubrication(const SceneSection& s, double smallestRadius,
 {
     LubricationLaw l;
     const bool corrected = s.has("model") && s.word("model", {"paper", "corrected"}) == "corrected";
-    if (!corrected) s.allowOnly({"model", "viscosity", "innerCutoff", "outerRange"});
+    if (!corrected) s.allowOnly({"model", "viscosity", "innerCutoff", "outerRange", "integration"});
     l.parameters.viscosity = s.positive("viscosity", "dynamic viscosity [Pa s]");
     // A zero h_min makes eq (23) infinite at contact, and the DEM step bound zero
     l.parameters.innerCutoff = s.positive("innerCutoff", "inner cut-off h_min [m]",
@@ -163,8 +163,9 @@ LubricationLaw readLubrication(const SceneSection& s, double smallestRadius,
     {
         s.allowOnly({"model", "viscosity", "innerCutoff", "normalCutoff", "tangentialCutoff",
                      "pairTangentialCutoff", "normalGapOffset", "pocketDeficit", "pocketRange",
-                     "cellSize"});
+                     "cellSize", "integration"});
         readCorrectedLubrication(JsonLookup(s), correctedCell(s, fluid), l);
+        l.implicit = readLubricationIntegration(JsonLookup(s));
         return l;
     }
     l.parameters.outerRange = s.positive("outerRange", "outer range h_N [m]");
@@ -172,6 +173,7 @@ LubricationLaw readLubrication(const SceneSection& s, double smallestRadius,
     {
         s.fail("outerRange", "must exceed innerCutoff");
     }
+    l.implicit = readLubricationIntegration(JsonLookup(s));
     return l;
 }
 
@@ -266,6 +268,11 @@ std::string particleName(const Scene& scene, std::size_t k)
 }
 
 } // namespace
+
+bool readLubricationIntegration(const SectionLookup& s)
+{
+    return s.has("integration") && s.word("integration", {"explicit", "implicit"}) == "implicit";
+}
 
 void readCorrectedLubrication(const SectionLookup& s, double cell, LubricationLaw& l)
 {

@@ -104,6 +104,11 @@ DlvoLaw readDlvoLaw(const SectionLookup& section, double smallestRadius);
 //  units and defaults in sceneFormat.md
 void readCorrectedLubrication(const SectionLookup& section, double cell, LubricationLaw& law);
 
+//- The lubrication's integration, key "integration": "explicit" (default) or
+//  "implicit" (LubricationLaw::implicit), in forces.lubrication of a JSON
+//  scene and in the lubrication model's coefficients of demCloudProperties
+bool readLubricationIntegration(const SectionLookup& section);
+
 //- Read and check a scene file; throws SceneError naming the key or particle
 Scene readScene(const std::string& file);
 

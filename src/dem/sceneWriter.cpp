@@ -150,6 +150,7 @@ json sceneToJson(const Scene& scene)
                                      {"innerCutoff", l.innerCutoff},
                                      {"outerRange", l.outerRange}};
         }
+        if (law.implicit) forces["lubrication"]["integration"] = "implicit";
     }
     if (laws.gravity)
     {

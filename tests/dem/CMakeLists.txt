@@ -5,6 +5,7 @@ add_executable(demTests
     testDetectors.cpp
     testDlvoApproach.cpp
     testForceLaws.cpp
+    testImplicitLubrication.cpp
     testMemoryBudget.cpp
     testMovingWall.cpp
     testNeighbourList.cpp

@@ -182,6 +182,39 @@ TEST(Restart, ContinuesBitForBit)
     expectIdentical(whole, empty);
 }
 
+// With the implicit lubrication (its gaps are listed anew from the restored
+// positions), and a state of the explicit one is refused
+TEST(Restart, ImplicitLubricationContinuesBitForBit)
+{
+    RestartScene setup;
+    setup.laws.lubrication->implicit = true;
+    DemSystem whole = setup.system();
+    const double dt = stepOf(whole);
+    const int steps = 2000;
+    DemSystem firstHalf = setup.system();
+    advance(firstHalf, steps/2, dt);
+    std::istringstream in(stateOf(firstHalf), std::ios::binary);
+    DemSystem restored = setup.system(false);
+    restored.readState(in);
+    advance(restored, steps - steps/2, dt);
+    advance(whole, steps, dt);
+    expectIdentical(whole, restored);
+
+    const RestartScene explicitSetup;
+    DemSystem implicitSystem = setup.system();
+    std::istringstream explicitState(stateOf(explicitSetup.system()), std::ios::binary);
+    try
+    {
+        implicitSystem.readState(explicitState);
+        ADD_FAILURE() << "an explicit lubrication's state was accepted";
+    }
+    catch (const std::runtime_error& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("where this system has laws.lubrication.implicit"),
+                  std::string::npos) << e.what();
+    }
+}
+
 // A state saved before the first step (no neighbour list yet) restores too
 TEST(Restart, StateBeforeTheFirstStep)
 {

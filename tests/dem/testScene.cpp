@@ -214,6 +214,9 @@ INSTANTIATE_TEST_SUITE_P(
                  "checks.energyTolerance: expected a positive number"},
         BadScene{"checksEnergyText", [](json& s) { s["checks"] = {{"energy", "off"}}; },
                  "checks.energy: expected true or false"},
+        BadScene{"unknownLubricationIntegration",
+                 [](json& s) { s["forces"]["lubrication"]["integration"] = "exact"; },
+                 "forces.lubrication.integration: expected one of explicit, implicit, got \"exact\""},
         BadScene{"unknownLubricationModel",
                  [](json& s) { s["forces"]["lubrication"]["model"] = "resolved"; },
                  "forces.lubrication.model: expected one of paper, corrected, got \"resolved\""},
@@ -334,6 +337,17 @@ TEST(Scene, CorrectedLubricationReadsItsCutoffsInCells)
     const Scene f = readScene(writeScene(scene, "correctedFluidSpacing"));
     EXPECT_EQ(f.laws.lubrication->cellSize, 2.5e-7);
     EXPECT_EQ(f.laws.lubrication->cells.tangentialCutoff, 0.25);
+
+    // The integration: explicit without the key, implicit on request, for
+    // either model; the implicit law has no step bound of its own, so the
+    // step above the explicit bound is accepted
+    EXPECT_FALSE(f.laws.lubrication->implicit);
+    scene["forces"]["lubrication"]["integration"] = "implicit";
+    EXPECT_TRUE(readScene(writeScene(scene, "correctedImplicit")).laws.lubrication->implicit);
+    scene = validScene();
+    scene["forces"]["lubrication"]["integration"] = "implicit";
+    scene["time"]["step"] = 1e-8;
+    EXPECT_TRUE(readScene(writeScene(scene, "paperImplicit")).laws.lubrication->implicit);
 
     // "paper" is eq (23), as without the key
     scene = validScene();

@@ -129,6 +129,7 @@ std::string differences(const Scene& a, const Scene& b)
         num("viscosity", pa.viscosity, pb.viscosity);
         num("innerCutoff", pa.innerCutoff, pb.innerCutoff);
         num("outerRange", pa.outerRange, pb.outerRange);
+        flag("lubrication.implicit", la.lubrication->implicit, lb.lubrication->implicit);
         flag("lubrication.model", la.lubrication->model == LubricationLaw::Model::corrected,
              lb.lubrication->model == LubricationLaw::Model::corrected);
         num("normalCutoff", la.lubrication->cells.normalCutoff, lb.lubrication->cells.normalCutoff);
@@ -224,8 +225,9 @@ TEST(SceneWriter, CorrectedLubricationRoundTrips)
                                     {"innerCutoff", 2.1e-8}, {"normalCutoff", 0.6667},
                                     {"tangentialCutoff", 0.3}, {"normalGapOffset", 0.4},
                                     {"pairTangentialCutoff", 0.6}, {"pocketDeficit", 17.3},
-                                    {"pocketRange", 8}};
+                                    {"pocketRange", 8}, {"integration", "implicit"}};
     const Scene original = readScene(writeText(doc.dump(), "corrected.json"));
+    ASSERT_TRUE(original.laws.lubrication->implicit);
     const Scene back = roundTrip(original, "correctedBack.json");
     EXPECT_EQ(differences(original, back), "");
     EXPECT_EQ(back.laws.lubrication->cellSize, 5e-7);

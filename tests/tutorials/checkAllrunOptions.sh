@@ -43,6 +43,8 @@ case "$tutorial" in
             -solid-weighting x
         refuse "-solid-collision takes bounceBackNonEquilibrium or superposition, not 'x'" \
             -solid-collision x
+        refuse "-lubrication-integration takes explicit or implicit, not 'x'" \
+            -lubrication-integration x
         refuse "-inertia-scale takes a number >= 1, not '0.5'" -inertia-scale 0.5 ;;
     liberation)
         refuse "-collision takes bgk or trt, not 'mrt'" -collision mrt
@@ -51,6 +53,9 @@ case "$tutorial" in
         refuse "-solid-collision takes bounceBackNonEquilibrium or superposition, not 'x'" \
             -solid-collision x
         refuse "-lubrication takes paper or corrected, not 'none'" -lubrication none
+        refuse "-lubrication-integration takes explicit or implicit, not 'exact'" \
+            -lubrication-integration exact
+        refuse "-np takes a number of processes >= 1, not '0'" -np 0
         refuse "-inertia-scale takes a number >= 1, not 'x'" -inertia-scale x ;;
     dislodgement)
         refuse "-lattice takes paper or recommended, not 'bgk'" -lattice bgk

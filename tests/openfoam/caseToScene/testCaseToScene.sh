@@ -40,7 +40,7 @@ k="$work/corrected"
 rm -rf "$k"
 cp -r "$c" "$k"
 rm -rf "$k/lbmDem" "$k/scene.json"
-sed -i 's/^lubricationModel .*/lubricationModel corrected; correctedCoeffs { normalCutoff 0.5; pairTangentialCutoff 0.3; pocketDeficit 17.3; pocketRange 1; innerCutoff 1e-8; }/' "$k/constant/demCloudProperties"
+sed -i 's/^lubricationModel .*/lubricationModel corrected; correctedCoeffs { normalCutoff 0.5; pairTangentialCutoff 0.3; pocketDeficit 17.3; pocketRange 1; innerCutoff 1e-8; integration implicit; }/' "$k/constant/demCloudProperties"
 caseToScene -case "$k" > "$k/log.caseToScene" 2>&1
 check "caseToScene maps lubricationModel corrected to forces.lubrication" "[ $? -eq 0 ] && python3 -c \"
 import json, sys
@@ -48,7 +48,7 @@ s = json.load(open('$k/scene.json'))
 l = s['forces']['lubrication']
 sys.exit(not (l['model'] == 'corrected' and l['normalCutoff'] == 0.5
               and l['tangentialCutoff'] == 0.5 and l['pairTangentialCutoff'] == 0.3
-              and l['innerCutoff'] == 1e-8
+              and l['innerCutoff'] == 1e-8 and l['integration'] == 'implicit'
               and l['pocketDeficit'] == 17.3 and l['pocketRange'] == 1
               and abs(l['cellSize'] - s['fluid']['spacing']) < 1e-9*s['fluid']['spacing']))\""
 (cd "$k" && lbmDem scene.json > log.lbmDem 2>&1)
@@ -146,6 +146,7 @@ bad unknownLubricationModel constant/demCloudProperties 's/^lubricationModel .*/
 bad negativeCorrectedCutoff constant/demCloudProperties 's/^lubricationModel .*/lubricationModel corrected; correctedCoeffs { tangentialCutoff -0.5; }/' "entry .tangentialCutoff."
 bad gapOffsetWithoutRange constant/demCloudProperties 's/^lubricationModel .*/lubricationModel corrected; correctedCoeffs { normalCutoff 0; normalGapOffset 0.4; }/' "entry .normalGapOffset.*normalCutoff is 0"
 bad pocketRangeWithoutPocket constant/demCloudProperties 's/^lubricationModel .*/lubricationModel corrected; correctedCoeffs { pocketRange 8; }/' "entry .pocketRange.*pocketDeficit > 0"
+bad unknownLubricationIntegration constant/demCloudProperties 's/^lubricationModel .*/lubricationModel corrected; correctedCoeffs { integration exact; }/' "entry .integration."
 bad outerRangeInCorrected constant/demCloudProperties 's/^lubricationModel .*/lubricationModel corrected; correctedCoeffs { outerRange 2.5e-7; }/' "unknown entry .outerRange."
 
 echo "$passes passed, $failures failed"

@@ -30,7 +30,8 @@ Foam::lubricationModels::corrected::corrected
         coeffs,
         {
             "normalCutoff", "tangentialCutoff", "pairTangentialCutoff",
-            "normalGapOffset", "pocketDeficit", "pocketRange", "innerCutoff"
+            "normalGapOffset", "pocketDeficit", "pocketRange", "innerCutoff",
+            "integration"
         }
     );
 
@@ -47,5 +48,7 @@ Foam::lubricationModels::corrected::corrected
     (
         dictionaryLookup(coeffs), inputs.cellSize, law_
     );
+    law_.implicit =
+        fines::dem::readLubricationIntegration(dictionaryLookup(coeffs));
 }
 

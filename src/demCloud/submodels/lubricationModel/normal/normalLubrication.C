@@ -2,6 +2,7 @@
 #include "demCloudDictionary.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include "dem/scene.h"
 #include "dem/sceneDefaults.h"
 
 namespace Foam
@@ -24,7 +25,7 @@ Foam::lubricationModels::normal::normal
 {
     using namespace demCloudDictionary;
     const dictionary& coeffs = coeffDict();
-    allowOnly(coeffs, {"innerCutoff", "outerRange"});
+    allowOnly(coeffs, {"innerCutoff", "outerRange", "integration"});
 
     fines::colloid::LubricationParameters& p = law_.parameters;
     p.viscosity = inputs.viscosity;
@@ -42,5 +43,7 @@ Foam::lubricationModels::normal::normal
             << " must exceed innerCutoff (" << p.innerCutoff << " m), got "
             << p.outerRange << exit(FatalIOError);
     }
+    law_.implicit =
+        fines::dem::readLubricationIntegration(dictionaryLookup(coeffs));
 }
 
