@@ -31,9 +31,9 @@ correctedDamping(const colloid::CorrectedLubricationParameters& c, double a1, do
     const Vector3 t = n.unitOrthogonal();
     const colloid::SphereMotion rest;
     const auto on1 = [&](const colloid::SphereMotion& m) {
-        return std::isfinite(a2) ? colloid::correctedLubricationSphereSphere(c, a1, a2, h, n, m, rest)
-                                 : colloid::correctedLubricationSphereWall(c, a1, h, n, m,
-                                                                           Vector3::Zero());
+        return std::isfinite(a2)
+                   ? colloid::correctedLubricationSphereSphere(c, a1, a2, h, n, m, rest)
+                   : colloid::correctedLubricationSphereWall(c, a1, h, n, m, Vector3::Zero());
     };
     colloid::CorrectedLubricationCoefficients d;
     d.normal = -on1({n, Vector3::Zero()}).force.dot(n);
@@ -51,8 +51,8 @@ double addLubrication(const LubricationLaw& law, const std::vector<double>& radi
                       std::vector<Vector3>& torque)
 {
     const bool corrected = law.model == LubricationLaw::Model::corrected;
-    const colloid::CorrectedLubricationParameters c = corrected ? law.corrected()
-                                                                : colloid::CorrectedLubricationParameters{};
+    const colloid::CorrectedLubricationParameters c =
+        corrected ? law.corrected() : colloid::CorrectedLubricationParameters{};
     const colloid::LubricationParameters& lp = law.parameters;
     double wallPower = 0.0;
     for (const LubricatedGap& g : gaps)
@@ -91,23 +91,23 @@ double addLubrication(const LubricationLaw& law, const std::vector<double>& radi
         else
         {
             // The wall moves in its own plane: eq (23) sees the normal motion only
-            force[i] -= colloid::lubricationForceSpherePlate(lp, radius[i], g.h,
-                                                             velocity[i].dot(g.n))
-                        * g.n;
+            force[i] -=
+                colloid::lubricationForceSpherePlate(lp, radius[i], g.h, velocity[i].dot(g.n))
+                * g.n;
         }
     }
     return wallPower;
 }
 
-ImplicitLubrication::Result
-ImplicitLubrication::kick(const LubricationLaw& law, const std::vector<LubricatedGap>& gaps,
-                          const std::vector<double>& inverseMass,
-                          const std::vector<double>& inverseInertia, bool spin,
-                          const WallVelocities& wallVelocity, double h, Particles& P)
+ImplicitLubrication::Result ImplicitLubrication::kick(const LubricationLaw& law,
+                                                      const std::vector<LubricatedGap>& gaps,
+                                                      const std::vector<double>& inverseMass,
+                                                      const std::vector<double>& inverseInertia,
+                                                      bool spin, const WallVelocities& wallVelocity,
+                                                      double h, Particles& P)
 {
     const std::size_t n = P.size();
-    Result result;
-    if (gaps.empty()) return result;
+    if (gaps.empty()) return Result{};
     spin_ = spin && law.model == LubricationLaw::Model::corrected;
     freeV_.assign(n, 0.0);
     freeW_.assign(n, 0.0);
@@ -129,7 +129,21 @@ ImplicitLubrication::kick(const LubricationLaw& law, const std::vector<Lubricate
     }
     mask(rv_, rw_);
     diagonal(law, gaps, P, h);
+    const Result result = solve(law, gaps, P, h);
+    for (std::size_t p = 0; p < n; ++p)
+    {
+        P.velocity[p] += xv_[p];
+        P.angularVelocity[p] += xw_[p];
+    }
+    return result;
+}
 
+ImplicitLubrication::Result ImplicitLubrication::solve(const LubricationLaw& law,
+                                                       const std::vector<LubricatedGap>& gaps,
+                                                       const Particles& P, double h)
+{
+    // Preconditioned conjugate gradients from x = 0 with the residual r set
+    const std::size_t n = P.size();
     const auto precondition = [&] {
         for (std::size_t p = 0; p < n; ++p)
         {
@@ -142,6 +156,7 @@ ImplicitLubrication::kick(const LubricationLaw& law, const std::vector<Lubricate
     pw_ = zw_;
     double rz = dot(rv_, rw_, zv_, zw_);
     const double stop = tolerance * tolerance * rz;
+    Result result;
     while (rz > stop && rz > 0.0)
     {
         if (result.iterations == maxIterations)
@@ -168,11 +183,6 @@ ImplicitLubrication::kick(const LubricationLaw& law, const std::vector<Lubricate
             pv_[p] = zv_[p] + beta * pv_[p];
             pw_[p] = zw_[p] + beta * pw_[p];
         }
-    }
-    for (std::size_t p = 0; p < n; ++p)
-    {
-        P.velocity[p] += xv_[p];
-        P.angularVelocity[p] += xw_[p];
     }
     return result;
 }
@@ -204,8 +214,8 @@ void ImplicitLubrication::diagonal(const LubricationLaw& law,
     diagonalV_.assign(n, 0.0);
     diagonalW_.assign(n, 0.0);
     const bool corrected = law.model == LubricationLaw::Model::corrected;
-    const colloid::CorrectedLubricationParameters c = corrected ? law.corrected()
-                                                                : colloid::CorrectedLubricationParameters{};
+    const colloid::CorrectedLubricationParameters c =
+        corrected ? law.corrected() : colloid::CorrectedLubricationParameters{};
     const double wall = std::numeric_limits<double>::infinity();
     for (const LubricatedGap& g : gaps)
     {

@@ -77,11 +77,13 @@ class ImplicitLubrication
                 bool spin, const WallVelocities& wallVelocity, double h, Particles& P);
 
   private:
+    //- (M - h J) x = r for x, from the residual r and the diagonal set
+    Result solve(const LubricationLaw& law, const std::vector<LubricatedGap>& gaps,
+                 const Particles& P, double h);
     //- y = (M - h J) x over the free motions, x's locked motions zero
     void apply(const LubricationLaw& law, const std::vector<LubricatedGap>& gaps,
                const Particles& P, double h, const std::vector<Vector3>& xv,
-               const std::vector<Vector3>& xw, std::vector<Vector3>& yv,
-               std::vector<Vector3>& yw);
+               const std::vector<Vector3>& xw, std::vector<Vector3>& yv, std::vector<Vector3>& yw);
     //- The diagonal of M - h J, a scalar per motion: the preconditioner
     void diagonal(const LubricationLaw& law, const std::vector<LubricatedGap>& gaps,
                   const Particles& P, double h);
