@@ -40,7 +40,7 @@ if(FINES_OPENFOAM_TESTS)
     # detectors provokes each run-time failure, restart continues a run (also
     # decomposed, restartParallel)
     foreach(name poiseuille couette zickHomsy settlingSphere spinningSphere parallel badInput
-                 detectors restart restartParallel launchedSphere)
+                 detectors restart restartParallel launchedSphere diffusionBound)
         add_test(NAME openfoam.resolvedDemFoam.${name}
             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/resolvedDemFoam/runTest.sh
                     ${name} ${CMAKE_CURRENT_BINARY_DIR}/openfoam/resolvedDemFoam)

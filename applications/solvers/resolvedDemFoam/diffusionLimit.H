@@ -5,7 +5,11 @@
 // D = 4, unstable at 8; 4 stable at 16, oscillating at 40; 8 stable at 40.
 // The bound min(n^2, 5 n) for n correctors follows those; controlDict's
 // maxDiffusionNumber overrides it. With adjustTimeStep the step is held to
-// it; with a fixed step a step above it is a warning, once.
+// it, landing on the write times without going above it
+// (boundedStepToWrite; setDeltaT's adjustment to the write time lengthened a
+// 1.6e-5 s step to 2e-5 s, diffusion number 20 where 16 holds, and the
+// detachment's fines at k = 4 ran away); with a fixed step a step above it
+// is a warning, once.
 {
     const label nCorr = pimple.dict().getOrDefault<label>("nCorrectors", 1);
     const scalar dMax = demCloudDictionary::positive
@@ -19,7 +23,10 @@
     {
         if (adjustTimeStep)
         {
-            runTime.setDeltaT(dtMax);
+            // No adjustment by Time: the step already lands on the write
+            runTime.setDeltaT(boundedStepToWrite(runTime, dtMax), false);
+            Info<< "deltaT = " << runTime.deltaTValue()
+                << " (the diffusion bound " << dtMax << " s)" << endl;
         }
         else if (!diffusionWarned)
         {

@@ -79,6 +79,29 @@ void startInternalFluidRigid
 }
 
 
+//- The largest step not above dtMax [s] that lands on the next write time
+//  with writeControl adjustableRunTime (the step to the write cut into equal
+//  parts), else dtMax. Time::setDeltaT's own adjustment to the write time may
+//  lengthen a step by up to twice, beyond maxDeltaT and any bound, which a
+//  bound on stability cannot allow.
+scalar boundedStepToWrite(const Time& runTime, const scalar dtMax)
+{
+    const dictionary& control = runTime.controlDict();
+    const word writeControl(control.get<word>("writeControl"));
+    if (writeControl != "adjustableRunTime" && writeControl != "adjustable")
+    {
+        return dtMax;
+    }
+    const scalar interval = control.get<scalar>("writeInterval");
+    const scalar sinceStart = runTime.value() - runTime.startTime().value();
+    // The write just passed counts as reached within round-off
+    const scalar written = std::floor(sinceStart/interval + 1e-6);
+    const scalar toWrite = (written + 1)*interval - sinceStart;
+    const scalar parts = std::ceil(toWrite/dtMax*(1 - 1e-9));
+    return toWrite/max(parts, scalar(1));
+}
+
+
 //- The progress line at a write time, on the master: simulated time since
 //  the start of this run, wall time, cell-steps per second
 void printRunProgress

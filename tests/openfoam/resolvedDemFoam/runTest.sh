@@ -21,6 +21,9 @@
 #   parallel        serial against decomposePar + mpirun -np 2 + reconstructPar:
 #                   particle displacements within 1e-6 relative; both runs'
 #                   cost breakdowns add up to their wall time (checkCost.py)
+#   diffusionBound  the Zick & Homsy cell started above its diffusion bound
+#                   (4e-6 s) and written every 5e-6 s: every step at or below
+#                   the bound, every write time landed on (checkDiffusionBound.py)
 #   badInput        misspelt entries and unknown submodels: FatalIOError, exit 1
 #   detectors       each run-time failure detector provoked (checkDetectors.sh):
 #                   exit 1, the message, the last good state written
@@ -99,6 +102,16 @@ parallel)
     "$python" "$here/checkParallel.py" "$work/parallelSerial" "$dir" 4e-6
     "$python" "$here/checkCost.py" "$work/parallelSerial" 100 768
     "$python" "$here/checkCost.py" "$dir" 100 768
+    ;;
+diffusionBound)
+    # nu 1e-6 m^2/s, cells of 0.5 um, 4 PISO correctors: the bound is
+    # 16 h^2 / nu = 4e-6 s; the write interval 5e-6 s is what Time's own
+    # adjustment lengthens a 4e-6 s step to
+    newCase zickHomsy diffusionBound
+    sed -i -e 's/^endTime .*/endTime 5e-5;/' -e 's/^writeInterval .*/writeInterval 5e-6;/' \
+        "$work/diffusionBound/system/controlDict"
+    runIn "$work/diffusionBound" resolvedDemFoam
+    "$python" "$here/checkDiffusionBound.py" "$work/diffusionBound" 4e-6 5e-6 5e-5
     ;;
 badInput)
     "$here/checkBadInput.sh" "$work"
