@@ -59,6 +59,7 @@ struct Tiny
     bool allowAbove = false;
     double end = 1e-6;           // time.end [s]
     double inertiaScale = 1.0;   // fluid.inertiaScale (1: left out)
+    std::string lubricationIntegration = "explicit";  // forces.lubrication.integration
 };
 
 json tinyScene(const Tiny& t)
@@ -69,7 +70,10 @@ json tinyScene(const Tiny& t)
                           {"particlePotential", t.potential}};
     if (t.gravity)
         forces["gravity"] = {{"acceleration", {0.0, -9.81, 0.0}}, {"fluidDensity", 1000.0}};
-    if (t.lubrication) forces["lubrication"] = {{"viscosity", 1e-3}, {"outerRange", 2e-7}};
+    if (t.lubrication)
+        forces["lubrication"] = {{"viscosity", 1e-3},
+                                 {"outerRange", 2e-7},
+                                 {"integration", t.lubricationIntegration}};
     json s = {
         {"description", "sceneCheck test channel"},
         {"box", {{"lo", {0, 0, 0}}, {"hi", {20e-6, 10e-6, 10e-6}},
@@ -347,6 +351,26 @@ TEST(SceneCheck, LubricationFlipsWithTheGap)
     t.dlvo = false;
     t.fineY = 1.3e-6;
     EXPECT_EQ(sceneCheck::verdict(check(t, "lubMissing"), "lubrication").advice, "missing");
+}
+
+// The explicit lubrication's bound sets the DEM step of the tiny scene (9.8e-10
+// s at h_min = 10 nm on the 1 um fine, 26 sub-steps, below eq (14)'s 1.5e-8
+// s): warned, with the implicit integration named; with it, eq (14) alone
+// sets the step (2 sub-steps)
+TEST(SceneCheck, LubricationBoundNamesTheImplicitIntegration)
+{
+    Tiny t;
+    t.lubrication = true;
+    const sceneCheck::Report stiff = check(t, "lubExplicit");
+    EXPECT_LT(stiff.numbers.lubricationBound, stiff.numbers.contactBound);
+    EXPECT_DOUBLE_EQ(stiff.numbers.subSteps, 26.0);
+    EXPECT_TRUE(hasWarning(stiff, "lubrication sets the DEM step"));
+    EXPECT_TRUE(hasWarning(stiff, "forces.lubrication.integration \"implicit\""));
+    t.lubricationIntegration = "implicit";
+    const sceneCheck::Report implicit = check(t, "lubImplicit");
+    EXPECT_TRUE(std::isinf(implicit.numbers.lubricationBound));
+    EXPECT_DOUBLE_EQ(implicit.numbers.subSteps, 2.0);
+    EXPECT_FALSE(hasWarning(implicit, "lubrication sets the DEM step"));
 }
 
 TEST(SceneCheck, StepAboveTheBoundIsWarned)

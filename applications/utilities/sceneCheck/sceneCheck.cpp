@@ -842,7 +842,8 @@ std::vector<std::string> runWarnings(const dem::Scene& scene, const Lattice& lat
     {
         warn.push_back("lubrication sets the DEM step: " + num(n.lubricationBound)
                        + " s against eq (14)'s " + num(n.contactBound)
-                       + " s (h_min = " + num(n.lubricationInnerCutoff) + " m)");
+                       + " s (h_min = " + num(n.lubricationInnerCutoff)
+                       + " m); forces.lubrication.integration \"implicit\" leaves it to eq (14)");
     }
     if (laws.dlvo && n.debyeLength < n.dlvoCutoff)
     {
