@@ -86,23 +86,6 @@ double correctedLubricationBound(const colloid::CorrectedLubricationParameters& 
     return bound;
 }
 
-//- The corrected lubrication of particles i and j at gap h, n from i to j:
-//  equal and opposite forces, each particle's torque
-void addCorrectedLubrication(const colloid::CorrectedLubricationParameters& c, Particles& P,
-                             std::vector<Vector3>& torque, int i, int j, double h, const Vector3& n)
-{
-    const colloid::SphereMotion mi{P.velocity[i], P.angularVelocity[i]};
-    const colloid::SphereMotion mj{P.velocity[j], P.angularVelocity[j]};
-    const colloid::ForceTorque onI =
-        colloid::correctedLubricationSphereSphere(c, P.radius[i], P.radius[j], h, n, mi, mj);
-    const colloid::ForceTorque onJ =
-        colloid::correctedLubricationSphereSphere(c, P.radius[j], P.radius[i], h, -n, mj, mi);
-    P.lubricationForce[i] += onI.force;
-    P.lubricationForce[j] -= onI.force;
-    torque[i] += onI.torque;
-    torque[j] += onJ.torque;
-}
-
 } // namespace
 
 DemSystem::DemSystem(const Box& box, const ForceLaws& laws, bool lockRotation, double neighbourSkin)
@@ -712,6 +695,11 @@ void DemSystem::pairForces(double dt, bool advanceHistory)
                                        ? checks_.maxOverlapFraction
                                        : std::numeric_limits<double>::infinity();
     OverlapRecord worst;
+    // The lubrication's reach and the corrected law's lengths in metres, once
+    const double lubricationRange = Lubrication ? laws_.lubrication->parameters.outerRange : 0.0;
+    const colloid::CorrectedLubricationParameters corrected =
+        Lubrication ? laws_.lubrication->correctedOrNone()
+                    : colloid::CorrectedLubricationParameters{};
 
     for (NeighbourPair& pair : neighbours_.pairs())
     {
@@ -778,18 +766,11 @@ void DemSystem::pairForces(double dt, bool advanceHistory)
         }
         if constexpr (Lubrication)
         {
-            const LubricationLaw& law = *laws_.lubrication;
-            if (h < law.parameters.outerRange && law.model == LubricationLaw::Model::corrected)
+            if (h < lubricationRange)
             {
-                addCorrectedLubrication(law.corrected(), P, lubricationTorque_, i, j, h, n);
-            }
-            else if (h < law.parameters.outerRange)
-            {
-                const double approach = (P.velocity[i] - P.velocity[j]).dot(n);
-                const double F =
-                    colloid::lubricationForceSphereSphere(law.parameters, ri, rj, h, approach);
-                P.lubricationForce[i] -= F * n;
-                P.lubricationForce[j] += F * n;
+                addGapLubrication(*laws_.lubrication, corrected, P.radius, {i, j, -1, h, n},
+                                  P.velocity, P.angularVelocity, box_.wallVelocity,
+                                  P.lubricationForce, lubricationTorque_);
             }
         }
     }
@@ -809,6 +790,11 @@ void DemSystem::wallForces(double dt, bool advanceHistory)
                                        ? checks_.maxOverlapFraction
                                        : std::numeric_limits<double>::infinity();
 
+    // The lubrication's reach and the corrected law's lengths in metres, once
+    const double lubricationRange = Lubrication ? laws_.lubrication->parameters.outerRange : 0.0;
+    const colloid::CorrectedLubricationParameters corrected =
+        Lubrication ? laws_.lubrication->correctedOrNone()
+                    : colloid::CorrectedLubricationParameters{};
     double wallPower = 0.0;
     for (const WallCandidate& candidate : wallCandidates_)
     {
@@ -864,23 +850,14 @@ void DemSystem::wallForces(double dt, bool advanceHistory)
         }
         if constexpr (Lubrication)
         {
-            const LubricationLaw& law = *laws_.lubrication;
-            if (h < law.parameters.outerRange && law.model == LubricationLaw::Model::corrected)
+            // A moving wall's power on the particle, F . u_wall (the rest of
+            // F . u is the dissipation), for the energy ledger
+            if (h < lubricationRange)
             {
-                const Vector3& wallVelocity = box_.wallVelocity[std::size_t(candidate.wall)];
-                const colloid::ForceTorque f = colloid::correctedLubricationSphereWall(
-                    law.corrected(), r, h, n, {P.velocity[p], P.angularVelocity[p]}, wallVelocity);
-                P.lubricationForce[p] += f.force;
-                lubricationTorque_[p] += f.torque;
-                // A moving wall's power on the particle, F . u_wall (the
-                // rest of F . u is the dissipation), for the energy ledger
-                wallPower += f.force.dot(wallVelocity);
-            }
-            else if (h < law.parameters.outerRange)
-            {
-                const double F = colloid::lubricationForceSpherePlate(law.parameters, r, h,
-                                                                      P.velocity[p].dot(n));
-                P.lubricationForce[p] -= F * n;
+                wallPower += addGapLubrication(*laws_.lubrication, corrected, P.radius,
+                                               {int(p), -1, candidate.wall, h, n}, P.velocity,
+                                               P.angularVelocity, box_.wallVelocity,
+                                               P.lubricationForce, lubricationTorque_);
             }
         }
     }

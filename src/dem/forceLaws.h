@@ -80,6 +80,12 @@ struct LubricationLaw
         c.innerCutoff = parameters.innerCutoff;
         return c;
     }
+    //- corrected() for the corrected model, else unused defaults (no cell
+    //  size to scale by)
+    colloid::CorrectedLubricationParameters correctedOrNone() const
+    {
+        return model == Model::corrected ? corrected() : colloid::CorrectedLubricationParameters{};
+    }
     //- Makes it the corrected model, lengths in cells of cell [m], with
     //  outerRange its reach
     void setCorrected(const CorrectedCells& lengths, double cell)

@@ -44,57 +44,67 @@ correctedDamping(const colloid::CorrectedLubricationParameters& c, double a1, do
 
 } // namespace
 
+double addGapLubrication(const LubricationLaw& law,
+                         const colloid::CorrectedLubricationParameters& corrected,
+                         const std::vector<double>& radius, const LubricatedGap& g,
+                         const std::vector<Vector3>& velocity,
+                         const std::vector<Vector3>& angularVelocity,
+                         const WallVelocities& wallVelocity, std::vector<Vector3>& force,
+                         std::vector<Vector3>& torque)
+{
+    const bool isCorrected = law.model == LubricationLaw::Model::corrected;
+    const int i = g.i, j = g.j;
+    if (j >= 0 && isCorrected)
+    {
+        const colloid::SphereMotion mi{velocity[i], angularVelocity[i]};
+        const colloid::SphereMotion mj{velocity[j], angularVelocity[j]};
+        const colloid::ForceTorque onI = colloid::correctedLubricationSphereSphere(
+            corrected, radius[i], radius[j], g.h, g.n, mi, mj);
+        const colloid::ForceTorque onJ = colloid::correctedLubricationSphereSphere(
+            corrected, radius[j], radius[i], g.h, -g.n, mj, mi);
+        force[i] += onI.force;
+        force[j] -= onI.force;
+        torque[i] += onI.torque;
+        torque[j] += onJ.torque;
+        return 0.0;
+    }
+    if (j >= 0)
+    {
+        const double approach = (velocity[i] - velocity[j]).dot(g.n);
+        const double F = colloid::lubricationForceSphereSphere(law.parameters, radius[i], radius[j],
+                                                               g.h, approach);
+        force[i] -= F * g.n;
+        force[j] += F * g.n;
+        return 0.0;
+    }
+    if (isCorrected)
+    {
+        const Vector3& wall = wallVelocity[std::size_t(g.wall)];
+        const colloid::ForceTorque f = colloid::correctedLubricationSphereWall(
+            corrected, radius[i], g.h, g.n, {velocity[i], angularVelocity[i]}, wall);
+        force[i] += f.force;
+        torque[i] += f.torque;
+        return f.force.dot(wall);
+    }
+    // The wall moves in its own plane: eq (23) sees the normal motion only
+    force[i] -=
+        colloid::lubricationForceSpherePlate(law.parameters, radius[i], g.h, velocity[i].dot(g.n))
+        * g.n;
+    return 0.0;
+}
+
 double addLubrication(const LubricationLaw& law, const std::vector<double>& radius,
                       const std::vector<LubricatedGap>& gaps, const std::vector<Vector3>& velocity,
                       const std::vector<Vector3>& angularVelocity,
                       const WallVelocities& wallVelocity, std::vector<Vector3>& force,
                       std::vector<Vector3>& torque)
 {
-    const bool corrected = law.model == LubricationLaw::Model::corrected;
-    const colloid::CorrectedLubricationParameters c =
-        corrected ? law.corrected() : colloid::CorrectedLubricationParameters{};
-    const colloid::LubricationParameters& lp = law.parameters;
+    const colloid::CorrectedLubricationParameters corrected = law.correctedOrNone();
     double wallPower = 0.0;
     for (const LubricatedGap& g : gaps)
     {
-        const int i = g.i, j = g.j;
-        if (j >= 0 && corrected)
-        {
-            const colloid::SphereMotion mi{velocity[i], angularVelocity[i]};
-            const colloid::SphereMotion mj{velocity[j], angularVelocity[j]};
-            const colloid::ForceTorque onI = colloid::correctedLubricationSphereSphere(
-                c, radius[i], radius[j], g.h, g.n, mi, mj);
-            const colloid::ForceTorque onJ = colloid::correctedLubricationSphereSphere(
-                c, radius[j], radius[i], g.h, -g.n, mj, mi);
-            force[i] += onI.force;
-            force[j] -= onI.force;
-            torque[i] += onI.torque;
-            torque[j] += onJ.torque;
-        }
-        else if (j >= 0)
-        {
-            const double approach = (velocity[i] - velocity[j]).dot(g.n);
-            const double F =
-                colloid::lubricationForceSphereSphere(lp, radius[i], radius[j], g.h, approach);
-            force[i] -= F * g.n;
-            force[j] += F * g.n;
-        }
-        else if (corrected)
-        {
-            const Vector3& wall = wallVelocity[std::size_t(g.wall)];
-            const colloid::ForceTorque f = colloid::correctedLubricationSphereWall(
-                c, radius[i], g.h, g.n, {velocity[i], angularVelocity[i]}, wall);
-            force[i] += f.force;
-            torque[i] += f.torque;
-            wallPower += f.force.dot(wall);
-        }
-        else
-        {
-            // The wall moves in its own plane: eq (23) sees the normal motion only
-            force[i] -=
-                colloid::lubricationForceSpherePlate(lp, radius[i], g.h, velocity[i].dot(g.n))
-                * g.n;
-        }
+        wallPower += addGapLubrication(law, corrected, radius, g, velocity, angularVelocity,
+                                       wallVelocity, force, torque);
     }
     return wallPower;
 }
@@ -214,8 +224,7 @@ void ImplicitLubrication::diagonal(const LubricationLaw& law,
     diagonalV_.assign(n, 0.0);
     diagonalW_.assign(n, 0.0);
     const bool corrected = law.model == LubricationLaw::Model::corrected;
-    const colloid::CorrectedLubricationParameters c =
-        corrected ? law.corrected() : colloid::CorrectedLubricationParameters{};
+    const colloid::CorrectedLubricationParameters c = law.correctedOrNone();
     const double wall = std::numeric_limits<double>::infinity();
     for (const LubricatedGap& g : gaps)
     {

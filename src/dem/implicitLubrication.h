@@ -44,6 +44,21 @@ struct LubricatedGap
 
 using WallVelocities = std::array<Vector3, 6>;
 
+//- Adds the lubrication of one gap to its particles for the motions
+//  (velocity [m/s], angular velocity [1/s] per particle) into force [N] and
+//  torque [N m] (torque unused by eq (23)): equal and opposite forces between
+//  two spheres, each sphere's own torque; corrected is
+//  law.correctedOrNone(), hoisted out of the caller's loop. Returns the wall's
+//  power on the particle, F . u_wall [W] (0 between spheres). The explicit
+//  kick's force loops and the implicit solve share it
+double addGapLubrication(const LubricationLaw& law,
+                         const colloid::CorrectedLubricationParameters& corrected,
+                         const std::vector<double>& radius, const LubricatedGap& gap,
+                         const std::vector<Vector3>& velocity,
+                         const std::vector<Vector3>& angularVelocity,
+                         const WallVelocities& wallVelocity, std::vector<Vector3>& force,
+                         std::vector<Vector3>& torque);
+
 //- Adds the lubrication of the gaps for the motions (velocity [m/s], angular
 //  velocity [1/s] per particle) into force [N] and torque [N m] (torque unused
 //  by eq (23)), the walls moving at wallVelocity; returns the walls' power on
